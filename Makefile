@@ -1,0 +1,31 @@
+# Thin wrappers around scripts/install-deps, CMake presets and ctest.
+# `make run` and `make test` are the two commands a fresh Debian 12 machine needs.
+
+SAMPLE ?= samples/15dof-humanoid
+JOBS ?= $(shell nproc)
+
+.PHONY: deps build run test bench asan clean
+
+deps:
+	@bash scripts/install-deps
+
+build: deps
+	@cmake --preset release >/dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+run: build
+	@bash scripts/run-main-job "$(SAMPLE)"
+
+test: build
+	@ctest --preset release
+
+asan: deps
+	@cmake --preset asan >/dev/null
+	@cmake --build --preset asan -j $(JOBS)
+	@ctest --preset asan
+
+bench: build
+	@bash scripts/run-benchmarks
+
+clean:
+	rm -rf build build-debug build-asan build-tsan

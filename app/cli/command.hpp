@@ -1,0 +1,15 @@
+#pragma once
+// How a `gac` subcommand plugs into the CLI: it adds itself to the app and, when run,
+// stores its exit code (0 success, 1 invalid input or failure, 2 usage).
+
+#include <CLI/CLI.hpp>
+
+namespace gac::cli {
+
+struct CommandContext {
+  int exit_code = 0;
+};
+
+using CommandRegistrar = void (*)(CLI::App& app, CommandContext& context);
+
+}  // namespace gac::cli

@@ -1,0 +1,28 @@
+# Finds the Debian packages GAC builds against (see thirdparty/README.md).
+find_package(PkgConfig REQUIRED)
+find_package(Threads REQUIRED)
+
+# Bullet: the float build of Debian's libbullet-dev (see docs/simulation.md for why float).
+pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
+add_library(gac_bullet INTERFACE)
+target_include_directories(gac_bullet SYSTEM INTERFACE ${BULLET_INCLUDE_DIRS})
+target_link_libraries(gac_bullet INTERFACE BulletDynamics BulletCollision LinearMath)
+
+find_package(tinyxml2 REQUIRED CONFIG)
+find_package(nlohmann_json 3 REQUIRED CONFIG)
+find_package(CLI11 REQUIRED CONFIG)
+
+if(GAC_BUILD_EDITOR)
+  find_package(glfw3 3.3 REQUIRED CONFIG)
+  find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+  pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+  pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+endif()
+
+if(GAC_BUILD_TESTS)
+  find_package(GTest REQUIRED CONFIG)
+  include(GoogleTest)
+endif()
+if(GAC_BUILD_BENCH)
+  find_package(benchmark REQUIRED CONFIG)
+endif()

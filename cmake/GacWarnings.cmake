@@ -1,0 +1,6 @@
+# Warnings are errors in our own code; third-party headers are included as SYSTEM.
+# -Wrestrict is off: GCC 12 reports false positives inside libstdc++'s std::string at -O3
+# (GCC bug 105329).
+function(gac_set_warnings target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Werror -Wno-restrict)
+endfunction()

@@ -1,0 +1,28 @@
+#pragma once
+// The physical world the character lives in and the simulation's timing.
+
+#include "core/model/vec3.hpp"
+
+namespace gac {
+
+enum class UncontrolledJointMode {
+  Hold,     // motor drives the joint to zero velocity
+  Passive,  // no motor: the joint swings freely
+};
+
+struct Scene {
+  Vec3 gravity{0.0, -9.81, 0.0};
+  bool has_ground = true;                    // a static plane at y = 0
+  double ground_static_friction = 0.9;
+  double ground_dynamic_friction = 0.7;
+  double ground_restitution = 0.0;
+  double physics_step = 1.0 / 240.0;         // seconds
+  double control_interval = 1.0 / 30.0;      // seconds between motor velocity updates
+  int solver_iterations = 10;
+  double playback_rate = 60.0;               // trajectory frames per second
+  double blow_up_speed = 200.0;              // a body faster than this (units/s) blew up
+  UncontrolledJointMode uncontrolled_joints = UncontrolledJointMode::Hold;
+  friend bool operator==(const Scene&, const Scene&) = default;
+};
+
+}  // namespace gac

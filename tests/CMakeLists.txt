@@ -1,0 +1,26 @@
+# Unit tests mirror the source tree: tests/core/** test gac_core, tests/editor/** gac_editor.
+# Any tests/**/tests.cmake is included, so each area registers its own extra tests
+# (CLI runs, GUI scripts under xvfb-run) without editing this file.
+file(GLOB_RECURSE GAC_CORE_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/core/*.cpp)
+add_executable(gac_core_tests ${GAC_CORE_TEST_SOURCES})
+target_link_libraries(gac_core_tests PRIVATE gac_core GTest::gtest_main GTest::gmock)
+target_compile_definitions(gac_core_tests PRIVATE
+  GAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}" GAC_THESIS_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+gac_set_warnings(gac_core_tests)
+gtest_discover_tests(gac_core_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+
+if(TARGET gac_editor)
+  file(GLOB_RECURSE GAC_EDITOR_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/editor/*.cpp)
+  if(GAC_EDITOR_TEST_SOURCES)
+    add_executable(gac_editor_tests ${GAC_EDITOR_TEST_SOURCES})
+    target_link_libraries(gac_editor_tests PRIVATE gac_editor GTest::gtest_main)
+    target_compile_definitions(gac_editor_tests PRIVATE GAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+    gac_set_warnings(gac_editor_tests)
+    gtest_discover_tests(gac_editor_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+  endif()
+endif()
+
+file(GLOB_RECURSE GAC_TEST_REGISTRATIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests.cmake)
+foreach(registration ${GAC_TEST_REGISTRATIONS})
+  include(${registration})
+endforeach()
