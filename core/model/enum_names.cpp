@@ -1,0 +1,63 @@
+#include "core/model/enum_names.hpp"
+
+#include <array>
+#include <utility>
+
+namespace gac {
+
+namespace {
+
+template <typename Enum, std::size_t N>
+using NameTable = std::array<std::pair<Enum, std::string_view>, N>;
+
+constexpr NameTable<BodyShape, 2> kBodyShapes{{{BodyShape::Box, "box"}, {BodyShape::Sphere, "sphere"}}};
+constexpr NameTable<SelectionMethod, 2> kSelections{
+    {{SelectionMethod::Roulette, "roulette"}, {SelectionMethod::Category, "category"}}};
+constexpr NameTable<CrossoverMethod, 3> kCrossovers{{{CrossoverMethod::Linear, "linear"},
+                                                    {CrossoverMethod::Blend, "blend"},
+                                                    {CrossoverMethod::FitnessProportioned, "fitness-proportioned"}}};
+constexpr NameTable<MutationMode, 2> kMutationModes{{{MutationMode::Static, "static"}, {MutationMode::Dynamic, "dynamic"}}};
+constexpr NameTable<PenaltyMode, 2> kPenaltyModes{{{PenaltyMode::Abort, "abort"}, {PenaltyMode::Additive, "additive"}}};
+constexpr NameTable<UncontrolledJointMode, 2> kUncontrolledModes{
+    {{UncontrolledJointMode::Hold, "hold"}, {UncontrolledJointMode::Passive, "passive"}}};
+
+template <typename Enum, std::size_t N>
+std::string_view nameOf(const NameTable<Enum, N>& table, Enum value) {
+  for (const auto& [entry, name] : table)
+    if (entry == value) return name;
+  return "?";
+}
+
+template <typename Enum, std::size_t N>
+std::optional<Enum> valueOf(const NameTable<Enum, N>& table, std::string_view name) {
+  for (const auto& [entry, entry_name] : table)
+    if (entry_name == name) return entry;
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::string_view toString(BodyShape shape) { return nameOf(kBodyShapes, shape); }
+std::string_view toString(SelectionMethod method) { return nameOf(kSelections, method); }
+std::string_view toString(CrossoverMethod method) { return nameOf(kCrossovers, method); }
+std::string_view toString(MutationMode mode) { return nameOf(kMutationModes, mode); }
+std::string_view toString(PenaltyMode mode) { return nameOf(kPenaltyModes, mode); }
+std::string_view toString(UncontrolledJointMode mode) { return nameOf(kUncontrolledModes, mode); }
+
+std::optional<BodyShape> parseBodyShape(std::string_view name) { return valueOf(kBodyShapes, name); }
+std::optional<SelectionMethod> parseSelectionMethod(std::string_view name) { return valueOf(kSelections, name); }
+std::optional<CrossoverMethod> parseCrossoverMethod(std::string_view name) { return valueOf(kCrossovers, name); }
+std::optional<MutationMode> parseMutationMode(std::string_view name) { return valueOf(kMutationModes, name); }
+std::optional<PenaltyMode> parsePenaltyMode(std::string_view name) { return valueOf(kPenaltyModes, name); }
+std::optional<UncontrolledJointMode> parseUncontrolledJointMode(std::string_view name) {
+  return valueOf(kUncontrolledModes, name);
+}
+
+std::string_view bodyShapeNames() { return "box, sphere"; }
+std::string_view selectionMethodNames() { return "roulette, category"; }
+std::string_view crossoverMethodNames() { return "linear, blend, fitness-proportioned"; }
+std::string_view mutationModeNames() { return "static, dynamic"; }
+std::string_view penaltyModeNames() { return "abort, additive"; }
+std::string_view uncontrolledJointModeNames() { return "hold, passive"; }
+
+}  // namespace gac
