@@ -81,6 +81,7 @@ struct Task {
 
   bool energy_minimised = false;
   std::map<std::string, double> energy_weights;  // body -> weight; bodies not listed weigh 1
+  std::vector<std::string> foot_bodies;      // bodies meant to touch the ground; others' ground contacts are counted
 
   std::vector<KeyPose> key_poses;            // intermediate poses, sorted by time
   PenaltyMode penalty_mode = PenaltyMode::Additive;
@@ -98,7 +99,7 @@ struct Task {
            a.com_position_goal == b.com_position_goal && a.body_position_goals == b.body_position_goals &&
            a.com_velocity_controlled == b.com_velocity_controlled && a.com_velocity_goal == b.com_velocity_goal &&
            a.body_velocity_goals == b.body_velocity_goals && a.energy_minimised == b.energy_minimised &&
-           a.energy_weights == b.energy_weights && a.key_poses == b.key_poses && a.penalty_mode == b.penalty_mode &&
+           a.energy_weights == b.energy_weights && a.foot_bodies == b.foot_bodies && a.key_poses == b.key_poses && a.penalty_mode == b.penalty_mode &&
            a.penalty_check_interval == b.penalty_check_interval && a.penalty_per_violation == b.penalty_per_violation;
   }
 };
