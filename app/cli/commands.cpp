@@ -3,9 +3,11 @@
 namespace gac::cli {
 
 // Add one line per subcommand (declare its registrar here too).
+void registerBenchGaCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<CommandRegistrar>& allCommands() {
   static const std::vector<CommandRegistrar> commands = {
+      registerBenchGaCommand,
   };
   return commands;
 }

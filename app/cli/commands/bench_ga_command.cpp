@@ -1,0 +1,307 @@
+// `gac bench-ga`: the genetic algorithm on analytic problems (sphere, Rastrigin), to test
+// and compare its operators without physics. `--study` reproduces the thesis' section 5.2
+// comparison: every selection x crossover x mutation combination over several seeds.
+
+#include <cstdio>
+#include <iostream>
+#include <limits>
+#include <map>
+#include <memory>
+#include <optional>
+#include <sstream>
+#include <string>
+
+#include "app/cli/command.hpp"
+#include "core/ga/analytic_problems.hpp"
+#include "core/ga/csv_log.hpp"
+#include "core/ga/genetic_algorithm.hpp"
+#include "core/ga/hashing.hpp"
+#include "core/ga/settings_validation.hpp"
+#include "core/io/generation_file.hpp"
+
+namespace gac::cli {
+
+namespace {
+
+struct BenchGaOptions {
+  std::string problem = "sphere";
+  int dimension = 10;
+  std::optional<std::string> selection;
+  std::optional<std::string> crossover;
+  std::optional<std::string> mutation;
+  GaSettings settings;
+  int threads = 1;
+  bool json = false;
+  bool study = false;
+  int study_seeds = 5;
+  double threshold = 0.05;
+  std::string log_path;
+  std::string generation_path;
+  std::string resume_path;
+  int stop_after = 0;
+};
+
+const std::map<std::string, SelectionMethod> kSelections{{"roulette", SelectionMethod::Roulette},
+                                                         {"category", SelectionMethod::Category}};
+const std::map<std::string, CrossoverMethod> kCrossovers{
+    {"linear", CrossoverMethod::Linear},
+    {"blend", CrossoverMethod::Blend},
+    {"fitness-proportioned", CrossoverMethod::FitnessProportioned}};
+const std::map<std::string, MutationMode> kMutations{{"static", MutationMode::Static},
+                                                     {"dynamic", MutationMode::Dynamic}};
+
+template <typename Enum>
+std::string nameOf(const std::map<std::string, Enum>& names, Enum value) {
+  for (const auto& [name, candidate] : names)
+    if (candidate == value) return name;
+  return "?";
+}
+
+std::string formatDouble(double value) {
+  char text[40];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
+/// JSON number text for value (JSON has no infinity or NaN: those become null).
+std::string jsonNumber(double value) { return std::isfinite(value) ? formatDouble(value) : "null"; }
+
+/// Records when the best fitness first reaches a threshold.
+class ThresholdWatch : public ga::GenerationObserver {
+ public:
+  explicit ThresholdWatch(double threshold) : threshold_(threshold) {}
+  void onGeneration(const ga::GenerationStats& stats, const ga::Population&) override {
+    if (!evaluations_to_threshold && stats.best <= threshold_)
+      evaluations_to_threshold = stats.evaluations;
+  }
+  std::optional<std::uint64_t> evaluations_to_threshold;
+
+ private:
+  double threshold_;
+};
+
+/// Requests a stop once a generation number is reached (simulates an interrupted run).
+class StopAfter : public ga::GenerationObserver {
+ public:
+  StopAfter(ga::GeneticAlgorithm& algorithm, int generation)
+      : algorithm_(algorithm), generation_(generation) {}
+  void onGeneration(const ga::GenerationStats& stats, const ga::Population&) override {
+    if (generation_ > 0 && stats.generation >= generation_) algorithm_.requestStop();
+  }
+
+ private:
+  ga::GeneticAlgorithm& algorithm_;
+  int generation_;
+};
+
+std::unique_ptr<ga::Problem> makeProblem(const BenchGaOptions& options) {
+  const auto function = options.problem == "sphere" ? ga::sphereFunction : ga::rastriginFunction;
+  return std::make_unique<ga::AnalyticProblem>(function, static_cast<std::size_t>(options.dimension));
+}
+
+int runSingle(const BenchGaOptions& options, GaSettings settings) {
+  if (options.selection) settings.selection = kSelections.at(*options.selection);
+  if (options.crossover) settings.crossover = kCrossovers.at(*options.crossover);
+  if (options.mutation) settings.mutation_mode = kMutations.at(*options.mutation);
+  const auto problem = makeProblem(options);
+  ga::GeneticAlgorithm algorithm(*problem, settings, options.threads);
+
+  std::optional<ga::CsvLogObserver> log;
+  if (!options.log_path.empty()) {
+    log.emplace(options.log_path);
+    if (log->diagnostics().hasErrors()) {
+      std::cerr << log->diagnostics().toString();
+      return 1;
+    }
+    algorithm.addObserver(*log);
+  }
+  std::optional<io::GenerationFileObserver> generation_file;
+  if (!options.generation_path.empty()) {
+    generation_file.emplace(options.generation_path, algorithm);
+    algorithm.addObserver(*generation_file);
+  }
+  StopAfter stop_after(algorithm, options.stop_after);
+  algorithm.addObserver(stop_after);
+
+  if (!options.resume_path.empty()) {
+    const auto snapshot = io::readGenerationFile(options.resume_path);
+    if (!snapshot) {
+      std::cerr << snapshot.diagnostics().toString();
+      return 1;
+    }
+    const Diagnostics load_result = algorithm.loadGeneration(snapshot.value());
+    Diagnostics loaded;
+    for (Diagnostic item : load_result.items()) {
+      item.where.file = options.resume_path;  // the algorithm does not know the file name
+      loaded.add(std::move(item));
+    }
+    std::cerr << loaded.toString();
+    if (loaded.hasErrors()) return 1;
+  }
+  algorithm.run();
+
+  if (generation_file && generation_file->diagnostics().hasErrors()) {
+    std::cerr << generation_file->diagnostics().toString();
+    return 1;
+  }
+  const ga::Population& population = algorithm.population();
+  const ga::Individual& best = population.best();
+  if (options.json) {
+    std::ostringstream genome;
+    for (std::size_t i = 0; i < best.genome.size(); ++i)
+      genome << (i ? ", " : "") << formatDouble(best.genome[i]);
+    std::cout << "{\"problem\": \"" << options.problem << "\", \"dimension\": " << options.dimension
+              << ", \"generation\": " << population.generation
+              << ", \"best_fitness\": " << jsonNumber(best.result.fitness)
+              << ", \"evaluations\": " << algorithm.stats().evaluations
+              << ", \"seconds\": " << jsonNumber(algorithm.stats().seconds)
+              << ", \"best_genome\": [" << genome.str() << "]"
+              << ", \"population_hash\": \"" << ga::toHex(ga::populationHash(population)) << "\"}\n";
+  } else {
+    std::cout << options.problem << "-" << options.dimension << " ("
+              << nameOf(kSelections, settings.selection) << ", "
+              << nameOf(kCrossovers, settings.crossover) << ", "
+              << nameOf(kMutations, settings.mutation_mode) << "): best "
+              << formatDouble(best.result.fitness) << " at generation " << population.generation
+              << ", " << algorithm.stats().evaluations << " evaluations, "
+              << algorithm.stats().seconds << " s, population hash "
+              << ga::toHex(ga::populationHash(population)) << "\n";
+  }
+  return 0;
+}
+
+int runStudy(const BenchGaOptions& options, const GaSettings& base) {
+  const auto problem = makeProblem(options);
+  std::ostringstream json_rows;
+  if (!options.json)
+    std::printf("%-9s %-21s %-8s %14s %8s %18s\n", "selection", "crossover", "mutation",
+                "mean best", "solved", "mean evals to thr");
+  bool first_row = true;
+  for (const auto& [selection_name, selection] : kSelections)
+    for (const auto& [crossover_name, crossover] : kCrossovers)
+      for (const auto& [mutation_name, mutation] : kMutations) {
+        double best_sum = 0;
+        int solved = 0;
+        double evaluations_sum = 0;
+        for (int k = 0; k < options.study_seeds; ++k) {
+          GaSettings settings = base;
+          settings.selection = selection;
+          settings.crossover = crossover;
+          settings.mutation_mode = mutation;
+          settings.seed = base.seed + static_cast<std::uint64_t>(k);
+          ga::GeneticAlgorithm algorithm(*problem, settings, options.threads);
+          ThresholdWatch watch(options.threshold);
+          algorithm.addObserver(watch);
+          algorithm.run();
+          best_sum += algorithm.population().best().result.fitness;
+          if (watch.evaluations_to_threshold) {
+            ++solved;
+            evaluations_sum += static_cast<double>(*watch.evaluations_to_threshold);
+          }
+        }
+        const double mean_best = best_sum / options.study_seeds;
+        const double mean_evaluations =
+            solved ? evaluations_sum / solved : std::numeric_limits<double>::quiet_NaN();
+        if (options.json) {
+          json_rows << (first_row ? "\n  " : ",\n  ") << "{\"selection\": \"" << selection_name
+                    << "\", \"crossover\": \"" << crossover_name << "\", \"mutation\": \""
+                    << mutation_name << "\", \"mean_best\": " << jsonNumber(mean_best)
+                    << ", \"solved\": " << solved << ", \"runs\": " << options.study_seeds
+                    << ", \"mean_evaluations_to_threshold\": " << jsonNumber(mean_evaluations)
+                    << "}";
+        } else {
+          std::printf("%-9s %-21s %-8s %14.6g %5d/%-2d %18.0f\n", selection_name.c_str(),
+                      crossover_name.c_str(), mutation_name.c_str(), mean_best, solved,
+                      options.study_seeds, mean_evaluations);
+        }
+        first_row = false;
+      }
+  if (options.json)
+    std::cout << "{\"problem\": \"" << options.problem << "\", \"dimension\": " << options.dimension
+              << ", \"threshold\": " << jsonNumber(options.threshold) << ", \"rows\": ["
+              << json_rows.str() << "\n]}\n";
+  else
+    std::printf("(%s-%d, %d individuals, %d generations, %d seeds from %llu; threshold %g)\n",
+                options.problem.c_str(), options.dimension, base.number_of_individuals,
+                base.number_of_generations, options.study_seeds,
+                static_cast<unsigned long long>(base.seed), options.threshold);
+  return 0;
+}
+
+int runBenchGa(const BenchGaOptions& options) {
+  GaSettings settings = options.settings;
+  Diagnostics problems = ga::validateGaSettings(settings, {"command line", 0, ""});
+  if (options.dimension < 1) problems.error({"command line", 0, "--dim"}, "must be at least 1");
+  if (problems.hasErrors()) {
+    std::cerr << problems.toString();
+    return 1;
+  }
+  return options.study ? runStudy(options, settings) : runSingle(options, settings);
+}
+
+}  // namespace
+
+void registerBenchGaCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<BenchGaOptions>();
+  options->settings.good_solution_value = -std::numeric_limits<double>::infinity();
+  options->settings.number_of_generations = 100;
+  GaSettings& s = options->settings;
+  CLI::App* command = app.add_subcommand(
+      "bench-ga", "Run the genetic algorithm on an analytic problem (genes map to x = 10.24 g - 5.12)");
+  command->add_option("--problem", options->problem, "sphere (sum x^2) or rastrigin")
+      ->check(CLI::IsMember({"sphere", "rastrigin"}))->capture_default_str();
+  command->add_option("--dim", options->dimension, "genes per genome")->capture_default_str();
+  command->add_option("--population", s.number_of_individuals, "individuals per generation")
+      ->capture_default_str();
+  command->add_option("--generations", s.number_of_generations, "maximum number of generations")
+      ->capture_default_str();
+  command->add_option("--seed", s.seed, "master seed")->capture_default_str();
+  auto* selection = command->add_option("--selection", options->selection, "roulette or category")
+                        ->check(CLI::IsMember({"roulette", "category"}));
+  auto* crossover = command->add_option("--crossover", options->crossover,
+                                        "linear, blend or fitness-proportioned")
+                        ->check(CLI::IsMember({"linear", "blend", "fitness-proportioned"}));
+  auto* mutation = command->add_option("--mutation", options->mutation, "static or dynamic")
+                       ->check(CLI::IsMember({"static", "dynamic"}));
+  command->add_option("--threads", options->threads, "worker threads (0 = every core)")
+      ->capture_default_str();
+  command->add_option("--selection-rate", s.selection_rate, "fraction copied (elitism)")
+      ->capture_default_str();
+  command->add_option("--discard-rate", s.discard_rate, "fraction replaced by random")
+      ->capture_default_str();
+  command->add_option("--mutation-probability", s.mutation_probability, "static probability")
+      ->capture_default_str();
+  command->add_option("--max-mutation-probability", s.max_mutation_probability, "Mp of eq. 3.7")
+      ->capture_default_str();
+  command->add_option("--min-mutation-probability", s.min_mutation_probability, "mp of eq. 3.7")
+      ->capture_default_str();
+  command->add_option("--normalizer", s.mutation_probability_normalizer, "RF of eq. 3.7")
+      ->capture_default_str();
+  command->add_option("--mutation-range", s.mutation_range, "a mutation adds U[-range, range]")
+      ->capture_default_str();
+  command->add_option("--first-generation-factor", s.first_generation_factor,
+                      "the first generation is this much larger")->capture_default_str();
+  command->add_option("--elite-similarity", s.elite_similarity_threshold,
+                      "category selection: RMS gene distance below which an elite member leaves")
+      ->capture_default_str();
+  command->add_option("--good-solution", s.good_solution_value, "stop once best <= this");
+  command->add_flag("--json", options->json, "print JSON");
+  auto* study = command->add_flag("--study", options->study,
+                                  "every selection x crossover x mutation over several seeds");
+  study->excludes(selection)->excludes(crossover)->excludes(mutation);
+  command->add_option("--study-seeds", options->study_seeds, "runs per combination in --study")
+      ->check(CLI::PositiveNumber)->capture_default_str();
+  command->add_option("--threshold", options->threshold,
+                      "--study: count evaluations until best <= this")->capture_default_str();
+  auto* log = command->add_option("--log", options->log_path, "CSV log, one line per generation");
+  auto* save = command->add_option("--generation-file", options->generation_path,
+                                   "rewrite this generation file after every generation");
+  auto* resume = command->add_option("--resume", options->resume_path,
+                                     "continue from a generation file")->check(CLI::ExistingFile);
+  command->add_option("--stop-after", options->stop_after,
+                      "stop after this generation (as if interrupted)");
+  study->excludes(log)->excludes(save)->excludes(resume);
+  command->callback([options, &context] { context.exit_code = runBenchGa(*options); });
+}
+
+}  // namespace gac::cli

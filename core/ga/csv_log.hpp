@@ -1,0 +1,35 @@
+#pragma once
+// The run log (the thesis' GA_log.txt) as CSV, one line per generation:
+// generation,best,mean,worst,mutation_probability,diversity,evaluations,seconds
+
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include "core/ga/generation_observer.hpp"
+#include "core/util/diagnostics.hpp"
+
+namespace gac::ga {
+
+/// The CSV header line (without newline).
+std::string csvLogHeader();
+/// One CSV line (without newline); doubles with 17 significant digits (exact round trip).
+std::string csvLogLine(const GenerationStats& stats);
+
+/// Appends one line per generation to a CSV file, flushed at once so a crash loses at most
+/// the line being written. A new or empty file gets the header first; an existing log (a
+/// resumed run) is continued.
+class CsvLogObserver : public GenerationObserver {
+ public:
+  explicit CsvLogObserver(std::filesystem::path path);
+  void onGeneration(const GenerationStats& stats, const Population& population) override;
+  /// Problems opening or writing the file so far (the run goes on without the log).
+  const Diagnostics& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::filesystem::path path_;
+  std::ofstream stream_;
+  Diagnostics diagnostics_;
+};
+
+}  // namespace gac::ga

@@ -1,0 +1,275 @@
+#include "core/ga/genetic_algorithm.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/ga/breeding.hpp"
+#include "core/ga/hashing.hpp"
+#include "core/ga/mutation_probability.hpp"
+#include "core/ga/random.hpp"
+#include "core/ga/selection.hpp"
+#include "core/ga/settings_validation.hpp"
+
+namespace gac::ga {
+
+namespace {
+
+/// round(rate * count), kept in [0, limit].
+std::size_t countOf(double rate, std::size_t count, std::size_t limit) {
+  const auto rounded = static_cast<std::size_t>(std::llround(rate * static_cast<double>(count)));
+  return std::min(rounded, limit);
+}
+
+}  // namespace
+
+GeneticAlgorithm::GeneticAlgorithm(const Problem& problem, const GaSettings& settings,
+                                   int thread_count)
+    : problem_(problem), settings_(settings), seed_(settings.seed), pool_(problem, thread_count) {
+  const Diagnostics problems = validateGaSettings(settings);
+  if (problems.hasErrors()) throw std::invalid_argument(problems.toString());
+  started_ = std::chrono::steady_clock::now();
+}
+
+void GeneticAlgorithm::addObserver(GenerationObserver& observer) { observers_.push_back(&observer); }
+
+void GeneticAlgorithm::initialise() {
+  started_ = std::chrono::steady_clock::now();
+  seconds_before_ = 0;
+  evaluations_ = 0;
+  const auto size = static_cast<std::size_t>(
+      std::llround(settings_.number_of_individuals * settings_.first_generation_factor));
+  population_ = Population{};
+  population_.generation = 1;
+  population_.individuals.resize(std::max<std::size_t>(size, 1));
+  std::vector<std::size_t> all(population_.individuals.size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    population_.individuals[i].genome = randomGenome(population_.generation, i);
+    all[i] = i;
+  }
+  evaluate(population_.individuals, all);
+  finishGeneration();
+}
+
+Diagnostics GeneticAlgorithm::loadGeneration(const GenerationSnapshot& snapshot) {
+  Diagnostics diagnostics;
+  const std::size_t dimension = problem_.dimension();
+  if (snapshot.dimension != dimension)
+    diagnostics.error({}, "the generation has genomes of " + std::to_string(snapshot.dimension) +
+                              " genes but the problem needs " + std::to_string(dimension));
+  if (snapshot.population.individuals.empty())
+    diagnostics.error({}, "the generation holds no individual");
+  if (snapshot.population.generation < 1)
+    diagnostics.error({}, "the generation number must be at least 1, got " +
+                              std::to_string(snapshot.population.generation));
+  for (std::size_t i = 0; i < snapshot.population.individuals.size(); ++i) {
+    const auto& genome = snapshot.population.individuals[i].genome;
+    const bool genes_valid = std::all_of(genome.begin(), genome.end(),
+                                         [](double g) { return g >= 0.0 && g <= 1.0; });
+    if (genome.size() != dimension || !genes_valid) {
+      diagnostics.error({}, "individual " + std::to_string(i) + " has a genome that is not " +
+                                std::to_string(dimension) + " genes in [0,1]");
+      break;
+    }
+  }
+  for (const LockedGene& lock : snapshot.locked_genes)
+    if (lock.index >= dimension || !(lock.value >= 0.0 && lock.value <= 1.0))
+      diagnostics.error({}, "locked gene " + std::to_string(lock.index) + " is out of range");
+  if (diagnostics.hasErrors()) return diagnostics;
+
+  if (snapshot.settings_hash != settingsHash(settings_))
+    diagnostics.warning({}, "the generation was made with other GA settings (hash " +
+                                toHex(snapshot.settings_hash) + ", now " +
+                                toHex(settingsHash(settings_)) + "); continuing with the new ones");
+  population_ = snapshot.population;
+  sortBestFirst(population_);
+  seed_ = snapshot.seed;
+  evaluations_ = snapshot.evaluations;
+  seconds_before_ = snapshot.seconds;
+  started_ = std::chrono::steady_clock::now();
+  locked_genes_.clear();
+  for (const LockedGene& lock : snapshot.locked_genes) locked_genes_[lock.index] = lock.value;
+  stats_ = GenerationStats{};
+  stats_.generation = population_.generation;
+  stats_.best = population_.best().result.fitness;
+  stats_.mean = meanFitness(population_);
+  stats_.worst = population_.individuals.back().result.fitness;
+  stats_.mutation_probability =
+      mutationProbability(settings_, stats_.best, population_.generation);
+  stats_.diversity = diversity(population_);
+  stats_.evaluations = evaluations_;
+  stats_.seconds = seconds_before_;
+  return diagnostics;
+}
+
+void GeneticAlgorithm::step() {
+  if (population_.empty()) throw std::logic_error("GeneticAlgorithm::step() before initialise()");
+  const Population& parents = population_;
+  const std::size_t size = static_cast<std::size_t>(settings_.number_of_individuals);
+  const std::size_t elite_count = countOf(settings_.selection_rate, size, parents.individuals.size());
+  const std::size_t discard_count = countOf(settings_.discard_rate, size, size - elite_count);
+  const int generation = parents.generation + 1;
+  const double mutation_probability =
+      mutationProbability(settings_, parents.best().result.fitness, parents.generation);
+  const std::vector<std::size_t> elite =
+      settings_.selection == SelectionMethod::Category
+          ? selectDiverseElite(parents, std::max<std::size_t>(elite_count, 1),
+                               settings_.elite_similarity_threshold)
+          : std::vector<std::size_t>{};
+
+  std::vector<Individual> next(size);
+  std::vector<std::size_t> to_evaluate;
+  to_evaluate.reserve(size);
+  // Elitism: the best are copied, and re-evaluated only if a lock changed them.
+  for (std::size_t i = 0; i < elite_count; ++i) {
+    next[i] = parents.individuals[i];
+    if (applyLocks(next[i].genome)) to_evaluate.push_back(i);
+  }
+  for (std::size_t i = elite_count; i < size - discard_count; ++i) {
+    next[i].genome = breedChild(generation, i, mutation_probability, elite);
+    to_evaluate.push_back(i);
+  }
+  // The worst discard_rate are replaced by new random individuals.
+  for (std::size_t i = size - discard_count; i < size; ++i) {
+    next[i].genome = randomGenome(generation, i);
+    to_evaluate.push_back(i);
+  }
+  evaluate(next, to_evaluate);
+  population_.individuals = std::move(next);
+  population_.generation = generation;
+  finishGeneration();
+}
+
+void GeneticAlgorithm::run() {
+  if (population_.empty()) initialise();
+  while (!isFinished()) step();
+}
+
+bool GeneticAlgorithm::isFinished() const {
+  if (population_.empty()) return false;
+  return stop_requested_ || population_.generation >= settings_.number_of_generations ||
+         population_.best().result.fitness <= settings_.good_solution_value;
+}
+
+Diagnostics GeneticAlgorithm::injectGenome(std::span<const double> genome) {
+  Diagnostics diagnostics;
+  if (genome.size() != problem_.dimension()) {
+    diagnostics.error({}, "an injected genome needs " + std::to_string(problem_.dimension()) +
+                              " genes, got " + std::to_string(genome.size()));
+    return diagnostics;
+  }
+  if (population_.empty()) {
+    diagnostics.error({}, "there is no population to inject a genome into yet");
+    return diagnostics;
+  }
+  std::vector<Individual> injected(1);
+  injected[0].genome.assign(genome.begin(), genome.end());
+  for (double& gene : injected[0].genome) gene = std::isnan(gene) ? 0.0 : std::clamp(gene, 0.0, 1.0);
+  evaluate(injected, {0});
+  population_.individuals.back() = std::move(injected[0]);
+  sortBestFirst(population_);
+  return diagnostics;
+}
+
+void GeneticAlgorithm::lockGene(std::size_t index, double value) {
+  locked_genes_[index] = std::isnan(value) ? 0.0 : std::clamp(value, 0.0, 1.0);
+}
+
+void GeneticAlgorithm::unlockGene(std::size_t index) { locked_genes_.erase(index); }
+
+std::vector<LockedGene> GeneticAlgorithm::lockedGenes() const {
+  std::vector<LockedGene> locks;
+  for (const auto& [index, value] : locked_genes_) locks.push_back({index, value});
+  return locks;
+}
+
+Diagnostics GeneticAlgorithm::updateSettings(const GaSettings& settings) {
+  Diagnostics diagnostics = validateGaSettings(settings);
+  if (!diagnostics.hasErrors()) {
+    settings_ = settings;
+    settings_.seed = seed_;
+  }
+  return diagnostics;
+}
+
+GenerationSnapshot GeneticAlgorithm::snapshot() const {
+  GenerationSnapshot snapshot;
+  snapshot.dimension = problem_.dimension();
+  snapshot.population = population_;
+  snapshot.seed = seed_;
+  snapshot.settings_hash = settingsHash(settings_);
+  snapshot.evaluations = evaluations_;
+  snapshot.seconds = stats_.seconds;
+  snapshot.locked_genes = lockedGenes();
+  snapshot.term_names = problem_.termNames();
+  return snapshot;
+}
+
+std::vector<double> GeneticAlgorithm::randomGenome(int generation, std::size_t individual) const {
+  RandomStream random(seed_, static_cast<std::uint64_t>(generation), individual,
+                      RandomPurpose::RandomGenome);
+  std::vector<double> genome(problem_.dimension());
+  for (double& gene : genome) gene = random.uniform01();
+  applyLocks(genome);
+  return genome;
+}
+
+std::vector<double> GeneticAlgorithm::breedChild(int generation, std::size_t child,
+                                                 double mutation_probability,
+                                                 const std::vector<std::size_t>& elite) const {
+  const auto& parents = population_.individuals;
+  RandomStream selection_random(seed_, static_cast<std::uint64_t>(generation), child,
+                                RandomPurpose::Selection);
+  const ParentPair pair = settings_.selection == SelectionMethod::Category
+                              ? selectByCategory(elite, parents.size(), selection_random)
+                              : selectByRoulette(parents.size(), selection_random);
+
+  RandomStream random(seed_, static_cast<std::uint64_t>(generation), child,
+                      RandomPurpose::Breeding);
+  std::vector<double> genome = breedGenome(parents[pair.first], parents[pair.second],
+                                           settings_.crossover, mutation_probability,
+                                           settings_.mutation_range, random);
+  applyLocks(genome);
+  return genome;
+}
+
+bool GeneticAlgorithm::applyLocks(std::vector<double>& genome) const {
+  bool changed = false;
+  for (const auto& [index, value] : locked_genes_) {
+    if (index >= genome.size() || genome[index] == value) continue;
+    genome[index] = value;
+    changed = true;
+  }
+  return changed;
+}
+
+void GeneticAlgorithm::evaluate(std::vector<Individual>& individuals,
+                                const std::vector<std::size_t>& which) {
+  std::vector<const std::vector<double>*> genomes;
+  genomes.reserve(which.size());
+  for (std::size_t index : which) genomes.push_back(&individuals[index].genome);
+  std::vector<FitnessResult> results = pool_.evaluate(genomes);
+  for (std::size_t k = 0; k < which.size(); ++k) individuals[which[k]].result = std::move(results[k]);
+  evaluations_ += which.size();
+}
+
+void GeneticAlgorithm::finishGeneration() {
+  sortBestFirst(population_);
+  stats_.generation = population_.generation;
+  stats_.best = population_.best().result.fitness;
+  stats_.mean = meanFitness(population_);
+  stats_.worst = population_.individuals.back().result.fitness;
+  stats_.mutation_probability = mutationProbability(settings_, stats_.best, population_.generation);
+  stats_.diversity = diversity(population_);
+  stats_.evaluations = evaluations_;
+  stats_.seconds = elapsedSeconds();
+  for (GenerationObserver* observer : observers_) observer->onGeneration(stats_, population_);
+}
+
+double GeneticAlgorithm::elapsedSeconds() const {
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
+  return seconds_before_ + elapsed.count();
+}
+
+}  // namespace gac::ga

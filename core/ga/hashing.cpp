@@ -1,0 +1,78 @@
+#include "core/ga/hashing.hpp"
+
+#include <bit>
+#include <string>
+
+namespace gac::ga {
+
+void Fnv1a64::add(std::uint64_t value) {
+  for (int byte = 0; byte < 8; ++byte) {
+    state_ ^= (value >> (8 * byte)) & 0xffU;
+    state_ *= 0x100000001b3ULL;
+  }
+}
+
+void Fnv1a64::add(double value) { add(std::bit_cast<std::uint64_t>(value)); }
+
+void Fnv1a64::add(std::string_view text) {
+  add(static_cast<std::uint64_t>(text.size()));
+  for (char c : text) {
+    state_ ^= static_cast<unsigned char>(c);
+    state_ *= 0x100000001b3ULL;
+  }
+}
+
+namespace {
+
+void addRange(Fnv1a64& hash, const GeneRange& range) {
+  hash.add(range.min);
+  hash.add(range.max);
+}
+
+void addSinusoidRanges(Fnv1a64& hash, const SinusoidRanges& ranges) {
+  addRange(hash, ranges.amplitude_deg);
+  addRange(hash, ranges.frequency_rad_per_s);
+  addRange(hash, ranges.phase_deg);
+}
+
+}  // namespace
+
+std::uint64_t settingsHash(const GaSettings& s) {
+  Fnv1a64 hash;
+  hash.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(s.genotype_dimension)));
+  hash.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(s.number_of_individuals)));
+  hash.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(s.number_of_generations)));
+  hash.add(s.selection_rate);
+  hash.add(s.discard_rate);
+  hash.add(s.mutation_probability);
+  hash.add(s.min_mutation_probability);
+  hash.add(s.max_mutation_probability);
+  hash.add(s.mutation_probability_normalizer);
+  hash.add(static_cast<std::uint64_t>(s.mutation_mode));
+  hash.add(s.good_solution_value);
+  hash.add(s.seed);
+  hash.add(s.first_generation_factor);
+  hash.add(static_cast<std::uint64_t>(s.selection));
+  hash.add(static_cast<std::uint64_t>(s.crossover));
+  hash.add(s.mutation_range);
+  hash.add(s.elite_similarity_threshold);
+  addSinusoidRanges(hash, s.gene_ranges);
+  hash.add(static_cast<std::uint64_t>(s.joint_gene_ranges.size()));
+  for (const auto& [joint, ranges] : s.joint_gene_ranges) {
+    hash.add(joint);
+    addSinusoidRanges(hash, ranges);
+  }
+  return hash.value();
+}
+
+std::string toHex(std::uint64_t value) {
+  static constexpr char digits[] = "0123456789abcdef";
+  std::string text(16, '0');
+  for (int i = 15; i >= 0; --i) {
+    text[static_cast<std::size_t>(i)] = digits[value & 0xfU];
+    value >>= 4;
+  }
+  return text;
+}
+
+}  // namespace gac::ga

@@ -1,0 +1,59 @@
+#include "core/ga/settings_validation.hpp"
+
+#include <cmath>
+#include <string>
+
+namespace gac::ga {
+
+namespace {
+
+struct Checker {
+  const SourceRef& where;
+  Diagnostics diagnostics;
+
+  void require(bool condition, const char* attribute, const std::string& message) {
+    if (condition) return;
+    SourceRef at = where;
+    at.element = at.element.empty() ? std::string("GA_settings/") + attribute
+                                    : at.element + "/" + attribute;
+    diagnostics.error(at, message);
+  }
+  void fraction(double value, const char* attribute) {
+    require(std::isfinite(value) && value >= 0.0 && value <= 1.0, attribute,
+            "must be between 0 and 1, got " + std::to_string(value));
+  }
+};
+
+}  // namespace
+
+Diagnostics validateGaSettings(const GaSettings& s, const SourceRef& where) {
+  Checker check{where, {}};
+  check.require(s.number_of_individuals >= 2, "number_of_individuals",
+                "must be at least 2, got " + std::to_string(s.number_of_individuals));
+  check.require(s.number_of_generations >= 1, "number_of_generations",
+                "must be at least 1, got " + std::to_string(s.number_of_generations));
+  check.fraction(s.selection_rate, "selection_rate");
+  check.fraction(s.discard_rate, "discard_rate");
+  check.require(!(s.selection_rate + s.discard_rate > 1.0), "discard_rate",
+                "selection_rate + discard_rate must not exceed 1");
+  check.fraction(s.mutation_probability, "mutation_probability");
+  check.fraction(s.min_mutation_probability, "min_mutation_probability");
+  check.fraction(s.max_mutation_probability, "max_mutation_probability");
+  check.require(!(s.min_mutation_probability > s.max_mutation_probability),
+                "min_mutation_probability", "must not exceed max_mutation_probability");
+  check.require(std::isfinite(s.mutation_probability_normalizer) &&
+                    s.mutation_probability_normalizer > 0.0,
+                "mutation_probability_normalizer",
+                "must be a positive number, got " + std::to_string(s.mutation_probability_normalizer));
+  check.require(!std::isnan(s.good_solution_value), "a_good_solution_value", "must be a number");
+  check.require(std::isfinite(s.first_generation_factor) && s.first_generation_factor >= 1.0,
+                "first_generation_factor",
+                "must be at least 1, got " + std::to_string(s.first_generation_factor));
+  check.fraction(s.mutation_range, "mutation_range");
+  check.require(std::isfinite(s.elite_similarity_threshold) && s.elite_similarity_threshold >= 0.0,
+                "elite_similarity_threshold", "must be a non-negative number");
+  check.require(s.threads >= 0, "threads", "must be 0 (every core) or more");
+  return std::move(check.diagnostics);
+}
+
+}  // namespace gac::ga

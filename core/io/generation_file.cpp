@@ -1,0 +1,275 @@
+#include "core/io/generation_file.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "core/ga/genetic_algorithm.hpp"
+#include "core/ga/hashing.hpp"
+#include "core/io/atomic_write.hpp"
+
+namespace gac::io {
+
+using nlohmann::json;
+
+namespace {
+
+constexpr const char* kFormatName = "gac-generation";
+
+/// JSON numbers for finite doubles (nlohmann prints the shortest text that reads back
+/// exactly); "inf", "-inf", "nan" otherwise, which JSON numbers cannot hold.
+json doubleToJson(double value) {
+  if (std::isfinite(value)) return value;
+  if (std::isnan(value)) return "nan";
+  return value > 0 ? "inf" : "-inf";
+}
+
+json individualToJson(const ga::Individual& individual) {
+  json terms = json::array();
+  for (double term : individual.result.terms) terms.push_back(doubleToJson(term));
+  json genome = json::array();
+  for (double gene : individual.genome) genome.push_back(gene);
+  json object = json::object();
+  object["fitness"] = doubleToJson(individual.result.fitness);
+  object["terms"] = std::move(terms);
+  object["genome"] = std::move(genome);
+  return object;
+}
+
+/// Reads one JSON document's fields, collecting every problem with its JSON pointer.
+class Reader {
+ public:
+  explicit Reader(const std::string& file) : file_(file) {}
+
+  void error(const std::string& pointer, const std::string& message) {
+    diagnostics_.error({file_, 0, pointer}, message);
+  }
+  Diagnostics& diagnostics() { return diagnostics_; }
+
+  const json* member(const json& object, const std::string& pointer, const char* key) {
+    const auto found = object.find(key);
+    if (found == object.end()) {
+      error(pointer, std::string("missing \"") + key + "\"");
+      return nullptr;
+    }
+    return &*found;
+  }
+
+  bool readDouble(const json& value, const std::string& pointer, double& out) {
+    if (value.is_number()) {
+      out = value.get<double>();
+      return true;
+    }
+    if (value.is_string()) {
+      const auto& text = value.get_ref<const std::string&>();
+      if (text == "inf") out = std::numeric_limits<double>::infinity();
+      else if (text == "-inf") out = -std::numeric_limits<double>::infinity();
+      else if (text == "nan") out = std::numeric_limits<double>::quiet_NaN();
+      else {
+        error(pointer, "expected a number, \"inf\", \"-inf\" or \"nan\", got \"" + text + "\"");
+        return false;
+      }
+      return true;
+    }
+    error(pointer, "expected a number");
+    return false;
+  }
+
+  template <typename Integer>
+  bool readInteger(const json& object, const std::string& pointer, const char* key, Integer& out) {
+    const json* value = member(object, pointer, key);
+    if (value == nullptr) return false;
+    const std::string at = pointer + "/" + key;
+    if (!value->is_number_integer()) {
+      error(at, "expected an integer");
+      return false;
+    }
+    if (std::is_unsigned_v<Integer> && value->is_number_integer() && !value->is_number_unsigned()) {
+      error(at, "must not be negative");
+      return false;
+    }
+    out = value->get<Integer>();
+    return true;
+  }
+
+  bool readDoubleArray(const json& value, const std::string& pointer, std::vector<double>& out) {
+    if (!value.is_array()) {
+      error(pointer, "expected an array of numbers");
+      return false;
+    }
+    out.resize(value.size());
+    for (std::size_t i = 0; i < value.size(); ++i)
+      if (!readDouble(value[i], pointer + "/" + std::to_string(i), out[i])) return false;
+    return true;
+  }
+
+ private:
+  const std::string& file_;
+  Diagnostics diagnostics_;
+};
+
+/// 1-based line of a byte offset in text.
+int lineOf(std::string_view text, std::size_t byte) {
+  int line = 1;
+  for (std::size_t i = 0; i < byte && i < text.size(); ++i)
+    if (text[i] == '\n') ++line;
+  return line;
+}
+
+void readIndividuals(Reader& reader, const json& individuals, ga::GenerationSnapshot& snapshot) {
+  if (!individuals.is_array()) {
+    reader.error("/individuals", "expected an array");
+    return;
+  }
+  for (std::size_t i = 0; i < individuals.size(); ++i) {
+    const std::string pointer = "/individuals/" + std::to_string(i);
+    const json& entry = individuals[i];
+    if (!entry.is_object()) {
+      reader.error(pointer, "expected an object");
+      continue;
+    }
+    ga::Individual individual;
+    const json* fitness = reader.member(entry, pointer, "fitness");
+    const json* genome = reader.member(entry, pointer, "genome");
+    if (fitness) reader.readDouble(*fitness, pointer + "/fitness", individual.result.fitness);
+    if (genome && reader.readDoubleArray(*genome, pointer + "/genome", individual.genome)) {
+      if (individual.genome.size() != snapshot.dimension)
+        reader.error(pointer + "/genome", "has " + std::to_string(individual.genome.size()) +
+                                              " genes, \"dimension\" says " +
+                                              std::to_string(snapshot.dimension));
+      for (std::size_t g = 0; g < individual.genome.size(); ++g)
+        if (!(individual.genome[g] >= 0.0 && individual.genome[g] <= 1.0)) {
+          reader.error(pointer + "/genome/" + std::to_string(g), "a gene must be in [0,1]");
+          break;
+        }
+    }
+    if (const auto terms = entry.find("terms"); terms != entry.end())
+      reader.readDoubleArray(*terms, pointer + "/terms", individual.result.terms);
+    snapshot.population.individuals.push_back(std::move(individual));
+  }
+  if (individuals.empty()) reader.error("/individuals", "holds no individual");
+}
+
+}  // namespace
+
+std::string formatGenerationFile(const ga::GenerationSnapshot& snapshot) {
+  json locks = json::array();
+  for (const ga::LockedGene& lock : snapshot.locked_genes)
+    locks.push_back(json{{"index", lock.index}, {"value", lock.value}});
+  std::ostringstream out;
+  out << "{\n"
+      << "  \"format\": \"" << kFormatName << "\",\n"
+      << "  \"format_version\": " << kGenerationFileVersion << ",\n"
+      << "  \"generation\": " << snapshot.population.generation << ",\n"
+      << "  \"dimension\": " << snapshot.dimension << ",\n"
+      << "  \"seed\": " << snapshot.seed << ",\n"
+      << "  \"settings_hash\": \"" << ga::toHex(snapshot.settings_hash) << "\",\n"
+      << "  \"evaluations\": " << snapshot.evaluations << ",\n"
+      << "  \"seconds\": " << doubleToJson(snapshot.seconds).dump() << ",\n"
+      << "  \"term_names\": " << json(snapshot.term_names).dump() << ",\n"
+      << "  \"locked_genes\": " << locks.dump() << ",\n"
+      << "  \"individuals\": [";
+  // One individual per line keeps the file readable and diffable.
+  const auto& individuals = snapshot.population.individuals;
+  for (std::size_t i = 0; i < individuals.size(); ++i)
+    out << (i == 0 ? "\n    " : ",\n    ") << individualToJson(individuals[i]).dump();
+  out << "\n  ]\n}\n";
+  return out.str();
+}
+
+Result<ga::GenerationSnapshot> parseGenerationFile(std::string_view text, const std::string& file) {
+  Reader reader(file);
+  json document;
+  try {
+    document = json::parse(text);
+  } catch (const json::parse_error& e) {
+    Diagnostics diagnostics;
+    diagnostics.error({file, lineOf(text, e.byte), ""}, std::string("not valid JSON: ") + e.what());
+    return Result<ga::GenerationSnapshot>::failure(std::move(diagnostics));
+  }
+  if (!document.is_object()) {
+    reader.error("", "expected a JSON object");
+    return Result<ga::GenerationSnapshot>::failure(std::move(reader.diagnostics()));
+  }
+  ga::GenerationSnapshot snapshot;
+  if (const json* format = reader.member(document, "", "format");
+      format && !(format->is_string() && format->get<std::string>() == kFormatName))
+    reader.error("/format", std::string("expected \"") + kFormatName + "\" (not a generation file)");
+  int version = 0;
+  if (reader.readInteger(document, "", "format_version", version) &&
+      (version < 1 || version > kGenerationFileVersion))
+    reader.error("/format_version", "version " + std::to_string(version) +
+                                        " is not supported (newest: " +
+                                        std::to_string(kGenerationFileVersion) + ")");
+  if (reader.readInteger(document, "", "generation", snapshot.population.generation) &&
+      snapshot.population.generation < 1)
+    reader.error("/generation", "must be at least 1");
+  reader.readInteger(document, "", "dimension", snapshot.dimension);
+  reader.readInteger(document, "", "seed", snapshot.seed);
+  reader.readInteger(document, "", "evaluations", snapshot.evaluations);
+  if (const json* hash = reader.member(document, "", "settings_hash")) {
+    const bool valid = hash->is_string() && hash->get<std::string>().size() == 16 &&
+                       hash->get<std::string>().find_first_not_of("0123456789abcdef") ==
+                           std::string::npos;
+    if (valid) snapshot.settings_hash = std::stoull(hash->get<std::string>(), nullptr, 16);
+    else reader.error("/settings_hash", "expected 16 lower-case hex digits");
+  }
+  if (const json* seconds = reader.member(document, "", "seconds"))
+    reader.readDouble(*seconds, "/seconds", snapshot.seconds);
+  if (const auto names = document.find("term_names"); names != document.end()) {
+    if (names->is_array() && std::all_of(names->begin(), names->end(),
+                                         [](const json& n) { return n.is_string(); }))
+      snapshot.term_names = names->get<std::vector<std::string>>();
+    else reader.error("/term_names", "expected an array of strings");
+  }
+  if (const auto locks = document.find("locked_genes"); locks != document.end()) {
+    if (!locks->is_array()) reader.error("/locked_genes", "expected an array");
+    else
+      for (std::size_t i = 0; i < locks->size(); ++i) {
+        const std::string pointer = "/locked_genes/" + std::to_string(i);
+        const json& entry = (*locks)[i];
+        if (!entry.is_object()) {
+          reader.error(pointer, "expected an object {\"index\", \"value\"}");
+          continue;
+        }
+        ga::LockedGene lock;
+        reader.readInteger(entry, pointer, "index", lock.index);
+        if (const json* value = reader.member(entry, pointer, "value"))
+          reader.readDouble(*value, pointer + "/value", lock.value);
+        if (lock.index >= snapshot.dimension) reader.error(pointer + "/index", "is not a gene index");
+        snapshot.locked_genes.push_back(lock);
+      }
+  }
+  if (const json* individuals = reader.member(document, "", "individuals"))
+    readIndividuals(reader, *individuals, snapshot);
+  if (reader.diagnostics().hasErrors())
+    return Result<ga::GenerationSnapshot>::failure(std::move(reader.diagnostics()));
+  return Result<ga::GenerationSnapshot>(std::move(snapshot), std::move(reader.diagnostics()));
+}
+
+Diagnostics writeGenerationFile(const std::filesystem::path& path,
+                                const ga::GenerationSnapshot& snapshot) {
+  return writeFileAtomically(path, formatGenerationFile(snapshot));
+}
+
+Result<ga::GenerationSnapshot> readGenerationFile(const std::filesystem::path& path) {
+  std::ifstream stream(path, std::ios::binary);
+  if (!stream) {
+    Diagnostics diagnostics;
+    diagnostics.error({path.string(), 0, ""}, "cannot open the generation file");
+    return Result<ga::GenerationSnapshot>::failure(std::move(diagnostics));
+  }
+  std::ostringstream content;
+  content << stream.rdbuf();
+  return parseGenerationFile(content.str(), path.string());
+}
+
+void GenerationFileObserver::onGeneration(const ga::GenerationStats&, const ga::Population&) {
+  diagnostics_.append(writeGenerationFile(path_, algorithm_.snapshot()));
+}
+
+}  // namespace gac::io

@@ -1,0 +1,50 @@
+#pragma once
+// The generation file (thesis Last_generation_file.dna): the whole population with its
+// fitness, the generation number and everything needed to continue the run bit for bit.
+// JSON; see docs/file-formats.md, "Generation file".
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+#include "core/ga/generation_observer.hpp"
+#include "core/ga/generation_snapshot.hpp"
+#include "core/util/diagnostics.hpp"
+
+namespace gac::ga {
+class GeneticAlgorithm;
+}
+
+namespace gac::io {
+
+/// The format_version this code writes (and the newest it reads).
+inline constexpr int kGenerationFileVersion = 1;
+
+/// The file's text for snapshot; doubles written so they read back bit-identical.
+std::string formatGenerationFile(const ga::GenerationSnapshot& snapshot);
+/// Parses a generation file's text; `file` names it in diagnostics.
+Result<ga::GenerationSnapshot> parseGenerationFile(std::string_view text, const std::string& file);
+
+/// Writes snapshot to path atomically.
+Diagnostics writeGenerationFile(const std::filesystem::path& path,
+                                const ga::GenerationSnapshot& snapshot);
+/// Reads a generation file; every problem names the file, line (when known) and element.
+Result<ga::GenerationSnapshot> readGenerationFile(const std::filesystem::path& path);
+
+/// Rewrites the generation file after every generation of an algorithm.
+class GenerationFileObserver : public ga::GenerationObserver {
+ public:
+  /// Writes algorithm.snapshot() to path (the algorithm must outlive the observer).
+  GenerationFileObserver(std::filesystem::path path, const ga::GeneticAlgorithm& algorithm)
+      : path_(std::move(path)), algorithm_(algorithm) {}
+  void onGeneration(const ga::GenerationStats& stats, const ga::Population& population) override;
+  /// Problems writing so far (the run goes on; the previous file stays intact).
+  const Diagnostics& diagnostics() const { return diagnostics_; }
+
+ private:
+  std::filesystem::path path_;
+  const ga::GeneticAlgorithm& algorithm_;
+  Diagnostics diagnostics_;
+};
+
+}  // namespace gac::io
