@@ -1,6 +1,7 @@
 #include "core/ga/csv_log.hpp"
 
-#include <cstdio>
+#include "core/util/number_format.hpp"
+
 #include <system_error>
 
 namespace gac::ga {
@@ -10,11 +11,10 @@ std::string csvLogHeader() {
 }
 
 std::string csvLogLine(const GenerationStats& s) {
-  char line[512];
-  std::snprintf(line, sizeof line, "%d,%.17g,%.17g,%.17g,%.17g,%.17g,%llu,%.17g", s.generation,
-                s.best, s.mean, s.worst, s.mutation_probability, s.diversity,
-                static_cast<unsigned long long>(s.evaluations), s.seconds);
-  return line;
+  return std::to_string(s.generation) + ',' + formatNumber(s.best) + ',' + formatNumber(s.mean) +
+         ',' + formatNumber(s.worst) + ',' + formatNumber(s.mutation_probability) + ',' +
+         formatNumber(s.diversity) + ',' + std::to_string(s.evaluations) + ',' +
+         formatNumber(s.seconds);
 }
 
 CsvLogObserver::CsvLogObserver(std::filesystem::path path) : path_(std::move(path)) {

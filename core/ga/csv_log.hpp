@@ -13,7 +13,7 @@ namespace gac::ga {
 
 /// The CSV header line (without newline).
 std::string csvLogHeader();
-/// One CSV line (without newline); doubles with 17 significant digits (exact round trip).
+/// One CSV line (without newline); doubles in the shortest text that reads back exactly.
 std::string csvLogLine(const GenerationStats& stats);
 
 /// Appends one line per generation to a CSV file, flushed at once so a crash loses at most

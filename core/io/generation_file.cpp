@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -11,6 +10,7 @@
 #include "core/ga/genetic_algorithm.hpp"
 #include "core/ga/hashing.hpp"
 #include "core/io/atomic_write.hpp"
+#include "core/io/json_locations.hpp"
 
 namespace gac::io {
 
@@ -40,13 +40,15 @@ json individualToJson(const ga::Individual& individual) {
   return object;
 }
 
-/// Reads one JSON document's fields, collecting every problem with its JSON pointer.
+/// Reads one JSON document's fields, collecting every problem with its JSON pointer and
+/// the line of that value (or of its nearest located ancestor).
 class Reader {
  public:
-  explicit Reader(const std::string& file) : file_(file) {}
+  Reader(const std::string& file, JsonLocations locations)
+      : file_(file), locations_(std::move(locations)) {}
 
   void error(const std::string& pointer, const std::string& message) {
-    diagnostics_.error({file_, 0, pointer}, message);
+    diagnostics_.error({file_, lineOf(pointer), pointer}, message);
   }
   Diagnostics& diagnostics() { return diagnostics_; }
 
@@ -108,17 +110,19 @@ class Reader {
   }
 
  private:
+  int lineOf(std::string pointer) const {
+    for (;;) {
+      if (const auto found = locations_.lines.find(pointer); found != locations_.lines.end())
+        return found->second;
+      if (pointer.empty()) return 0;
+      pointer.erase(pointer.rfind('/'));
+    }
+  }
+
   const std::string& file_;
+  JsonLocations locations_;
   Diagnostics diagnostics_;
 };
-
-/// 1-based line of a byte offset in text.
-int lineOf(std::string_view text, std::size_t byte) {
-  int line = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i)
-    if (text[i] == '\n') ++line;
-  return line;
-}
 
 void readIndividuals(Reader& reader, const json& individuals, ga::GenerationSnapshot& snapshot) {
   if (!individuals.is_array()) {
@@ -182,15 +186,15 @@ std::string formatGenerationFile(const ga::GenerationSnapshot& snapshot) {
 }
 
 Result<ga::GenerationSnapshot> parseGenerationFile(std::string_view text, const std::string& file) {
-  Reader reader(file);
   json document;
   try {
     document = json::parse(text);
   } catch (const json::parse_error& e) {
     Diagnostics diagnostics;
-    diagnostics.error({file, lineOf(text, e.byte), ""}, std::string("not valid JSON: ") + e.what());
+    diagnostics.error({file, lineOfOffset(text, e.byte), ""}, std::string("not valid JSON: ") + e.what());
     return Result<ga::GenerationSnapshot>::failure(std::move(diagnostics));
   }
+  Reader reader(file, locateJsonValues(text));
   if (!document.is_object()) {
     reader.error("", "expected a JSON object");
     return Result<ga::GenerationSnapshot>::failure(std::move(reader.diagnostics()));
@@ -257,15 +261,9 @@ Diagnostics writeGenerationFile(const std::filesystem::path& path,
 }
 
 Result<ga::GenerationSnapshot> readGenerationFile(const std::filesystem::path& path) {
-  std::ifstream stream(path, std::ios::binary);
-  if (!stream) {
-    Diagnostics diagnostics;
-    diagnostics.error({path.string(), 0, ""}, "cannot open the generation file");
-    return Result<ga::GenerationSnapshot>::failure(std::move(diagnostics));
-  }
-  std::ostringstream content;
-  content << stream.rdbuf();
-  return parseGenerationFile(content.str(), path.string());
+  const Result<std::string> text = readTextFile(path);
+  if (!text) return Result<ga::GenerationSnapshot>::failure(text.diagnostics());
+  return parseGenerationFile(text.value(), path.string());
 }
 
 void GenerationFileObserver::onGeneration(const ga::GenerationStats&, const ga::Population&) {

@@ -164,10 +164,10 @@ TEST(GenerationFile, EveryStructuralProblemIsReportedWithItsElement) {
   replace("\"genome\":[0.1,0.2", "\"genome\":[1.5,0.2");
   replace("\"fitness\":123456.789", "\"fitness\":\"big\"");
   const std::string errors = errorsOf(text);
-  EXPECT_NE(errors.find("gen.json:0: /format_version: version 9 is not supported"), std::string::npos) << errors;
-  EXPECT_NE(errors.find("/seed: must not be negative"), std::string::npos) << errors;
-  EXPECT_NE(errors.find("/individuals/0/genome/0: a gene must be in [0,1]"), std::string::npos) << errors;
-  EXPECT_NE(errors.find("/individuals/1/fitness: expected a number"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("gen.json:3: /format_version: version 9 is not supported"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("gen.json:6: /seed: must not be negative"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("gen.json:13: /individuals/0/genome/0: a gene must be in [0,1]"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("gen.json:14: /individuals/1/fitness: expected a number"), std::string::npos) << errors;
 }
 
 TEST(GenerationFile, MissingFieldsAndWrongDimension) {
@@ -183,7 +183,7 @@ TEST(GenerationFile, MissingFieldsAndWrongDimension) {
 TEST(GenerationFile, MissingFileIsAnError) {
   const auto read = readGenerationFile("/nonexistent-dir/none.json");
   ASSERT_FALSE(read.ok());
-  EXPECT_NE(read.diagnostics().toString().find("/nonexistent-dir/none.json:0: cannot open"),
+  EXPECT_NE(read.diagnostics().toString().find("/nonexistent-dir/none.json:0: cannot open the file"),
             std::string::npos) << read.diagnostics().toString();
 }
 
