@@ -2,6 +2,7 @@
 // and compare its operators without physics. `--study` reproduces the thesis' section 5.2
 // comparison: every selection x crossover x mutation combination over several seeds.
 
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <limits>
@@ -18,6 +19,7 @@
 #include "core/ga/hashing.hpp"
 #include "core/ga/settings_validation.hpp"
 #include "core/io/generation_file.hpp"
+#include "core/util/number_format.hpp"
 
 namespace gac::cli {
 
@@ -57,14 +59,8 @@ std::string nameOf(const std::map<std::string, Enum>& names, Enum value) {
   return "?";
 }
 
-std::string formatDouble(double value) {
-  char text[40];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
-/// JSON number text for value (JSON has no infinity or NaN: those become null).
-std::string jsonNumber(double value) { return std::isfinite(value) ? formatDouble(value) : "null"; }
+/// JSON number text for value, exact and shortest (JSON has no infinity or NaN: null).
+std::string jsonNumber(double value) { return std::isfinite(value) ? formatNumber(value) : "null"; }
 
 /// Records when the best fitness first reaches a threshold.
 class ThresholdWatch : public ga::GenerationObserver {
@@ -149,7 +145,7 @@ int runSingle(const BenchGaOptions& options, GaSettings settings) {
   if (options.json) {
     std::ostringstream genome;
     for (std::size_t i = 0; i < best.genome.size(); ++i)
-      genome << (i ? ", " : "") << formatDouble(best.genome[i]);
+      genome << (i ? ", " : "") << formatNumber(best.genome[i]);
     std::cout << "{\"problem\": \"" << options.problem << "\", \"dimension\": " << options.dimension
               << ", \"generation\": " << population.generation
               << ", \"best_fitness\": " << jsonNumber(best.result.fitness)
@@ -162,7 +158,7 @@ int runSingle(const BenchGaOptions& options, GaSettings settings) {
               << nameOf(kSelections, settings.selection) << ", "
               << nameOf(kCrossovers, settings.crossover) << ", "
               << nameOf(kMutations, settings.mutation_mode) << "): best "
-              << formatDouble(best.result.fitness) << " at generation " << population.generation
+              << formatNumber(best.result.fitness) << " at generation " << population.generation
               << ", " << algorithm.stats().evaluations << " evaluations, "
               << algorithm.stats().seconds << " s, population hash "
               << ga::toHex(ga::populationHash(population)) << "\n";
@@ -299,7 +295,7 @@ void registerBenchGaCommand(CLI::App& app, CommandContext& context) {
   auto* resume = command->add_option("--resume", options->resume_path,
                                      "continue from a generation file")->check(CLI::ExistingFile);
   command->add_option("--stop-after", options->stop_after,
-                      "stop after this generation (as if interrupted)");
+                      "stop after this generation, as if interrupted (0 = never)");
   study->excludes(log)->excludes(save)->excludes(resume);
   command->callback([options, &context] { context.exit_code = runBenchGa(*options); });
 }
