@@ -10,7 +10,7 @@
 <Position x = "0.0" y = "0.41" z = "-1.0" />
 <Orientation angle = "0.0" x = "0.0" y = "1.0" z = "0.0" />
 <COM_local_position x = "0.0" y = "0.0" z = "0.0" />
-<Mass value = "3.0" />
+<Mass value = "1.0" />
 <Dimension x = "0.8" y = "0.4" z = "1.0" />
 
 </Body>
@@ -22,7 +22,7 @@
 <Position x = "0.0" y = "0.41" z = "1.0" />
 <Orientation angle = "0.0" x = "0.0" y = "1.0" z = "0.0" />
 <COM_local_position x = "0.0" y = "0.0" z = "0.0" />
-<Mass value = "1.5" />
+<Mass value = "0.5" />
 <Dimension x = "0.8" y = "0.4" z = "1.0" />
 
 </Body>
@@ -34,10 +34,10 @@
 <Joint>
 <Name value = "middle_pitch" />
 <Actors actor0 = "rear_block" actor1 = "front_block" />
-<Anchor x = "0.0" y = "0.01" z = "0.0" />
-<Axis x = "1.0" y = "0.0" z = "0.0" />
-<Limits low = "0.0" high = "80.0" />
-<Max_force value = "60.0" />
+<Anchor x = "0.0" y = "0.81" z = "0.0" />
+<Axis x = "-1.0" y = "0.0" z = "0.0" />
+<Limits low = "0.0" high = "90.0" />
+<Max_force value = "100.0" />
 
 </Joint>
 

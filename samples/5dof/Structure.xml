@@ -58,7 +58,7 @@
 <Position x = "0.45" y = "0.16" z = "0.3" />
 <Orientation angle = "0.0" x = "0.0" y = "1.0" z = "0.0" />
 <COM_local_position x = "0.0" y = "0.0" z = "0.0" />
-<Mass value = "1.0" />
+<Mass value = "2.0" />
 <Dimension x = "0.35" y = "0.15" z = "0.7" />
 
 </Body>
@@ -94,7 +94,7 @@
 <Position x = "-0.45" y = "0.16" z = "0.3" />
 <Orientation angle = "0.0" x = "0.0" y = "1.0" z = "0.0" />
 <COM_local_position x = "0.0" y = "0.0" z = "0.0" />
-<Mass value = "1.0" />
+<Mass value = "2.0" />
 <Dimension x = "0.35" y = "0.15" z = "0.7" />
 
 </Body>
