@@ -4,10 +4,14 @@ namespace gac::cli {
 
 // Add one line per subcommand (declare its registrar here too).
 void registerBenchGaCommand(CLI::App& app, CommandContext& context);
+void registerSimulateCommand(CLI::App& app, CommandContext& context);
+void registerBenchSimCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<CommandRegistrar>& allCommands() {
   static const std::vector<CommandRegistrar> commands = {
       registerBenchGaCommand,
+      registerSimulateCommand,
+      registerBenchSimCommand,
   };
   return commands;
 }
