@@ -82,7 +82,7 @@ case $case_name in
     printf '{"format": "gac-environment-state",\n "format_version": 1,, }' >"$work/syntax.json"
     err=$("$gac" simulate "$where/3dof" --load-state "$work/syntax.json" 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "syntax error exit $code"
-    grep -q "syntax.json:2: /: not valid JSON" <<<"$err" || fail "message: $err"
+    grep -q "syntax.json:2: not valid JSON" <<<"$err" || fail "message: $err"
     "$gac" simulate "$where/1dof" --random-genome 1 --save-state "$work/1dof.json" >/dev/null || fail "save 1dof"
     err=$("$gac" simulate "$where/3dof" --load-state "$work/1dof.json" 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "foreign state exit $code"

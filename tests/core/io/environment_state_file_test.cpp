@@ -69,7 +69,7 @@ TEST(EnvironmentStateFile, RejectsOtherFilesAndVersions) {
                   .diagnostics()
                   .toString(),
               HasSubstr("v.json:2: /format_version: version 9 is not supported"));
-  EXPECT_THAT(parseEnvironmentState("[1, 2", "x.json").diagnostics().toString(), HasSubstr("x.json:1: /: not valid JSON"));
+  EXPECT_THAT(parseEnvironmentState("[1, 2", "x.json").diagnostics().toString(), HasSubstr("x.json:1: not valid JSON"));
 }
 
 }  // namespace
