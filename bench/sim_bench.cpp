@@ -2,11 +2,12 @@
 // step), and a bare Bullet multibody loop over the same world for the humanoid, so that our
 // evaluation's overhead is a ratio measured in one run:
 //   build/bin/sim_bench --benchmark_filter=Humanoid
-// BareHumanoid rebuilds the same btMultiBody world with the same motors, limits and
+// The bare loop rebuilds the same btMultiBody world with the same motors, limits and
 // collision rules directly and steps it with the same motor targets, with no frames,
 // observers or checks; "same_bits" = 1 says both ended in bit-identical states.
 
 #include <benchmark/benchmark.h>
+#include <time.h>
 
 #include <btBulletDynamicsCommon.h>
 
@@ -243,28 +244,52 @@ struct BareWorld {
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
 };
 
-void BM_EvaluationHumanoid(benchmark::State& bench) { evaluation(bench, "15dof-humanoid"); }
+double threadCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
-void BM_BareHumanoid(benchmark::State& bench) {
+// Our evaluation and the bare loop, alternating on the same genomes inside one benchmark so
+// that a busy machine slows both alike; counters give each one's CPU time per evaluation,
+// their ratio, and whether they ended in the same bits.
+void BM_HumanoidOverhead(benchmark::State& bench) {
   const sim::Model& model = sampleModel("15dof-humanoid");
   BareWorld bare(model);
   sim::SimState state(model);
-  std::uint64_t seed = 1;
-  std::int64_t steps = 0;
+  const std::string& root = model.bodies[model.groups[0].root_body].name;
+  std::uint64_t seed = 0;
+  double ours = 0.0;
+  double plain = 0.0;
   bool same_bits = true;
   for (auto _ : bench) {
-    const auto genome = sim::randomGenome(model.genomeLength(), seed++ % 8 + 1);
-    const btScalar x = bare.run(sim::decodeGenome(model, genome));
-    steps += static_cast<std::int64_t>(std::llround(model.duration / model.scene.physics_step));
-    bench.PauseTiming();
-    simulate(model, genome, state);
-    const std::string& root = model.bodies[model.groups[0].root_body].name;
+    const auto genome = sim::randomGenome(model.genomeLength(), seed % 8 + 1);
+    btScalar bare_x = 0;
+    sim::SimResult result;
+    auto runBare = [&] {
+      const double start = threadCpuSeconds();
+      bare_x = bare.run(sim::decodeGenome(model, genome));
+      plain += threadCpuSeconds() - start;
+    };
+    auto runOurs = [&] {
+      const double start = threadCpuSeconds();
+      result = simulate(model, genome, state);
+      ours += threadCpuSeconds() - start;
+    };
+    if (seed++ % 2 == 0) {
+      runBare();
+      runOurs();
+    } else {
+      runOurs();
+      runBare();
+    }
     for (const sim::BodyState& body : state.captureState().bodies)
-      if (body.name == root) same_bits = same_bits && body.com_position[0] == x;
-    bench.ResumeTiming();
+      if (body.name == root) same_bits = same_bits && body.com_position[0] == bare_x;
   }
-  bench.counters["us_per_step"] =
-      benchmark::Counter(static_cast<double>(steps) * 1e-6, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+  const double n = static_cast<double>(bench.iterations());
+  bench.counters["ours_ms"] = 1e3 * ours / n;
+  bench.counters["bare_ms"] = 1e3 * plain / n;
+  bench.counters["ratio"] = ours / plain;
   bench.counters["same_bits"] = same_bits ? 1 : 0;
 }
 
@@ -274,8 +299,7 @@ void registerAll() {
     benchmark::RegisterBenchmark((std::string("BM_Evaluation/") + sample).c_str(), evaluation, std::string(sample))
         ->Unit(benchmark::kMillisecond);
   }
-  benchmark::RegisterBenchmark("BM_EvaluationHumanoid", BM_EvaluationHumanoid)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("BM_BareHumanoid", BM_BareHumanoid)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("BM_HumanoidOverhead", BM_HumanoidOverhead)->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace

@@ -33,6 +33,8 @@ std::string formatSimulationBenchReport(const SimulationBenchReport& report) {
   json["microseconds_per_step"] = report.microseconds_per_step;
   json["setup_microseconds"] = report.setup_microseconds;
   json["wall_seconds"] = report.wall_seconds;
+  json["cpu_seconds"] = report.cpu_seconds;
+  json["evaluations_per_cpu_second"] = report.evaluations_per_cpu_second;
   json["blow_ups"] = report.blow_ups;
   return json.dump(2) + "\n";
 }

@@ -32,6 +32,8 @@ struct SimulationBenchReport {
   double microseconds_per_step = 0.0;  // wall time per physics step, per thread
   double setup_microseconds = 0.0;     // mean world (re)build time
   double wall_seconds = 0.0;
+  double cpu_seconds = 0.0;                 // summed over the worker threads
+  double evaluations_per_cpu_second = 0.0;  // unaffected by other programs sharing the cores
   int blow_ups = 0;
 };
 

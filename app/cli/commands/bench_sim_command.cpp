@@ -1,10 +1,13 @@
 // `gac bench-sim PATH`: evaluations of random genomes per second, each thread with its own world.
 
+#include <time.h>
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
 #include <iostream>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
@@ -27,6 +30,13 @@ struct BenchSimOptions {
 };
 
 using Clock = std::chrono::steady_clock;
+
+/// CPU seconds the calling thread has used (other programs on the machine do not count).
+double threadCpuSeconds() {
+  timespec now{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
+  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
+}
 
 /// Mean time (microseconds) to rebuild the world at its start state.
 double measureSetup(const sim::Model& model) {
@@ -54,13 +64,18 @@ int runBenchSim(const BenchSimOptions& options) {
   std::atomic<int> next{0};
   std::atomic<std::int64_t> steps{0};
   std::atomic<int> blow_ups{0};
+  std::mutex cpu_mutex;
+  double cpu_seconds = 0.0;
   auto worker = [&] {
+    const double cpu_start = threadCpuSeconds();
     sim::SimState state(m);
     for (int index = next++; index < options.evaluations; index = next++) {
       const sim::SimResult result = sim::simulate(m, sim::randomGenome(m.genomeLength(), index + 1), state);
       steps += result.steps;
       if (result.blew_up) ++blow_ups;
     }
+    const std::lock_guard lock(cpu_mutex);
+    cpu_seconds += threadCpuSeconds() - cpu_start;
   };
   const auto start = Clock::now();
   std::vector<std::thread> threads;
@@ -72,6 +87,8 @@ int runBenchSim(const BenchSimOptions& options) {
   report.microseconds_per_step =
       steps > 0 ? report.wall_seconds * 1e6 * options.threads / static_cast<double>(steps.load()) : 0.0;
   report.blow_ups = blow_ups;
+  report.cpu_seconds = cpu_seconds;
+  report.evaluations_per_cpu_second = options.evaluations / cpu_seconds;
 
   if (options.json) {
     std::cout << io::formatSimulationBenchReport(report);
@@ -80,7 +97,7 @@ int runBenchSim(const BenchSimOptions& options) {
   std::cout << report.evaluations << " evaluations on " << report.threads << " thread(s) in " << report.wall_seconds
             << " s: " << report.evaluations_per_second << " evaluations/s, " << report.microseconds_per_step
             << " us per physics step, world set-up " << report.setup_microseconds << " us, " << report.blow_ups
-            << " blow-up(s)\n";
+            << " blow-up(s); " << report.evaluations_per_cpu_second << " evaluations per CPU second\n";
   return 0;
 }
 
