@@ -356,6 +356,13 @@ void readTask(ObjectReader& fields, Task& task) {
         task.controlled_joints.push_back(name);
     }
   }
+  if (const Json* feet = fields.array("foot_bodies")) {
+    for (std::size_t i = 0; i < feet->size(); ++i) {
+      std::string name;
+      if (fields.readText((*feet)[i], fields.path("foot_bodies") + "/" + std::to_string(i), name))
+        task.foot_bodies.push_back(name);
+    }
+  }
   fields.boolean("com_position_controlled", task.com_position_controlled);
   if (const Json* goal = fields.object("com_position_goal"))
     task.com_position_goal = readPositionGoal(context, *goal, fields.path("com_position_goal"), false);

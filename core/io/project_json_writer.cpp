@@ -119,6 +119,7 @@ Json toJson(const Task& task) {
               {"body_velocity_goals", velocity_goals},
               {"energy_minimised", task.energy_minimised},
               {"energy_weights", weights},
+              {"foot_bodies", task.foot_bodies},
               {"key_poses", arrayOf(task.key_poses)},
               {"penalty_mode", text(toString(task.penalty_mode))},
               {"penalty_check_interval", task.penalty_check_interval},

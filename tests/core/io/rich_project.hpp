@@ -89,6 +89,7 @@ inline Project richProject() {
   task.body_velocity_goals = {leg_velocity};
   task.energy_minimised = true;
   task.energy_weights = {{"Leg", 0.5}, {"Torso", 2.0}};
+  task.foot_bodies = {"Leg"};
   KeyPose middle;
   middle.time = 1.5;
   middle.targets = {KeyPoseTarget{"Head", false, {0.0, 0.5, 2.0}, {true, false, true}, {0.2, 0.2, 0.2}},
