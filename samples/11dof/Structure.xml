@@ -189,7 +189,7 @@
 <Anchor x = "0.45" y = "2.31" z = "0.0" />
 <Axis x = "1.0" y = "0.0" z = "0.0" />
 <Limits low = "0.0" high = "120.0" />
-<Max_force value = "150.0" />
+<Max_force value = "200.0" />
 
 </Joint>
 
@@ -199,7 +199,7 @@
 <Anchor x = "0.45" y = "0.31" z = "0.0" />
 <Axis x = "-1.0" y = "0.0" z = "0.0" />
 <Limits low = "-45.0" high = "20.0" />
-<Max_force value = "120.0" />
+<Max_force value = "150.0" />
 
 </Joint>
 
@@ -219,7 +219,7 @@
 <Anchor x = "-0.45" y = "2.31" z = "0.0" />
 <Axis x = "1.0" y = "0.0" z = "0.0" />
 <Limits low = "0.0" high = "120.0" />
-<Max_force value = "150.0" />
+<Max_force value = "200.0" />
 
 </Joint>
 
@@ -229,7 +229,7 @@
 <Anchor x = "-0.45" y = "0.31" z = "0.0" />
 <Axis x = "-1.0" y = "0.0" z = "0.0" />
 <Limits low = "-45.0" high = "20.0" />
-<Max_force value = "120.0" />
+<Max_force value = "150.0" />
 
 </Joint>
 

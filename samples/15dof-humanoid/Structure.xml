@@ -247,7 +247,7 @@
 <Anchor x = "0.45" y = "2.41" z = "0.0" />
 <Axis x = "1.0" y = "0.0" z = "0.0" />
 <Limits low = "0.0" high = "120.0" />
-<Max_force value = "150.0" />
+<Max_force value = "200.0" />
 
 </Joint>
 
@@ -257,7 +257,7 @@
 <Anchor x = "0.45" y = "0.41" z = "0.0" />
 <Axis x = "-1.0" y = "0.0" z = "0.0" />
 <Limits low = "-45.0" high = "20.0" />
-<Max_force value = "120.0" />
+<Max_force value = "150.0" />
 
 </Joint>
 
@@ -297,7 +297,7 @@
 <Anchor x = "-0.45" y = "2.41" z = "0.0" />
 <Axis x = "1.0" y = "0.0" z = "0.0" />
 <Limits low = "0.0" high = "120.0" />
-<Max_force value = "150.0" />
+<Max_force value = "200.0" />
 
 </Joint>
 
@@ -307,7 +307,7 @@
 <Anchor x = "-0.45" y = "0.41" z = "0.0" />
 <Axis x = "-1.0" y = "0.0" z = "0.0" />
 <Limits low = "-45.0" high = "20.0" />
-<Max_force value = "120.0" />
+<Max_force value = "150.0" />
 
 </Joint>
 
