@@ -22,9 +22,9 @@
 <Bodies_controlled_in_position number = "1">
 <Body>
 <Name value = "rear_block" />
-<Goal is_the_desired_position = "false" x = "0.0" y = "0.0" z = "10.0" use_x = "true" use_y = "true" use_z = "true" />
+<Goal is_the_desired_position = "false" x = "0.0" y = "0.0" z = "10.0" use_x = "false" use_y = "false" use_z = "true" />
 
-<Max_distance_accepted x = "0.0" y = "2.0" z = "0.0" />
+<Max_distance_accepted x = "2.0" y = "2.0" z = "0.0" />
 <Advanced_thresholds_control control_x_only_at_end = "false" control_y_only_at_end = "false" control_z_only_at_end = "false" accurate_x_control = "true" accurate_y_control = "true" accurate_z_control = "true" />
 
 </Body>
