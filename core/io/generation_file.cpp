@@ -266,6 +266,18 @@ Result<ga::GenerationSnapshot> readGenerationFile(const std::filesystem::path& p
   return parseGenerationFile(text.value(), path.string());
 }
 
+Diagnostics loadGenerationFile(ga::GeneticAlgorithm& algorithm, const std::filesystem::path& path) {
+  const auto snapshot = readGenerationFile(path);
+  if (!snapshot) return snapshot.diagnostics();
+  Diagnostics diagnostics = snapshot.diagnostics();
+  const Diagnostics loaded = algorithm.loadGeneration(snapshot.value());
+  for (Diagnostic item : loaded.items()) {
+    item.where.file = path.string();  // the algorithm does not know where the snapshot came from
+    diagnostics.add(std::move(item));
+  }
+  return diagnostics;
+}
+
 void GenerationFileObserver::onGeneration(const ga::GenerationStats&, const ga::Population&) {
   diagnostics_.append(writeGenerationFile(path_, algorithm_.snapshot()));
 }

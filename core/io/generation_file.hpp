@@ -31,6 +31,10 @@ Diagnostics writeGenerationFile(const std::filesystem::path& path,
 /// Reads a generation file; every problem names the file, line (when known) and element.
 Result<ga::GenerationSnapshot> readGenerationFile(const std::filesystem::path& path);
 
+/// Reads a generation file and continues algorithm from it (thesis load_generation);
+/// every problem, including the algorithm's (wrong dimension, other settings), names path.
+Diagnostics loadGenerationFile(ga::GeneticAlgorithm& algorithm, const std::filesystem::path& path);
+
 /// Rewrites the generation file after every generation of an algorithm.
 class GenerationFileObserver : public ga::GenerationObserver {
  public:

@@ -120,17 +120,7 @@ int runSingle(const BenchGaOptions& options, GaSettings settings) {
   algorithm.addObserver(stop_after);
 
   if (!options.resume_path.empty()) {
-    const auto snapshot = io::readGenerationFile(options.resume_path);
-    if (!snapshot) {
-      std::cerr << snapshot.diagnostics().toString();
-      return 1;
-    }
-    const Diagnostics load_result = algorithm.loadGeneration(snapshot.value());
-    Diagnostics loaded;
-    for (Diagnostic item : load_result.items()) {
-      item.where.file = options.resume_path;  // the algorithm does not know the file name
-      loaded.add(std::move(item));
-    }
+    const Diagnostics loaded = io::loadGenerationFile(algorithm, options.resume_path);
     std::cerr << loaded.toString();
     if (loaded.hasErrors()) return 1;
   }

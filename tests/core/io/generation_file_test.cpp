@@ -180,6 +180,28 @@ TEST(GenerationFile, MissingFieldsAndWrongDimension) {
   EXPECT_NE(errorsOf("[1, 2]").find("expected a JSON object"), std::string::npos);
 }
 
+TEST(GenerationFile, LoadingIntoAnAlgorithmNamesTheFileInEveryProblem) {
+  const fs::path file = freshDirectory("load") / "three.json";
+  ga::AnalyticProblem three(ga::sphereFunction, 3);
+  GaSettings settings;
+  settings.number_of_individuals = 10;
+  ga::GeneticAlgorithm source(three, settings, 1);
+  source.initialise();
+  ASSERT_FALSE(writeGenerationFile(file, source.snapshot()).hasErrors());
+
+  ga::GeneticAlgorithm same(three, settings, 1);
+  EXPECT_TRUE(loadGenerationFile(same, file).items().empty());
+  EXPECT_EQ(same.population(), source.population());
+
+  ga::AnalyticProblem four(ga::sphereFunction, 4);
+  ga::GeneticAlgorithm other(four, settings, 1);
+  const Diagnostics loaded = loadGenerationFile(other, file);
+  ASSERT_TRUE(loaded.hasErrors());
+  EXPECT_NE(loaded.toString().find(file.string() + ":0: the generation has genomes of 3 genes"),
+            std::string::npos) << loaded.toString();
+  EXPECT_TRUE(loadGenerationFile(other, "/nonexistent-dir/x.json").hasErrors());
+}
+
 TEST(GenerationFile, MissingFileIsAnError) {
   const auto read = readGenerationFile("/nonexistent-dir/none.json");
   ASSERT_FALSE(read.ok());
