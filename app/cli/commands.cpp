@@ -6,12 +6,16 @@ namespace gac::cli {
 void registerBenchGaCommand(CLI::App& app, CommandContext& context);
 void registerSimulateCommand(CLI::App& app, CommandContext& context);
 void registerBenchSimCommand(CLI::App& app, CommandContext& context);
+void registerEvolveCommand(CLI::App& app, CommandContext& context);
+void registerReplayCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<CommandRegistrar>& allCommands() {
   static const std::vector<CommandRegistrar> commands = {
       registerBenchGaCommand,
       registerSimulateCommand,
       registerBenchSimCommand,
+      registerEvolveCommand,
+      registerReplayCommand,
   };
   return commands;
 }

@@ -1,0 +1,227 @@
+// `gac evolve PATH --out RUN_DIR`: evolves a project's animation headless, writing a
+// resumable run directory (see docs/file-formats.md, "Run directory"). Ctrl-C stops after
+// the generation in progress with everything written; --resume continues bit-identically.
+
+#include <signal.h>
+
+#include <cerrno>
+#include <chrono>
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "app/cli/command.hpp"
+#include "app/cli/commands/evolve_progress.hpp"
+#include "core/evolution/evolution_runner.hpp"
+#include "core/evolution/run_directory.hpp"
+#include "core/evolution/run_results.hpp"
+#include "core/fitness/animation_problem.hpp"
+#include "core/io/environment_state_file.hpp"
+#include "core/io/generation_file.hpp"
+#include "core/io/project_files.hpp"
+
+namespace gac::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct EvolveOptions {
+  std::string project_path;
+  std::string run_dir;
+  std::optional<std::uint64_t> seed;
+  std::optional<int> threads;
+  std::optional<int> generations;
+  std::optional<int> population;
+  bool resume = false;
+  bool quiet = false;
+};
+
+void printDiagnostics(const Diagnostics& diagnostics) {
+  if (!diagnostics.items().empty()) std::cerr << diagnostics.toString();
+}
+
+void applyOverrides(const EvolveOptions& options, Project& project) {
+  GaSettings& ga = project.evolution.ga;
+  if (options.seed) ga.seed = *options.seed;
+  if (options.threads) ga.threads = *options.threads;
+  if (options.generations) ga.number_of_generations = *options.generations;
+  if (options.population) ga.number_of_individuals = *options.population;
+}
+
+// The project a new run starts from: PATH with the command line's overrides, its
+// environment file made absolute so the run directory's copy works from anywhere.
+std::optional<Project> loadNewProject(const EvolveOptions& options) {
+  auto loaded = io::loadProject(options.project_path);
+  printDiagnostics(loaded.diagnostics());
+  if (!loaded) return std::nullopt;
+  Project project = std::move(loaded).value();
+  applyOverrides(options, project);
+  if (project.evolution.load_environment) {
+    fs::path file = project.evolution.load_environment_file;
+    if (file.is_relative()) {
+      const fs::path base = fs::is_directory(options.project_path) ? fs::path(options.project_path)
+                                                                   : fs::path(options.project_path).parent_path();
+      file = base / file;
+    }
+    project.evolution.load_environment_file = fs::absolute(file).lexically_normal().string();
+  }
+  return project;
+}
+
+// Blocks SIGINT and SIGTERM in this thread and every thread started after, so that the
+// main loop can take them with sigtimedwait (no handler, no global flag).
+sigset_t blockStopSignals() {
+  sigset_t signals;
+  sigemptyset(&signals);
+  sigaddset(&signals, SIGINT);
+  sigaddset(&signals, SIGTERM);
+  pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+  return signals;
+}
+
+void restoreStopSignals(const sigset_t& signals) { pthread_sigmask(SIG_UNBLOCK, &signals, nullptr); }
+
+int resolvedThreadCount(int threads) {
+  if (threads > 0) return threads;
+  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+}
+
+int runEvolve(const EvolveOptions& options) {
+  const evolution::RunDirectory directory{options.run_dir};
+  std::optional<Project> project;
+  std::optional<ga::GenerationSnapshot> resume_from;
+  std::error_code error;
+
+  if (options.resume) {
+    auto loaded = io::loadProject(directory.project());
+    printDiagnostics(loaded.diagnostics());
+    if (!loaded) {
+      std::cerr << directory.project().string() << ": cannot resume: no project of a run here\n";
+      return 1;
+    }
+    project = std::move(loaded).value();
+    if (options.seed && *options.seed != project->evolution.ga.seed) {
+      std::cerr << "gac evolve: --resume continues the run's seed " << project->evolution.ga.seed
+                << "; --seed " << *options.seed << " is ignored\n";
+    }
+    EvolveOptions overrides = options;
+    overrides.seed.reset();
+    applyOverrides(overrides, *project);
+    if (fs::exists(directory.generationFile())) {
+      auto snapshot = io::readGenerationFile(directory.generationFile());
+      printDiagnostics(snapshot.diagnostics());
+      if (!snapshot) return 1;
+      resume_from = std::move(snapshot).value();
+      printDiagnostics(evolution::trimLogAfterGeneration(directory.log(), resume_from->population.generation));
+    }
+  } else {
+    if (fs::exists(directory.generationFile()) || fs::exists(directory.summary())) {
+      std::cerr << directory.root.string() << ": already holds a run; use --resume to continue it, or another --out\n";
+      return 1;
+    }
+    project = loadNewProject(options);
+    if (!project) return 1;
+    fs::create_directories(directory.root, error);
+    if (error) {
+      std::cerr << directory.root.string() << ": cannot create the run directory: " << error.message() << "\n";
+      return 1;
+    }
+  }
+  // The project as run: what --resume and `gac replay` read back.
+  const Diagnostics saved = io::saveProjectJson(*project, directory.project());
+  printDiagnostics(saved);
+  if (saved.hasErrors()) return 1;
+
+  std::optional<fitness::StartState> start;
+  if (project->evolution.load_environment) {
+    auto state = io::loadEnvironmentState(project->evolution.load_environment_file);
+    printDiagnostics(state.diagnostics());
+    if (!state) return 1;
+    start = fitness::StartState{std::move(state).value(), project->evolution.load_environment_file};
+  }
+  auto problem = fitness::AnimationProblem::create(*project, std::move(start));
+  printDiagnostics(problem.diagnostics());
+  if (!problem) return 1;
+
+  const int threads = resolvedThreadCount(project->evolution.ga.threads);
+  EvolveProgress progress(chooseProgressStyle(stderr, options.quiet), project->evolution.ga.number_of_generations,
+                          stderr);
+  evolution::RunnerOptions runner_options;
+  runner_options.settings = project->evolution.ga;
+  runner_options.threads = threads;
+  runner_options.resume_from = std::move(resume_from);
+  runner_options.generation_file = directory.generationFile();
+  runner_options.log_file = directory.log();
+  runner_options.observers = {&progress};
+
+  const sigset_t stop_signals = blockStopSignals();
+  evolution::EvolutionRunner runner(*problem.value(), std::move(runner_options));
+  runner.start();
+  bool interrupted = false;
+  while (true) {
+    const auto status = runner.status();
+    if (status.state == evolution::RunnerState::Finished || status.state == evolution::RunnerState::Failed) break;
+    timespec timeout{0, 100'000'000};  // 0.1 s
+    const int signal = sigtimedwait(&stop_signals, nullptr, &timeout);
+    if ((signal == SIGINT || signal == SIGTERM) && !interrupted) {
+      interrupted = true;
+      runner.requestStop();
+      progress.finish();
+      if (!options.quiet) std::cerr << "gac evolve: stopping after the current generation...\n";
+    }
+  }
+  try {
+    runner.wait();
+  } catch (const std::exception& failure) {
+    progress.finish();
+    restoreStopSignals(stop_signals);
+    std::cerr << "gac evolve: the run failed: " << failure.what() << "\n";
+    return 1;
+  }
+  progress.finish();
+  restoreStopSignals(stop_signals);
+
+  const auto snapshot = runner.snapshot();
+  if (!snapshot) {
+    std::cerr << "gac evolve: stopped before the first generation was evaluated\n";
+    return 1;
+  }
+  auto summary = evolution::writeRunResults(*problem.value(), *project, *snapshot, directory, threads,
+                                            interrupted && snapshot->stats.generation < snapshot->settings.number_of_generations);
+  printDiagnostics(summary.diagnostics());
+  if (!summary) return 1;
+  if (!options.quiet) {
+    std::printf("best fitness %.6g", summary->best_fitness);
+    if (summary->final_error_percent) std::printf(", final error %.3g%%", *summary->final_error_percent);
+    std::printf(" after %d generations (%.1f evaluations/s on %d threads)\n", summary->generations,
+                summary->evaluations_per_second, summary->threads);
+    std::printf("run directory: %s (summary.json, best.genome.json, log.csv, generation)\n",
+                directory.root.string().c_str());
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerEvolveCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<EvolveOptions>();
+  CLI::App* command = app.add_subcommand("evolve", "Evolve a project's animation headless into a run directory");
+  command->add_option("PATH", options->project_path, "Project: a .gac.json file or a thesis folder")->required();
+  command->add_option("--out", options->run_dir, "Run directory to write (or, with --resume, to continue)")
+      ->required();
+  command->add_option("--seed", options->seed, "Master seed (overrides the project's)");
+  command->add_option("--threads", options->threads, "Worker threads (0 = every core)")->check(CLI::NonNegativeNumber);
+  command->add_option("--generations", options->generations, "Number of generations")->check(CLI::PositiveNumber);
+  command->add_option("--population", options->population, "Individuals per generation")->check(CLI::PositiveNumber);
+  command->add_flag("--resume", options->resume, "Continue the run in --out from its generation file");
+  command->add_flag("--quiet", options->quiet, "No progress output");
+  command->callback([options, &context] { context.exit_code = runEvolve(*options); });
+}
+
+}  // namespace gac::cli

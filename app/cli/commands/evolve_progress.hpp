@@ -1,0 +1,35 @@
+#pragma once
+// `gac evolve`'s progress report, one update per generation: a bar redrawn in place on a
+// terminal, one plain line per generation otherwise, nothing when quiet.
+
+#include <cstdint>
+#include <cstdio>
+#include <optional>
+
+#include "core/ga/generation_observer.hpp"
+
+namespace gac::cli {
+
+enum class ProgressStyle { Bar, Lines, Quiet };
+
+/// Bar when `stream` is a terminal, else lines; Quiet when `quiet`.
+ProgressStyle chooseProgressStyle(std::FILE* stream, bool quiet);
+
+class EvolveProgress : public ga::GenerationObserver {
+ public:
+  /// Reports to `stream`; `total_generations` is the run's last generation.
+  EvolveProgress(ProgressStyle style, int total_generations, std::FILE* stream);
+  void onGeneration(const ga::GenerationStats& stats, const ga::Population& population) override;
+  /// Ends the bar's line (call once the run is over).
+  void finish();
+
+ private:
+  ProgressStyle style_;
+  int total_generations_;
+  std::FILE* stream_;
+  // The first generation this session saw: rates and ETA count from it (resumed runs too).
+  std::optional<ga::GenerationStats> first_;
+  bool bar_drawn_ = false;
+};
+
+}  // namespace gac::cli

@@ -1,0 +1,131 @@
+#!/usr/bin/env bash
+# End-to-end tests of `gac evolve` and `gac replay` on real physics.
+# Usage: evolve_cli_test.sh CASE GAC SAMPLE_DIR
+set -euo pipefail
+case_name="$1"
+gac="$2"
+sample="$3"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+# Value of a top-level number member of our own pretty-printed JSON (one member per line).
+json_number() { sed -n "s/^  \"$2\": \([^,]*\),\{0,1\}$/\1/p" "$1"; }
+
+# summary.json without the members that depend on the machine's speed or the thread count.
+stable_summary() { grep -v -E '"(wall_seconds|evaluations_per_second|threads|interrupted)"' "$1"; }
+
+# The generation file without wall-clock seconds.
+stable_generation() { grep -v -E '"seconds"' "$1"; }
+
+# log.csv without its last column (seconds).
+stable_log() { sed 's/,[^,]*$//' "$1"; }
+
+budget=(--seed 3 --population 40 --generations 12)
+
+case "$case_name" in
+  reaches-goal)
+    # The thesis' success criterion: the final error below 1 % of the distance to cover.
+    "$gac" evolve "$sample" --out "$work/run" --seed 1 --threads 2 --quiet
+    error=$(json_number "$work/run/summary.json" final_error_percent)
+    [ -n "$error" ] || fail "no final_error_percent in summary.json"
+    awk -v e="$error" 'BEGIN { exit !(e < 1.0) }' || fail "final error $error % is not below 1 %"
+    for file in project.gac.json generation log.csv best.genome.json summary.json; do
+      [ -s "$work/run/$file" ] || fail "run directory lacks $file"
+    done
+    "$gac" replay "$work/run" >/dev/null || fail "replay differs from summary.json"
+    echo "final error $error %"
+    ;;
+
+  threads-agree)
+    "$gac" evolve "$sample" --out "$work/one" --threads 1 --quiet "${budget[@]}"
+    "$gac" evolve "$sample" --out "$work/two" --threads 2 --quiet "${budget[@]}"
+    diff <(stable_summary "$work/one/summary.json") <(stable_summary "$work/two/summary.json") ||
+      fail "1 and 2 threads give different runs"
+    diff <(stable_generation "$work/one/generation") <(stable_generation "$work/two/generation") ||
+      fail "1 and 2 threads give different final populations"
+    [ "$(json_number "$work/two/summary.json" threads)" = 2 ] || fail "summary.json does not say 2 threads"
+    ;;
+
+  kill-resume)
+    "$gac" evolve "$sample" --out "$work/unbroken" --threads 2 --quiet "${budget[@]}"
+    "$gac" evolve "$sample" --out "$work/killed" --threads 2 --quiet "${budget[@]}" &
+    pid=$!
+    # Wait for generation 4 to be on disk, then kill mid-generation without warning.
+    for _ in $(seq 1 600); do
+      if [ -f "$work/killed/generation" ] && grep -q '"generation": [4-9]' "$work/killed/generation"; then break; fi
+      sleep 0.05
+    done
+    kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed"
+    wait "$pid" 2>/dev/null || true
+    [ ! -f "$work/killed/summary.json" ] || fail "the killed run wrote a summary"
+    "$gac" evolve "$sample" --out "$work/killed" --resume --threads 1 --quiet
+    diff <(stable_summary "$work/unbroken/summary.json") <(stable_summary "$work/killed/summary.json") ||
+      fail "the resumed run differs from the unbroken one"
+    diff <(stable_generation "$work/unbroken/generation") <(stable_generation "$work/killed/generation") ||
+      fail "the resumed final population differs"
+    diff <(stable_log "$work/unbroken/log.csv") <(stable_log "$work/killed/log.csv") || fail "the logs differ"
+    ;;
+
+  interrupt)
+    "$gac" evolve "$sample" --out "$work/run" --threads 2 --seed 5 --population 40 --generations 100000 --quiet &
+    pid=$!
+    for _ in $(seq 1 600); do
+      [ -f "$work/run/generation" ] && break
+      sleep 0.05
+    done
+    kill -INT "$pid"
+    status=0
+    wait "$pid" || status=$?
+    [ "$status" = 0 ] || fail "Ctrl-C should end the run cleanly, exit code $status"
+    grep -q '"interrupted": true' "$work/run/summary.json" || fail "summary.json does not say interrupted"
+    generations=$(json_number "$work/run/summary.json" generations)
+    [ "$generations" -lt 100000 ] || fail "the run did not stop"
+    "$gac" replay "$work/run" >/dev/null || fail "replay of the interrupted run differs"
+    # It continues where it stopped.
+    "$gac" evolve "$sample" --out "$work/run" --resume --generations $((generations + 2)) --quiet
+    [ "$(json_number "$work/run/summary.json" generations)" = $((generations + 2)) ] || fail "resume did not continue"
+    ;;
+
+  replay)
+    "$gac" evolve "$sample" --out "$work/run" --quiet --seed 2 --population 20 --generations 3
+    "$gac" replay "$work/run" --json >"$work/replay.json"
+    grep -q '"matches_summary": true' "$work/replay.json" || fail "replay --json does not match"
+    [ "$(json_number "$work/replay.json" fitness)" = "$(json_number "$work/run/summary.json" best_fitness)" ] ||
+      fail "replay fitness differs from best_fitness"
+    # A tampered genome no longer matches: exit code 1 and a message.
+    sed -i '0,/0\.[0-9]/s/0\.[0-9]/0.9/' "$work/run/best.genome.json"
+    if "$gac" replay "$work/run" >/dev/null 2>"$work/err"; then fail "a tampered run replays as matching"; fi
+    grep -q "differs" "$work/err" || fail "no message about the difference"
+    ;;
+
+  bad-input)
+    status=0
+    "$gac" evolve "$work/missing.gac.json" --out "$work/run" 2>"$work/err" || status=$?
+    [ "$status" = 1 ] || fail "missing project: exit code $status, not 1"
+    grep -q "missing.gac.json" "$work/err" || fail "the message does not name the file"
+    "$gac" evolve "$sample" --out "$work/run" --quiet --population 10 --generations 1
+    status=0
+    "$gac" evolve "$sample" --out "$work/run" --quiet 2>"$work/err" || status=$?
+    [ "$status" = 1 ] || fail "an existing run directory must not be overwritten"
+    grep -q "already holds a run" "$work/err" || fail "no message about the existing run"
+    status=0
+    "$gac" replay "$work/nothing" 2>"$work/err" || status=$?
+    [ "$status" = 1 ] || fail "replay of a missing run: exit code $status"
+    status=0
+    "$gac" evolve "$sample" 2>/dev/null || status=$?
+    [ "$status" = 2 ] || fail "missing --out is a usage error (2), got $status"
+    ;;
+
+  progress-lines)
+    "$gac" evolve "$sample" --out "$work/run" --seed 2 --population 20 --generations 3 2>"$work/err" >"$work/out"
+    [ "$(grep -c '^generation [0-9]*/3 best ' "$work/err")" = 3 ] || fail "expected one progress line per generation"
+    grep -q "run directory: $work/run" "$work/out" || fail "does not say where the result is"
+    "$gac" evolve "$sample" --out "$work/quiet" --seed 2 --population 20 --generations 3 --quiet 2>"$work/err2" >"$work/out2"
+    [ ! -s "$work/err2" ] && [ ! -s "$work/out2" ] || fail "--quiet printed something"
+    ;;
+
+  *) fail "unknown case $case_name" ;;
+esac
+echo "ok: $case_name"
