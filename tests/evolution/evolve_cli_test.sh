@@ -3,7 +3,7 @@
 # Usage: evolve_cli_test.sh CASE GAC SAMPLE_DIR
 set -euo pipefail
 case_name="$1"
-gac="$2"
+gac="$(realpath "$2")"
 sample="$3"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
@@ -124,6 +124,33 @@ case "$case_name" in
     grep -q "run directory: $work/run" "$work/out" || fail "does not say where the result is"
     "$gac" evolve "$sample" --out "$work/quiet" --seed 2 --population 20 --generations 3 --quiet 2>"$work/err2" >"$work/out2"
     [ ! -s "$work/err2" ] && [ ! -s "$work/out2" ] || fail "--quiet printed something"
+    ;;
+
+  chain)
+    # Thesis 5.1.2: the second animation starts where the first one's best individual ended.
+    "$gac" evolve "$sample" --out "$work/first" --quiet --seed 2 --population 20 --generations 3
+    state="$work/first/New_SDK_Physics_environment.cdb"
+    grep -q '"format": "gac-environment-state"' "$state" || fail "no final environment state written"
+    mkdir "$work/second-project"
+    cp "$state" "$work/second-project/start.cdb"
+    sed -e 's/"load_environment": false/"load_environment": true/' \
+        -e 's/"load_environment_file": "[^"]*"/"load_environment_file": "start.cdb"/' \
+        "$work/first/project.gac.json" >"$work/second-project/second.gac.json"
+    "$gac" evolve "$work/second-project/second.gac.json" --out "$work/second" --quiet --seed 2 --population 20 --generations 3
+    # The run directory's project names the state by an absolute path, so replay works from anywhere.
+    grep -q "\"load_environment_file\": \"$work/second-project/start.cdb\"" "$work/second/project.gac.json" ||
+      fail "the run's project does not name the start state absolutely"
+    (cd / && "$gac" replay "$work/second" >/dev/null) || fail "replay of the chained run differs"
+    # Starting elsewhere changes the animation: the same genome values differently.
+    cp "$work/first/best.genome.json" "$work/genome.json"
+    "$gac" simulate "$work/first/project.gac.json" --genome "$work/genome.json" --json >"$work/plain.json"
+    "$gac" simulate "$work/first/project.gac.json" --genome "$work/genome.json" --load-state "$state" --json >"$work/chained.json"
+    ! diff -q "$work/plain.json" "$work/chained.json" >/dev/null || fail "the start state made no difference"
+    rm "$work/second-project/start.cdb"
+    status=0
+    "$gac" evolve "$work/second-project/second.gac.json" --out "$work/third" --quiet 2>"$work/err" || status=$?
+    [ "$status" = 1 ] || fail "a missing start state: exit code $status, not 1"
+    grep -q "start.cdb" "$work/err" || fail "the message does not name the missing state file"
     ;;
 
   *) fail "unknown case $case_name" ;;

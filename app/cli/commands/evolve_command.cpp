@@ -150,8 +150,14 @@ int runEvolve(const EvolveOptions& options) {
   if (!problem) return 1;
 
   const int threads = resolvedThreadCount(project->evolution.ga.threads);
+  ga::GenerationStats session_start;
+  if (resume_from) {
+    session_start.generation = resume_from->population.generation;
+    session_start.evaluations = resume_from->evaluations;
+    session_start.seconds = resume_from->seconds;
+  }
   EvolveProgress progress(chooseProgressStyle(stderr, options.quiet), project->evolution.ga.number_of_generations,
-                          stderr);
+                          stderr, session_start);
   evolution::RunnerOptions runner_options;
   runner_options.settings = project->evolution.ga;
   runner_options.threads = threads;

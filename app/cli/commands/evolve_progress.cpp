@@ -29,16 +29,15 @@ ProgressStyle chooseProgressStyle(std::FILE* stream, bool quiet) {
   return isatty(fileno(stream)) ? ProgressStyle::Bar : ProgressStyle::Lines;
 }
 
-EvolveProgress::EvolveProgress(ProgressStyle style, int total_generations, std::FILE* stream)
-    : style_(style), total_generations_(std::max(1, total_generations)), stream_(stream) {}
+EvolveProgress::EvolveProgress(ProgressStyle style, int total_generations, std::FILE* stream,
+                               ga::GenerationStats start)
+    : style_(style), total_generations_(std::max(1, total_generations)), stream_(stream), start_(start) {}
 
 void EvolveProgress::onGeneration(const ga::GenerationStats& stats, const ga::Population&) {
   if (style_ == ProgressStyle::Quiet) return;
-  if (!first_) first_ = stats;
-  // Rates over this session; the first generation it saw is the reference point.
-  const double seconds = stats.seconds - first_->seconds;
-  const double evaluations = static_cast<double>(stats.evaluations - first_->evaluations);
-  const int generations = stats.generation - first_->generation;
+  const double seconds = stats.seconds - start_.seconds;
+  const double evaluations = static_cast<double>(stats.evaluations - start_.evaluations);
+  const int generations = stats.generation - start_.generation;
   const double rate = seconds > 0 ? evaluations / seconds : 0.0;
   const double eta = generations > 0 ? (total_generations_ - stats.generation) * seconds / generations : NAN;
   if (style_ == ProgressStyle::Lines) {

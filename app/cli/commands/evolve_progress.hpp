@@ -4,7 +4,6 @@
 
 #include <cstdint>
 #include <cstdio>
-#include <optional>
 
 #include "core/ga/generation_observer.hpp"
 
@@ -17,8 +16,9 @@ ProgressStyle chooseProgressStyle(std::FILE* stream, bool quiet);
 
 class EvolveProgress : public ga::GenerationObserver {
  public:
-  /// Reports to `stream`; `total_generations` is the run's last generation.
-  EvolveProgress(ProgressStyle style, int total_generations, std::FILE* stream);
+  /// Reports to `stream`; `total_generations` is the run's last generation; `start` is
+  /// where this session began (zeros for a new run, the generation file's for a resumed one).
+  EvolveProgress(ProgressStyle style, int total_generations, std::FILE* stream, ga::GenerationStats start = {});
   void onGeneration(const ga::GenerationStats& stats, const ga::Population& population) override;
   /// Ends the bar's line (call once the run is over).
   void finish();
@@ -27,8 +27,7 @@ class EvolveProgress : public ga::GenerationObserver {
   ProgressStyle style_;
   int total_generations_;
   std::FILE* stream_;
-  // The first generation this session saw: rates and ETA count from it (resumed runs too).
-  std::optional<ga::GenerationStats> first_;
+  ga::GenerationStats start_;  // rates and ETA count from here
   bool bar_drawn_ = false;
 };
 
