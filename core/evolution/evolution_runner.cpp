@@ -106,6 +106,7 @@ RunnerStatus EvolutionRunner::status() const {
   status.stop_requested = stop_requested_;
   status.error = error_message_;
   status.command_errors = command_errors_;
+  status.warnings = warnings_;
   return status;
 }
 
@@ -183,6 +184,8 @@ void EvolutionRunner::threadMain() {
     if (options_.resume_from) {
       const Diagnostics loaded = algorithm.loadGeneration(*options_.resume_from);
       if (loaded.hasErrors()) throw std::runtime_error(loaded.toString());
+      std::lock_guard lock(mutex_);
+      warnings_ = loaded.toString();
     } else {
       algorithm.initialise();
     }

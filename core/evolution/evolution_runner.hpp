@@ -49,6 +49,7 @@ struct RunnerStatus {
   bool stop_requested = false;
   std::string error;                             // Failed: what the worker threw
   std::string command_errors;                    // problems of rejected commands, latest last
+  std::string warnings;                          // e.g. resuming with other settings than the file's
 };
 
 class EvolutionRunner {
@@ -115,6 +116,7 @@ class EvolutionRunner {
   std::exception_ptr error_;
   std::string error_message_;
   std::string command_errors_;
+  std::string warnings_;
 };
 
 }  // namespace gac::evolution

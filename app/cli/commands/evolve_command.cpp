@@ -42,9 +42,13 @@ struct EvolveOptions {
   bool quiet = false;
 };
 
-void printDiagnostics(const Diagnostics& diagnostics) {
-  if (!diagnostics.items().empty()) std::cerr << diagnostics.toString();
+void printText(const std::string& text) {
+  if (text.empty()) return;
+  std::cerr << text;
+  if (text.back() != '\n') std::cerr << '\n';
 }
+
+void printDiagnostics(const Diagnostics& diagnostics) { printText(diagnostics.toString()); }
 
 void applyOverrides(const EvolveOptions& options, Project& project) {
   GaSettings& ga = project.evolution.ga;
@@ -192,6 +196,7 @@ int runEvolve(const EvolveOptions& options) {
   }
   progress.finish();
   restoreStopSignals(stop_signals);
+  printText(runner.status().warnings);
 
   const auto snapshot = runner.snapshot();
   if (!snapshot) {

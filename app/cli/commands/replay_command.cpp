@@ -21,7 +21,10 @@ struct ReplayOptions {
 
 int runReplay(const ReplayOptions& options) {
   auto replay = evolution::replayRun(evolution::RunDirectory{options.run_dir});
-  if (!replay.diagnostics().items().empty()) std::cerr << replay.diagnostics().toString();
+  if (!replay.diagnostics().items().empty()) {
+    std::cerr << replay.diagnostics().toString();
+    if (replay.diagnostics().toString().back() != '\n') std::cerr << '\n';
+  }
   if (!replay) return 1;
   const evolution::Replay& result = replay.value();
   if (options.json) {
