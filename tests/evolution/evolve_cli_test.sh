@@ -88,6 +88,26 @@ case "$case_name" in
     [ "$(json_number "$work/run/summary.json" generations)" = $((generations + 2)) ] || fail "resume did not continue"
     ;;
 
+  interrupt-twice)
+    # A second Ctrl-C leaves at once (exit code 130); the run directory stays resumable.
+    "$gac" evolve "$sample" --out "$work/run" --threads 1 --seed 5 --population 150 --generations 100000 --quiet &
+    pid=$!
+    for _ in $(seq 1 1200); do
+      [ -f "$work/run/generation" ] && break
+      sleep 0.05
+    done
+    kill -INT "$pid"
+    sleep 0.2  # two signals sent at once would merge into one
+    kill -INT "$pid"
+    status=0
+    wait "$pid" || status=$?
+    [ "$status" = 130 ] || fail "a second Ctrl-C should exit at once with 130, got $status"
+    [ ! -f "$work/run/summary.json" ] || fail "stopping at once should not write a summary"
+    generation=$(json_number "$work/run/generation" generation)
+    "$gac" evolve "$sample" --out "$work/run" --resume --generations $((generation + 1)) --quiet
+    [ "$(json_number "$work/run/summary.json" generations)" = $((generation + 1)) ] || fail "resume after 130 failed"
+    ;;
+
   replay)
     "$gac" evolve "$sample" --out "$work/run" --quiet --seed 2 --population 20 --generations 3
     "$gac" replay "$work/run" --json >"$work/replay.json"

@@ -5,6 +5,7 @@
 #include <signal.h>
 
 #include <cerrno>
+#include <cstdlib>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
@@ -89,8 +90,6 @@ sigset_t blockStopSignals() {
   return signals;
 }
 
-void restoreStopSignals(const sigset_t& signals) { pthread_sigmask(SIG_UNBLOCK, &signals, nullptr); }
-
 int resolvedThreadCount(int threads) {
   if (threads > 0) return threads;
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
@@ -160,8 +159,8 @@ int runEvolve(const EvolveOptions& options) {
     session_start.evaluations = resume_from->evaluations;
     session_start.seconds = resume_from->seconds;
   }
-  EvolveProgress progress(chooseProgressStyle(stderr, options.quiet), project->evolution.ga.number_of_generations,
-                          stderr, session_start);
+  const ProgressStyle style = chooseProgressStyle(stderr, options.quiet);
+  EvolveProgress progress(style, project->evolution.ga.number_of_generations, stderr, session_start);
   evolution::RunnerOptions runner_options;
   runner_options.settings = project->evolution.ga;
   runner_options.threads = threads;
@@ -179,23 +178,28 @@ int runEvolve(const EvolveOptions& options) {
     if (status.state == evolution::RunnerState::Finished || status.state == evolution::RunnerState::Failed) break;
     timespec timeout{0, 100'000'000};  // 0.1 s
     const int signal = sigtimedwait(&stop_signals, nullptr, &timeout);
-    if ((signal == SIGINT || signal == SIGTERM) && !interrupted) {
-      interrupted = true;
-      runner.requestStop();
-      progress.finish();
-      if (!options.quiet) std::cerr << "gac evolve: stopping after the current generation...\n";
+    if (signal != SIGINT && signal != SIGTERM) continue;
+    if (interrupted) {
+      // A second Ctrl-C: leave at once. The generation file is always whole, so the run
+      // directory can still be resumed.
+      std::cerr << "\ngac evolve: stopped at once; continue with --resume\n";
+      std::_Exit(130);
     }
+    interrupted = true;
+    runner.requestStop();
+    if (style != ProgressStyle::Quiet)
+      std::cerr << (style == ProgressStyle::Bar ? "\n" : "")
+                << "gac evolve: stopping after the current generation (Ctrl-C again to stop at once)...\n";
   }
   try {
     runner.wait();
   } catch (const std::exception& failure) {
     progress.finish();
-    restoreStopSignals(stop_signals);
     std::cerr << "gac evolve: the run failed: " << failure.what() << "\n";
     return 1;
   }
   progress.finish();
-  restoreStopSignals(stop_signals);
+  // The stop signals stay blocked: the results below are written whatever the user presses.
   printText(runner.status().warnings);
 
   const auto snapshot = runner.snapshot();
