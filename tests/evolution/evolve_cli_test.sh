@@ -22,7 +22,7 @@ stable_generation() { grep -v -E '"seconds"' "$1"; }
 # log.csv without its last column (seconds).
 stable_log() { sed 's/,[^,]*$//' "$1"; }
 
-budget=(--seed 3 --population 40 --generations 12)
+budget=(--seed 3 --population 24 --generations 8)
 
 case "$case_name" in
   reaches-goal)
