@@ -21,6 +21,10 @@ struct ParsedProject {
 /// Reads a native JSON project without semantic validation.
 ParsedProject readProjectJson(std::string_view text, const std::string& file_name);
 
+/// Reads a thesis folder (Structure.xml, optional Phenotype.xml and Application_inputs.xml)
+/// without semantic validation.
+ParsedProject readThesisFolder(const std::filesystem::path& folder);
+
 /// The same diagnostics ordered by line (stable), so they read in file order.
 Diagnostics sortedByLine(Diagnostics diagnostics);
 

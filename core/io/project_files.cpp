@@ -65,6 +65,7 @@ Result<Project> loadProject(const fs::path& path) {
   if (!fs::exists(path, ec)) return failure(path, "no such file or folder");
   if (!fs::is_directory(path, ec)) {
     if (isProjectJsonPath(path)) return loadProjectJsonFile(path);
+    if (path.filename() == "Structure.xml") return finishLoading(readThesisFolder(path.parent_path()));
     return failure(path, "not a project: expected a .gac.json file, a folder holding one, or a thesis folder");
   }
   const std::vector<fs::path> project_files = projectFilesIn(path);
@@ -75,7 +76,9 @@ Result<Project> loadProject(const fs::path& path) {
     return failure(path, "the folder holds " + std::to_string(project_files.size()) +
                              " .gac.json files (" + names + "); name the one to use");
   }
-  return failure(path, "the folder holds no .gac.json file");
+  std::error_code structure_ec;
+  if (fs::exists(path / "Structure.xml", structure_ec)) return finishLoading(readThesisFolder(path));
+  return failure(path, "the folder holds neither a .gac.json file nor a thesis Structure.xml");
 }
 
 }  // namespace gac::io

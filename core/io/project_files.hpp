@@ -6,6 +6,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "core/model/project.hpp"
 #include "core/util/diagnostics.hpp"
@@ -29,6 +31,17 @@ std::string projectToJson(const Project& project);
 
 /// Writes `project` as JSON to `path` atomically (temp file + rename).
 Diagnostics saveProjectJson(const Project& project, const std::filesystem::path& path);
+
+/// Loads and validates a thesis folder; Phenotype.xml and Application_inputs.xml are optional.
+Result<Project> loadThesisFolder(const std::filesystem::path& folder);
+
+/// Writes Structure.xml, Phenotype.xml and Application_inputs.xml into `folder` (created
+/// if missing), each atomically.
+Diagnostics saveThesisFolder(const Project& project, const std::filesystem::path& folder);
+
+/// The thesis files of `project` as (file name, XML text): Structure.xml, Phenotype.xml,
+/// Application_inputs.xml, in that order.
+std::vector<std::pair<std::string, std::string>> thesisXmlFiles(const Project& project);
 
 /// True when `path` names a native project file (ends in `.gac.json`).
 bool isProjectJsonPath(const std::filesystem::path& path);
