@@ -1,6 +1,6 @@
 // Phenotype.xml (thesis appendix A.2): time steps, standardizing values, controlled joints,
 // position and velocity goals, energy. Extensions: goal details inside the COM sections,
-// <Tolerance x y z/> in a position goal, <Energy_weights>, <Key_poses>, <Penalties>.
+// <Tolerance x y z/> in a position goal, <Energy_weights>, <Foot_bodies>, <Key_poses>, <Penalties>.
 
 #include "core/io/json_locations.hpp"
 #include "core/io/thesis_xml.hpp"
@@ -193,6 +193,14 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
       body.file().record("/task/energy_weights/" + jsonPointerToken(name), body.at());
     });
   });
+  readChild(root, "Foot_bodies", Need::Optional, "/task/foot_bodies", [&](ElementReader& r) {
+    readCounted(r, "number", "Body", [&](ElementReader& body, std::size_t i) {
+      std::string name;
+      body.text("name", name);
+      task.foot_bodies.push_back(name);
+      body.file().record(indexed("/task/foot_bodies", i), body.at());
+    });
+  });
   readChild(root, "Key_poses", Need::Optional, "/task/key_poses", [&](ElementReader& r) { readKeyPoses(r, task); });
   readChild(root, "Penalties", Need::Optional, "/task/penalty_mode", [&](ElementReader& r) {
     std::string mode;
@@ -253,6 +261,11 @@ void writePhenotypeXml(const Task& task, tinyxml2::XMLDocument& document) {
       body->SetAttribute("name", name.c_str());
       body->SetAttribute("weight", xmlNumber(weight).c_str());
     }
+  }
+  if (!task.foot_bodies.empty()) {
+    XMLElement* feet = addElement(*root, "Foot_bodies");
+    feet->SetAttribute("number", static_cast<std::uint64_t>(task.foot_bodies.size()));
+    for (const std::string& name : task.foot_bodies) addElement(*feet, "Body")->SetAttribute("name", name.c_str());
   }
   if (!task.key_poses.empty()) {
     XMLElement* poses = addElement(*root, "Key_poses");

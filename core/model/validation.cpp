@@ -246,6 +246,13 @@ class ProjectValidator {
       if (!hasBody(body)) error(path, {}, "energy weight names a missing body " + quoted(body));
       nonNegative(weight, path, {}, "energy weight of body " + quoted(body));
     }
+    std::set<std::string> feet;
+    for (std::size_t i = 0; i < task.foot_bodies.size(); ++i) {
+      const std::string& body = task.foot_bodies[i];
+      const std::string path = indexed("/task/foot_bodies", i);
+      if (!hasBody(body)) error(path, {}, "foot body names a missing body " + quoted(body));
+      else if (!feet.insert(body).second) error(path, {}, "body " + quoted(body) + " is listed as a foot twice");
+    }
     checkKeyPoses();
     positive(task.penalty_check_interval, "/task/penalty_check_interval", {}, "penalty check interval");
     nonNegative(task.penalty_per_violation, "/task/penalty_per_violation", {}, "penalty per violation");

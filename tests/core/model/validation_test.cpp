@@ -119,6 +119,7 @@ TEST(Validation, ControlledJointAndGoalsNamingSomethingMissing) {
   velocity.body = "Tail";
   project.task.body_velocity_goals = {velocity};
   project.task.energy_weights = {{"Wing", 1.0}};
+  project.task.foot_bodies = {"Lower", "Claw", "Lower"};
   const std::string text = problems(project);
   EXPECT_NE(text.find("/task/controlled_joints/1: controlled joint \"Hip\" names no revolute joint of the structure\n"),
             std::string::npos)
@@ -129,6 +130,8 @@ TEST(Validation, ControlledJointAndGoalsNamingSomethingMissing) {
   EXPECT_NE(text.find("/task/body_position_goals/0/body: position goal names a missing body \"Head\"\n"), std::string::npos);
   EXPECT_NE(text.find("/task/body_velocity_goals/0/body: velocity goal names a missing body \"Tail\"\n"), std::string::npos);
   EXPECT_NE(text.find("/task/energy_weights/Wing: energy weight names a missing body \"Wing\"\n"), std::string::npos);
+  EXPECT_NE(text.find("/task/foot_bodies/1: foot body names a missing body \"Claw\"\n"), std::string::npos);
+  EXPECT_NE(text.find("/task/foot_bodies/2: body \"Lower\" is listed as a foot twice\n"), std::string::npos);
 }
 
 TEST(Validation, NonPositiveStepDuration) {

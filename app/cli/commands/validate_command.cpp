@@ -1,0 +1,58 @@
+// `gac validate PATH...`: loads each project (a .gac.json, a folder holding one, or a thesis
+// folder) and prints every problem as FILE:LINE: ELEMENT: message. Exit 0 when all are
+// valid, 1 when any is not, 2 for usage errors.
+
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/cli/command.hpp"
+#include "core/io/project_files.hpp"
+
+namespace gac::cli {
+
+namespace {
+
+std::string plural(std::size_t count, const std::string& word) {
+  return std::to_string(count) + " " + word + (count == 1 ? "" : "s");
+}
+
+/// Validates one path, printing its problems and a verdict line; true when valid.
+bool validateOne(const std::string& path, bool quiet) {
+  const Result<Project> loaded = io::loadProject(path);
+  const Diagnostics& diagnostics = loaded.diagnostics();
+  if (!quiet || !loaded.ok()) std::cout << diagnostics.toString();
+  const std::size_t warnings = diagnostics.items().size() - diagnostics.errorCount();
+  if (!loaded.ok()) {
+    std::cout << path << ": invalid (" << plural(diagnostics.errorCount(), "error") << ", "
+              << plural(warnings, "warning") << ")\n";
+    return false;
+  }
+  const Project& project = loaded.value();
+  std::cout << path << ": valid (" << (project.structure.bodies.size() == 1 ? std::string("1 body") : std::to_string(project.structure.bodies.size()) + " bodies")
+            << ", " << plural(project.structure.hinges.size() + project.structure.fixed_joints.size(), "joint")
+            << ", genome length " << project.task.genomeLength() << ", " << plural(warnings, "warning") << ")\n";
+  return true;
+}
+
+}  // namespace
+
+void registerValidateCommand(CLI::App& app, CommandContext& context) {
+  struct Options {
+    std::vector<std::string> paths;
+    bool quiet = false;
+  };
+  auto options = std::make_shared<Options>();
+  CLI::App* command = app.add_subcommand(
+      "validate", "Check projects: a .gac.json file, a folder holding one, or a thesis folder (Structure.xml, ...)");
+  command->add_option("PATH", options->paths, "projects to check")->required();
+  command->add_flag("-q,--quiet", options->quiet, "print warnings only for projects that are invalid");
+  command->callback([options, &context] {
+    bool all_valid = true;
+    for (const std::string& path : options->paths) all_valid = validateOne(path, options->quiet) && all_valid;
+    context.exit_code = all_valid ? 0 : 1;
+  });
+}
+
+}  // namespace gac::cli
