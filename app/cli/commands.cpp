@@ -3,6 +3,9 @@
 namespace gac::cli {
 
 // Add one line per subcommand (declare its registrar here too).
+void registerValidateCommand(CLI::App& app, CommandContext& context);
+void registerInfoCommand(CLI::App& app, CommandContext& context);
+void registerConvertCommand(CLI::App& app, CommandContext& context);
 void registerBenchGaCommand(CLI::App& app, CommandContext& context);
 void registerSimulateCommand(CLI::App& app, CommandContext& context);
 void registerBenchSimCommand(CLI::App& app, CommandContext& context);
@@ -11,6 +14,9 @@ void registerReplayCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<CommandRegistrar>& allCommands() {
   static const std::vector<CommandRegistrar> commands = {
+      registerValidateCommand,
+      registerInfoCommand,
+      registerConvertCommand,
       registerBenchGaCommand,
       registerSimulateCommand,
       registerBenchSimCommand,
