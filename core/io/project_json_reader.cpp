@@ -384,13 +384,6 @@ void readTask(ObjectReader& fields, Task& task) {
       if (weight_fields.readNumber(weight, weight_fields.path(body), value)) task.energy_weights[body] = value;
     }
   }
-  if (const Json* feet = fields.array("foot_bodies")) {
-    for (std::size_t i = 0; i < feet->size(); ++i) {
-      std::string name;
-      if (fields.readText((*feet)[i], fields.path("foot_bodies") + "/" + std::to_string(i), name))
-        task.foot_bodies.push_back(name);
-    }
-  }
   forEachObject(fields, "key_poses", [&](const Json& json, const std::string& pointer) {
     task.key_poses.push_back(readKeyPose(context, json, pointer));
   });
