@@ -1,46 +1,34 @@
-<?xml version="1.0" ?>
+<?xml version="1.0" encoding="UTF-8"?>
 <Phenotype>
-
-<Valuation_parameters>
-
-<Time_steps number = "1">
-<Step value = "5.0" />
-
-</Time_steps>
-
-<Standardizing_values distance = "10.0" velocity = "10.0" energy = "100000.0" />
-
-<Joints_controlled number = "7">
-<Joint name = "abdomen_pitch" />
-<Joint name = "left_hip_pitch" />
-<Joint name = "left_knee_pitch" />
-<Joint name = "left_ankle_pitch" />
-<Joint name = "right_hip_pitch" />
-<Joint name = "right_knee_pitch" />
-<Joint name = "right_ankle_pitch" />
-
-</Joints_controlled>
-
-</Valuation_parameters>
-
-<COM_controlled_in_position is_Controlled = "false" />
-
-<Bodies_controlled_in_position number = "1">
-<Body>
-<Name value = "pelvis" />
-<Goal is_the_desired_position = "false" x = "0.0" y = "0.0" z = "10.0" use_x = "true" use_y = "true" use_z = "true" />
-
-<Max_distance_accepted x = "0.0" y = "2.0" z = "0.0" />
-<Advanced_thresholds_control control_x_only_at_end = "false" control_y_only_at_end = "false" control_z_only_at_end = "false" accurate_x_control = "true" accurate_y_control = "true" accurate_z_control = "true" />
-
-</Body>
-</Bodies_controlled_in_position>
-
-<COM_controlled_in_velocity is_Controlled = "false" />
-
-<Bodies_controlled_in_velocity number = "0" >
-</Bodies_controlled_in_velocity>
-
-<Energy_minimized is_Controlled = "false" />
-
+    <Valuation_parameters>
+        <Time_steps number="1">
+            <Step value="5.0"/>
+        </Time_steps>
+        <Standardizing_values distance="10.0" velocity="10.0" energy="1e+05"/>
+        <Joints_controlled number="7">
+            <Joint name="abdomen_pitch"/>
+            <Joint name="left_hip_pitch"/>
+            <Joint name="left_knee_pitch"/>
+            <Joint name="left_ankle_pitch"/>
+            <Joint name="right_hip_pitch"/>
+            <Joint name="right_knee_pitch"/>
+            <Joint name="right_ankle_pitch"/>
+        </Joints_controlled>
+    </Valuation_parameters>
+    <COM_controlled_in_position is_Controlled="false"/>
+    <Bodies_controlled_in_position number="1">
+        <Body>
+            <Name value="pelvis"/>
+            <Goal is_the_desired_position="false" x="0.0" y="0.0" z="10.0" use_x="true" use_y="true" use_z="true"/>
+            <Max_distance_accepted x="0.0" y="2.0" z="0.0"/>
+            <Advanced_thresholds_control control_x_only_at_end="false" control_y_only_at_end="false" control_z_only_at_end="false" accurate_x_control="true" accurate_y_control="true" accurate_z_control="true"/>
+        </Body>
+    </Bodies_controlled_in_position>
+    <COM_controlled_in_velocity is_Controlled="false"/>
+    <Bodies_controlled_in_velocity number="0"/>
+    <Energy_minimized is_Controlled="false"/>
+    <Foot_bodies number="2">
+        <Body name="left_foot"/>
+        <Body name="right_foot"/>
+    </Foot_bodies>
 </Phenotype>

@@ -1,0 +1,22 @@
+# Runs `gac info SAMPLE_DIR --json` and fails unless bodies, revolute joints, fixed joints
+# and genome length equal the first four EXPECTED values and the moving mass lies between
+# the last two (sums of masses carry float noise), as samples/README.md lists.
+execute_process(COMMAND ${GAC} info ${SAMPLE_DIR} --json RESULT_VARIABLE code OUTPUT_VARIABLE json ERROR_VARIABLE err)
+if(NOT code EQUAL 0)
+  message(FATAL_ERROR "gac info ${SAMPLE_DIR} --json failed (${code}): ${err}")
+endif()
+set(keys bodies revolute_joints fixed_joints genome_length)
+foreach(index RANGE 3)
+  list(GET keys ${index} key)
+  list(GET EXPECTED ${index} want)
+  string(JSON got GET "${json}" ${key})
+  if(NOT got EQUAL want)
+    message(FATAL_ERROR "${SAMPLE_DIR}: ${key} is ${got}, README says ${want}")
+  endif()
+endforeach()
+list(GET EXPECTED 4 low)
+list(GET EXPECTED 5 high)
+string(JSON mass GET "${json}" total_mass)
+if(mass LESS low OR mass GREATER high)
+  message(FATAL_ERROR "${SAMPLE_DIR}: total_mass is ${mass}, README says ${low}..${high}")
+endif()
