@@ -1,6 +1,6 @@
 # Runs `gac info SAMPLE_DIR --json` and fails unless bodies, revolute joints, fixed joints
 # and genome length equal the first four EXPECTED values and the moving mass lies between
-# the last two (sums of masses carry float noise), as samples/README.md lists.
+# the last two (sums of masses carry float noise), as docs/samples.md lists.
 execute_process(COMMAND ${GAC} info ${SAMPLE_DIR} --json RESULT_VARIABLE code OUTPUT_VARIABLE json ERROR_VARIABLE err)
 if(NOT code EQUAL 0)
   message(FATAL_ERROR "gac info ${SAMPLE_DIR} --json failed (${code}): ${err}")

@@ -1,6 +1,6 @@
 # The sample characters (samples/<name>/): every one validates, its committed thesis XML is
 # exactly what `gac convert` writes from its .gac.json, and `gac info` reports the counts
-# samples/README.md lists. Included by tests/CMakeLists.txt.
+# docs/samples.md lists. Included by tests/CMakeLists.txt.
 set(GAC_SAMPLE_NAMES 1dof 3dof 5dof 7dof 7dof-ball-kick 11dof 15dof-humanoid quadruped-8dof)
 
 set(gac_sample_folders "")

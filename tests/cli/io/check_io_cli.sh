@@ -70,7 +70,7 @@ case $case_name in
     run 2 "$gac" validate --no-such-flag "$appendix"
     ;;
   validate-samples)
-    run 0 "$gac" validate "$source_dir"/samples/*/
+    run 0 "$gac" validate "$source_dir"/samples/*
     [[ $(grep -c ": valid (" <<<"$out") -ge 8 ]] || fail "expected 8 valid samples: $out"
     ;;
   convert-round-trip)
