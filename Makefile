@@ -4,7 +4,7 @@
 SAMPLE ?= samples/15dof-humanoid
 JOBS ?= $(shell nproc)
 
-.PHONY: deps build run test bench asan clean
+.PHONY: deps build run test bench asan tsan clean
 
 deps:
 	@bash scripts/install-deps
@@ -23,6 +23,11 @@ asan: deps
 	@cmake --preset asan >/dev/null
 	@cmake --build --preset asan -j $(JOBS)
 	@ctest --preset asan
+
+tsan: deps
+	@cmake --preset tsan >/dev/null
+	@cmake --build --preset tsan -j $(JOBS) --target gac_core_tests
+	@build-tsan/bin/gac_core_tests --gtest_filter='EvolutionRunner*:TrajectoryRecorder*:WorkerPool*:GeneticAlgorithm*'
 
 bench: build
 	@bash scripts/run-benchmarks
