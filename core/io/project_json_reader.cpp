@@ -522,6 +522,12 @@ void readProjectObject(JsonContext& context, const Json& root, Project& project)
   readSection(fields, "view", project.view, readView);
 }
 
+/// nlohmann's message without its "[json.exception.NAME.NNN] " prefix.
+std::string describeJsonException(const std::string& what) {
+  const auto close = what.find("] ");
+  return close == std::string::npos ? what : what.substr(close + 2);
+}
+
 }  // namespace
 
 ParsedProject readProjectJson(std::string_view text, const std::string& file_name) {
@@ -536,6 +542,10 @@ ParsedProject readProjectJson(std::string_view text, const std::string& file_nam
   } catch (const Json::parse_error& e) {
     parsed.diagnostics.error({file_name, lineOfOffset(text, e.byte == 0 ? 0 : e.byte - 1), ""},
                              "malformed JSON: " + describeParseError(e.what()));
+    return parsed;
+  } catch (const Json::exception& e) {
+    // e.g. out_of_range for an integer too large for 64 bits; nlohmann gives no position.
+    parsed.diagnostics.error({file_name, 0, ""}, "malformed JSON: " + describeJsonException(e.what()));
     return parsed;
   }
   const JsonLocations locations = locateJsonValues(text);
