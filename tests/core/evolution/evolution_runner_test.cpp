@@ -1,5 +1,9 @@
 #include "core/evolution/evolution_runner.hpp"
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <atomic>
 #include <chrono>
 #include <stdexcept>
 #include <thread>
@@ -218,6 +222,50 @@ TEST(EvolutionRunner, RecordsTheBestIndividualOnlyWhenItChanges) {
   for (std::size_t i = 1; i < snapshot->history->best_genome.size(); ++i)
     changes += snapshot->history->best_genome[i] != snapshot->history->best_genome[i - 1];
   EXPECT_EQ(recordings, changes);
+}
+
+// Remembers the niceness of every thread that evaluated.
+class NicenessProbe : public ga::Problem {
+ public:
+  std::size_t dimension() const override { return 2; }
+  std::unique_ptr<ga::ProblemContext> makeContext() const override { return std::make_unique<Context>(*this); }
+  mutable std::atomic<int> lowest{1000};
+  mutable std::atomic<int> highest{-1000};
+
+ private:
+  class Context : public ga::ProblemContext {
+   public:
+    explicit Context(const NicenessProbe& probe) : probe_(probe) {}
+    ga::FitnessResult evaluate(std::span<const double> genome) override {
+      const int nice = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+      int seen = probe_.lowest.load();
+      while (nice < seen && !probe_.lowest.compare_exchange_weak(seen, nice)) {
+      }
+      seen = probe_.highest.load();
+      while (nice > seen && !probe_.highest.compare_exchange_weak(seen, nice)) {
+      }
+      return {ga::sphereFunction(genome), {}};
+    }
+
+   private:
+    const NicenessProbe& probe_;
+  };
+};
+
+TEST(EvolutionRunner, EvaluatesOnThreadsNicerThanTheCaller) {
+  const int caller = getpriority(PRIO_PROCESS, static_cast<id_t>(gettid()));
+  if (caller + 5 > 19) GTEST_SKIP() << "already at the lowest priority";
+  NicenessProbe probe;
+  RunnerOptions options;
+  options.settings = smallSettings(3);
+  options.threads = 2;
+  options.nice_increment = 5;
+  EvolutionRunner runner(probe, options);
+  runner.start();
+  runner.wait();
+  EXPECT_EQ(probe.lowest.load(), caller + 5);  // every worker, the runner thread included
+  EXPECT_EQ(probe.highest.load(), caller + 5);
+  EXPECT_EQ(getpriority(PRIO_PROCESS, static_cast<id_t>(gettid())), caller);  // the UI thread keeps its priority
 }
 
 }  // namespace
