@@ -14,8 +14,9 @@ namespace gac::cli {
 
 namespace {
 
-std::string plural(std::size_t count, const std::string& word) {
-  return std::to_string(count) + " " + word + (count == 1 ? "" : "s");
+/// "1 error", "2 errors"; `many` is the plural when it is not word + "s".
+std::string plural(std::size_t count, const std::string& word, const std::string& many = "") {
+  return std::to_string(count) + " " + (count == 1 ? word : many.empty() ? word + "s" : many);
 }
 
 /// Validates one path, printing its problems and a verdict line; true when valid.
@@ -30,7 +31,7 @@ bool validateOne(const std::string& path, bool quiet) {
     return false;
   }
   const Project& project = loaded.value();
-  std::cout << path << ": valid (" << (project.structure.bodies.size() == 1 ? std::string("1 body") : std::to_string(project.structure.bodies.size()) + " bodies")
+  std::cout << path << ": valid (" << plural(project.structure.bodies.size(), "body", "bodies")
             << ", " << plural(project.structure.hinges.size() + project.structure.fixed_joints.size(), "joint")
             << ", genome length " << project.task.genomeLength() << ", " << plural(warnings, "warning") << ")\n";
   return true;
