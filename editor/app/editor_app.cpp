@@ -1,0 +1,217 @@
+#include "editor/app/editor_app.hpp"
+
+#include <epoxy/gl.h>
+#include <imgui.h>
+#include <backends/imgui_impl_opengl3.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <sstream>
+
+#include "editor/app/frame_stats.hpp"
+#include "editor/app/platform.hpp"
+#include "editor/app/state_dump.hpp"
+#include "editor/files/atomic_write.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/gui/theme.hpp"
+#include "editor/panels/panels.hpp"
+#include "editor/render/scene_renderer.hpp"
+#include "editor/render/screenshot.hpp"
+#include "editor/script/script_player.hpp"
+#include "editor/viewport/render_list_builder.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kScriptedFrameSeconds = 1.0 / 60.0;  // fixed step for reproducible runs
+constexpr float kFontPixels = 16.0f;
+constexpr int kWarmUpFrames = 2;   // shader compilation and font upload are not frame times
+constexpr double kIdleWaitSeconds = 0.25;
+
+/// $XDG_CONFIG_HOME/gac, or ~/.config/gac; "" if neither is known.
+std::string userConfigDirectory() {
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) return (fs::path(xdg) / "gac").string();
+  if (const char* home = std::getenv("HOME"); home && *home) return (fs::path(home) / ".config" / "gac").string();
+  return {};
+}
+
+std::optional<ScriptPlayer> loadScript(const std::string& path, std::string& error) {
+  std::ifstream in(path);
+  if (!in) {
+    error = "cannot read script " + path;
+    return std::nullopt;
+  }
+  std::stringstream text;
+  text << in.rdbuf();
+  auto commands = parseScript(text.str(), path);
+  if (!commands) {
+    error = commands.diagnostics().toString();
+    return std::nullopt;
+  }
+  return ScriptPlayer(std::move(commands).value(), path);
+}
+
+bool writeOutput(const std::string& path, const std::string& content) {
+  std::string error;
+  if (writeFileAtomically(path, content, error)) return true;
+  std::cerr << "gac-editor: " << error << "\n";
+  return false;
+}
+
+}  // namespace
+
+int runEditor(const EditorOptions& options) {
+  std::string error;
+  std::optional<ScriptPlayer> script;
+  if (!options.script_path.empty()) {
+    script = loadScript(options.script_path, error);
+    if (!script) {
+      std::cerr << "gac-editor: " << error << "\n";
+      return kExitScriptFailed;
+    }
+  }
+  if (!options.headless && !std::getenv("DISPLAY") && !std::getenv("WAYLAND_DISPLAY")) {
+    std::cerr << "gac-editor: no display: DISPLAY is not set. Run it in a desktop session, under "
+                 "xvfb-run, or with --headless (offscreen, for --frames/--script/--screenshot).\n";
+    return kExitFailure;
+  }
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  ImGuiIO& io = ImGui::GetIO();
+  WidgetRegistry registry;
+  io.UserData = &registry;
+  EditorState state;
+  state.scripted = options.automated();
+  state.user_paths.config_dir = state.scripted ? "" : userConfigDirectory();
+  std::string ini_path;
+  if (state.scripted) {
+    io.IniFilename = nullptr;  // tests start from the same layout every time
+  } else if (!state.user_paths.config_dir.empty()) {
+    std::error_code ignored;
+    fs::create_directories(state.user_paths.config_dir, ignored);
+    ini_path = (fs::path(state.user_paths.config_dir) / "imgui.ini").string();
+    io.IniFilename = ini_path.c_str();
+  }
+  applyEditorTheme(kFontPixels);
+
+  std::unique_ptr<Platform> platform = options.headless
+                                           ? createHeadlessPlatform(options.width, options.height, error)
+                                           : createWindowPlatform(options.width, options.height, "GAC Editor", error);
+  if (!platform) {
+    std::cerr << "gac-editor: " << error << "\n";
+    ImGui::DestroyContext();
+    return kExitFailure;
+  }
+  // GL objects must go before the context that owns them: the renderer before the platform.
+  auto renderer = std::make_unique<SceneRenderer>();
+  auto shut_down = [&] {
+    renderer.reset();
+    io.UserData = nullptr;
+    platform.reset();
+    ImGui::DestroyContext();
+  };
+  if (!renderer->initialise(error)) {
+    std::cerr << "gac-editor: the 3-D view's shaders failed: " << error << "\n";
+    shut_down();
+    return kExitFailure;
+  }
+
+  loadRecentFiles(state);
+  newDocument(state);
+  if (!options.project_path.empty() && !openDocument(state, options.project_path)) {
+    std::cerr << "gac-editor: " << state.error_message << "\n";
+    if (state.scripted) {
+      shut_down();
+      return kExitFailure;
+    }
+  }
+  state.setStatus(state.document_path.empty() && options.project_path.empty() ? "Welcome: Add box / Add sphere to start a character"
+                                                                              : state.status_message);
+
+  std::vector<double> frame_ms;
+  long frame = 0;
+  int exit_code = kExitOk;
+  std::string title;
+  Clock::time_point previous = Clock::now();
+  for (;;) {
+    bool idle = !state.scripted && state.viewport_drag.kind == ViewportDragKind::None && !io.WantTextInput;
+    if (idle && frame > kWarmUpFrames) platform->waitEvents(kIdleWaitSeconds);
+    else platform->pollEvents();
+    for (const std::string& dropped : platform->takeDroppedFiles())
+      requestDocumentAction(state, {PendingDocumentAction::Kind::Open, dropped});
+    if (platform->closeRequested()) {
+      platform->cancelClose();
+      requestDocumentAction(state, {PendingDocumentAction::Kind::Quit, ""});
+    }
+
+    Clock::time_point now = Clock::now();
+    double delta = state.scripted ? kScriptedFrameSeconds : std::chrono::duration<double>(now - previous).count();
+    previous = now;
+    state.time_seconds += delta;
+    platform->newFrame(delta);
+    io.DeltaTime = static_cast<float>(std::max(delta, 1e-4));
+    ScriptFrameActions actions;
+    if (script) actions = script->beginFrame(io, registry, state.evolution);
+    if (actions.save_path && !saveDocument(state, *actions.save_path)) {
+      script->fail("save " + *actions.save_path + " failed: " + state.error_message);
+    }
+    bool last_frame = (options.frames && frame + 1 >= *options.frames) ||
+                      (script && (script->finished() || script->failure()));
+
+    registry.beginFrame(frame);
+    ImGui::NewFrame();
+    drawEditor(state);
+    ImGui::Render();
+
+    platform->bindFramebuffer();
+    int fb_width = platform->framebufferWidth(), fb_height = platform->framebufferHeight();
+    glViewport(0, 0, fb_width, fb_height);
+    glDisable(GL_SCISSOR_TEST);
+    glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    renderer->render(buildRenderList(state), state.camera, state.viewport_rect, fb_height, platform->pixelScale());
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+
+    auto screenshot = [&](const std::string& path) {
+      std::string problem;
+      if (!saveFramebufferPng(path, fb_width, fb_height, problem)) {
+        std::cerr << "gac-editor: " << problem << "\n";
+        exit_code = kExitFailure;
+      }
+    };
+    if (actions.screenshot_path) screenshot(*actions.screenshot_path);
+    if (last_frame && !options.screenshot_path.empty()) screenshot(options.screenshot_path);
+    platform->present();
+
+    state.commitPendingEdit(state.viewport_drag.kind != ViewportDragKind::None || ImGui::IsAnyItemActive());
+    if (!state.scripted) autosaveIfDue(state);
+    if (std::string wanted = windowTitle(state); wanted != title) platform->setTitle(title = wanted);
+
+    Clock::time_point end = Clock::now();
+    if (frame >= kWarmUpFrames) frame_ms.push_back(std::chrono::duration<double, std::milli>(end - now).count());
+    ++frame;
+    if (last_frame || state.quit_confirmed) break;
+  }
+
+  if (script && script->failure()) {
+    std::cerr << "gac-editor: script failed: " << *script->failure() << "\n";
+    exit_code = kExitScriptFailed;
+  }
+  if (!options.dump_state_path.empty() && !writeOutput(options.dump_state_path, stateDumpJson(state)))
+    exit_code = std::max(exit_code, static_cast<int>(kExitFailure));
+  if (!options.frame_stats_path.empty() &&
+      !writeOutput(options.frame_stats_path, frameStatsJson(computeFrameStats(frame_ms))))
+    exit_code = std::max(exit_code, static_cast<int>(kExitFailure));
+  shut_down();
+  return exit_code;
+}
+
+}  // namespace gac::editor

@@ -1,0 +1,31 @@
+#pragma once
+// Command-line options of gac-editor.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace gac::editor {
+
+struct EditorOptions {
+  std::string project_path;       // opened at start; empty = a new document
+  std::optional<long> frames;     // quit after this many frames
+  std::string script_path;        // --script FILE
+  std::string screenshot_path;    // --screenshot OUT.png: the last frame
+  std::string dump_state_path;    // --dump-state OUT.json at exit
+  std::string frame_stats_path;   // --frame-stats OUT.json at exit
+  bool headless = false;          // --headless: EGL surfaceless, no window
+  int width = 1280;               // window pixels
+  int height = 720;
+  bool show_help = false;
+
+  /// Runs without a person: no imgui.ini, no recent-file history, fixed time step.
+  bool automated() const { return frames.has_value() || !script_path.empty() || headless; }
+};
+
+/// Parses argv; on a usage error returns nothing and fills `error`.
+std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& arguments, std::string& error);
+/// The --help text.
+std::string editorUsage();
+
+}  // namespace gac::editor

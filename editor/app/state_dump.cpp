@@ -1,0 +1,153 @@
+#include "editor/app/state_dump.hpp"
+
+#include "editor/app/json_writer.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+void writeCounts(JsonWriter& json, const EditorState& state) {
+  const Structure& structure = state.project.structure;
+  json.value("body_count", structure.bodies.size());
+  json.value("joint_count", structure.hinges.size() + structure.fixed_joints.size());
+  json.value("hinge_count", structure.hinges.size());
+  json.value("fixed_joint_count", structure.fixed_joints.size());
+  json.value("key_pose_count", state.project.task.key_poses.size());
+  json.value("position_goal_count", state.project.task.body_position_goals.size());
+}
+
+void writeEvolution(JsonWriter& json, const EditorState& state) {
+  json.value("generation", state.evolution.generation);
+  json.value("best_fitness", state.evolution.best_fitness);
+  json.value("evolution_running", state.evolution.running);
+}
+
+void writeSelection(JsonWriter& json, const EditorState& state) {
+  const Structure& structure = state.project.structure;
+  const Selection& selection = state.selection;
+  json.beginArray("selected");
+  switch (selection.kind) {
+    case SelectionKind::Bodies:
+      for (std::size_t index : selection.bodies) json.value(nullptr, structure.bodies[index].name);
+      break;
+    case SelectionKind::Hinge: json.value(nullptr, structure.hinges[selection.joint].name); break;
+    case SelectionKind::FixedJoint: json.value(nullptr, structure.fixed_joints[selection.joint].name); break;
+    case SelectionKind::None: break;
+  }
+  json.endArray();
+  const char* kinds[] = {"none", "bodies", "hinge", "fixed_joint"};
+  json.value("selected_kind", kinds[static_cast<int>(selection.kind)]);
+  const char* pose = state.active_pose.kind == PoseRef::Kind::Final     ? "final"
+                     : state.active_pose.kind == PoseRef::Kind::KeyPose ? "key_pose"
+                                                                        : "none";
+  json.value("active_pose", pose);
+  if (state.active_pose.kind == PoseRef::Kind::KeyPose) json.value("active_key_pose", state.active_pose.index);
+}
+
+void writeHistory(JsonWriter& json, const EditorState& state) {
+  json.value("dirty", state.dirty());
+  json.value("undo_count", state.undoStack().undoCount());
+  json.value("redo_count", state.undoStack().redoCount());
+  json.value("document_path", state.document_path);
+  json.value("problem_count", state.diagnostics.items().size());
+}
+
+void writeStructure(JsonWriter& json, const Structure& structure) {
+  json.beginArray("bodies");
+  for (const Body& body : structure.bodies) {
+    json.beginObject();
+    json.value("name", body.name);
+    json.value("shape", body.shape == BodyShape::Box ? "box" : "sphere");
+    json.value("position", body.position);
+    json.value("orientation_angle_deg", body.orientation.angle_deg);
+    json.value("orientation_axis", body.orientation.axis);
+    json.value("half_extents", body.half_extents);
+    json.value("radius", body.radius);
+    json.value("mass", body.mass);
+    json.value("colour", Vec3{body.colour.r, body.colour.g, body.colour.b});
+    json.endObject();
+  }
+  json.endArray();
+  json.beginArray("hinges");
+  for (const HingeJoint& hinge : structure.hinges) {
+    json.beginObject();
+    json.value("name", hinge.name);
+    json.value("body0", hinge.body0);
+    json.value("body1", hinge.body1);
+    json.value("anchor", hinge.anchor);
+    json.value("axis", hinge.axis);
+    json.value("limit_low_deg", hinge.limit_low_deg);
+    json.value("limit_high_deg", hinge.limit_high_deg);
+    json.endObject();
+  }
+  json.endArray();
+  json.beginArray("fixed_joints");
+  for (const FixedJoint& joint : structure.fixed_joints) {
+    json.beginObject();
+    json.value("name", joint.name);
+    json.value("body0", joint.body0);
+    json.value("body1", joint.body1);
+    json.endObject();
+  }
+  json.endArray();
+}
+
+void writeGoals(JsonWriter& json, const Task& task) {
+  json.value("duration", task.duration());
+  json.beginArray("position_goals");
+  for (const PositionGoal& goal : task.body_position_goals) {
+    json.beginObject();
+    json.value("body", goal.body);
+    json.value("absolute", goal.absolute);
+    json.value("target", goal.target);
+    json.value("tolerance", goal.tolerance);
+    json.value("use", Vec3{goal.use.x ? 1.0 : 0.0, goal.use.y ? 1.0 : 0.0, goal.use.z ? 1.0 : 0.0});
+    json.endObject();
+  }
+  json.endArray();
+  json.beginArray("key_poses");
+  for (const KeyPose& pose : task.key_poses) {
+    json.beginObject();
+    json.value("time", pose.time);
+    json.beginArray("targets");
+    for (const KeyPoseTarget& target : pose.targets) {
+      json.beginObject();
+      json.value("body", target.body);
+      json.value("absolute", target.absolute);
+      json.value("position", target.position);
+      json.value("tolerance", target.tolerance);
+      json.value("use", Vec3{target.use.x ? 1.0 : 0.0, target.use.y ? 1.0 : 0.0, target.use.z ? 1.0 : 0.0});
+      json.endObject();
+    }
+    json.endArray();
+    json.endObject();
+  }
+  json.endArray();
+}
+
+void writeCamera(JsonWriter& json, const OrbitCamera& camera) {
+  json.beginObject("camera");
+  json.value("target", camera.target);
+  json.value("distance", camera.distance);
+  json.value("yaw_deg", camera.yaw_deg);
+  json.value("pitch_deg", camera.pitch_deg);
+  json.endObject();
+}
+
+}  // namespace
+
+std::string stateDumpJson(const EditorState& state) {
+  JsonWriter json;
+  json.beginObject();
+  writeCounts(json, state);
+  writeEvolution(json, state);
+  writeSelection(json, state);
+  writeHistory(json, state);
+  writeStructure(json, state.project.structure);
+  writeGoals(json, state.project.task);
+  writeCamera(json, state.camera);
+  json.endObject();
+  return json.str();
+}
+
+}  // namespace gac::editor

@@ -1,0 +1,95 @@
+#include <epoxy/gl.h>
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
+#include "editor/app/platform.hpp"
+
+#include <utility>
+
+namespace gac::editor {
+
+namespace {
+
+/// GLFW's description of its last error.
+std::string lastGlfwError() {
+  const char* description = nullptr;
+  glfwGetError(&description);
+  return description ? description : "unknown error";
+}
+
+class WindowPlatform final : public Platform {
+ public:
+  explicit WindowPlatform(GLFWwindow* window) : window_(window) {
+    glfwSetWindowUserPointer(window_, this);
+    glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
+      auto* self = static_cast<WindowPlatform*>(glfwGetWindowUserPointer(w));
+      for (int i = 0; i < count; ++i) self->dropped_.emplace_back(paths[i]);
+    });
+    ImGui_ImplGlfw_InitForOpenGL(window_, true);
+    ImGui_ImplOpenGL3_Init("#version 330 core");
+  }
+  ~WindowPlatform() override {
+    ImGui_ImplOpenGL3_Shutdown();
+    ImGui_ImplGlfw_Shutdown();
+    glfwDestroyWindow(window_);
+    glfwTerminate();
+  }
+  void pollEvents() override { glfwPollEvents(); }
+  void waitEvents(double timeout_seconds) override { glfwWaitEventsTimeout(timeout_seconds); }
+  void newFrame(double) override {
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+  }
+  void bindFramebuffer() override { glBindFramebuffer(GL_FRAMEBUFFER, 0); }
+  int framebufferWidth() const override {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    return w;
+  }
+  int framebufferHeight() const override {
+    int w = 0, h = 0;
+    glfwGetFramebufferSize(window_, &w, &h);
+    return h;
+  }
+  double pixelScale() const override {
+    int fw = 0, fh = 0, ww = 0, wh = 0;
+    glfwGetFramebufferSize(window_, &fw, &fh);
+    glfwGetWindowSize(window_, &ww, &wh);
+    return ww > 0 ? static_cast<double>(fw) / ww : 1.0;
+  }
+  void present() override { glfwSwapBuffers(window_); }
+  bool closeRequested() const override { return glfwWindowShouldClose(window_); }
+  void cancelClose() override { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
+  void setTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
+  std::vector<std::string> takeDroppedFiles() override { return std::exchange(dropped_, {}); }
+
+ private:
+  GLFWwindow* window_;
+  std::vector<std::string> dropped_;
+};
+
+}  // namespace
+
+std::unique_ptr<Platform> createWindowPlatform(int width, int height, const std::string& title, std::string& error) {
+  if (!glfwInit()) {
+    error = "cannot open a window: " + lastGlfwError();
+    return nullptr;
+  }
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
+  glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, 3);
+  glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+  glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+  GLFWwindow* window = glfwCreateWindow(width, height, title.c_str(), nullptr, nullptr);
+  if (!window) {
+    error = "cannot create an OpenGL 3.3 core window: " + lastGlfwError();
+    glfwTerminate();
+    return nullptr;
+  }
+  glfwMakeContextCurrent(window);
+  glfwSwapInterval(1);
+  return std::make_unique<WindowPlatform>(window);
+}
+
+}  // namespace gac::editor

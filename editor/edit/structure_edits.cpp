@@ -1,0 +1,361 @@
+#include "editor/edit/structure_edits.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <map>
+#include <set>
+#include <string_view>
+
+#include "editor/math/vec_math.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+/// Colours new bodies take in turn: distinct, mid-bright, readable on the dark ground.
+const Colour kPalette[] = {{0.30f, 0.55f, 0.85f}, {0.90f, 0.55f, 0.20f}, {0.35f, 0.70f, 0.40f},
+                           {0.80f, 0.35f, 0.40f}, {0.65f, 0.50f, 0.80f}, {0.85f, 0.78f, 0.30f}};
+
+bool nameTaken(const Structure& structure, const std::string& name) {
+  auto same = [&](const auto& item) { return item.name == name; };
+  return std::any_of(structure.bodies.begin(), structure.bodies.end(), same) ||
+         std::any_of(structure.hinges.begin(), structure.hinges.end(), same) ||
+         std::any_of(structure.fixed_joints.begin(), structure.fixed_joints.end(), same);
+}
+
+/// Half the size of a body along the x axis of the world (bounding, ignoring rotation).
+double halfWidthX(const Body& body) { return body.shape == BodyShape::Sphere ? body.radius : body.half_extents.x; }
+double halfHeight(const Body& body) { return body.shape == BodyShape::Sphere ? body.radius : body.half_extents.y; }
+
+bool jointExists(const Structure& structure, const std::string& a, const std::string& b) {
+  auto joins = [&](const auto& joint) {
+    return (joint.body0 == a && joint.body1 == b) || (joint.body0 == b && joint.body1 == a);
+  };
+  return std::any_of(structure.hinges.begin(), structure.hinges.end(), joins) ||
+         std::any_of(structure.fixed_joints.begin(), structure.fixed_joints.end(), joins);
+}
+
+bool checkJoinable(const Structure& structure, std::size_t body0, std::size_t body1, std::string& error) {
+  if (body0 >= structure.bodies.size() || body1 >= structure.bodies.size()) {
+    error = "select two bodies to join";
+    return false;
+  }
+  if (body0 == body1) {
+    error = "a joint needs two different bodies";
+    return false;
+  }
+  if (jointExists(structure, structure.bodies[body0].name, structure.bodies[body1].name)) {
+    error = "\"" + structure.bodies[body0].name + "\" and \"" + structure.bodies[body1].name + "\" are already joined";
+    return false;
+  }
+  return true;
+}
+
+/// Reflection through x = 0 of a rotation: the axis is a pseudovector, (x, -y, -z).
+AngleAxis mirroredRotation(const AngleAxis& rotation) {
+  return {rotation.angle_deg, {rotation.axis.x, -rotation.axis.y, -rotation.axis.z}};
+}
+Vec3 mirroredPoint(Vec3 p) { return {-p.x, p.y, p.z}; }
+
+/// Swaps every Left/Right (as Left, left or LEFT) for the other; false when there is none.
+bool swapSideWords(std::string& name) {
+  static const std::pair<const char*, const char*> kWords[] = {{"Left", "Right"}, {"left", "right"}, {"LEFT", "RIGHT"},
+                                                               {"Right", "Left"}, {"right", "left"}, {"RIGHT", "LEFT"}};
+  std::string out;
+  bool swapped = false;
+  for (std::size_t i = 0; i < name.size();) {
+    bool matched = false;
+    for (auto [from, to] : kWords) {
+      std::string_view word(from);
+      if (name.compare(i, word.size(), word) == 0) {
+        out += to;
+        i += word.size();
+        matched = swapped = true;
+        break;
+      }
+    }
+    if (!matched) out += name[i++];
+  }
+  if (swapped) name = out;
+  return swapped;
+}
+
+}  // namespace
+
+std::string uniqueName(const Structure& structure, const std::string& base) {
+  for (int number = 1;; ++number) {
+    std::string name = base + std::to_string(number);
+    if (!nameTaken(structure, name)) return name;
+  }
+}
+
+std::size_t addBody(Project& project, BodyShape shape, std::optional<std::size_t> next_to) {
+  Structure& structure = project.structure;
+  Body body;
+  body.shape = shape;
+  body.name = uniqueName(structure, shape == BodyShape::Box ? "Box" : "Sphere");
+  body.material = shape == BodyShape::Box ? "cube" : "sphere";
+  body.colour = kPalette[structure.bodies.size() % std::size(kPalette)];
+  body.position = {0.0, halfHeight(body), 0.0};
+  if (next_to && *next_to < structure.bodies.size()) {
+    const Body& neighbour = structure.bodies[*next_to];
+    // Touching the neighbour's +x side, centres at the same height.
+    body.position = neighbour.position + Vec3{halfWidthX(neighbour) + halfWidthX(body), 0.0, 0.0};
+  } else if (!structure.bodies.empty()) {
+    double right = 0.0;
+    for (const Body& other : structure.bodies) right = std::max(right, other.position.x + halfWidthX(other));
+    body.position.x = right + 0.5 + halfWidthX(body);
+  }
+  structure.bodies.push_back(body);
+  return structure.bodies.size() - 1;
+}
+
+std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::size_t body1, std::string& error) {
+  Structure& structure = project.structure;
+  if (!checkJoinable(structure, body0, body1, error)) return std::nullopt;
+  const Body& a = structure.bodies[body0];
+  const Body& b = structure.bodies[body1];
+  HingeJoint hinge;
+  hinge.name = uniqueName(structure, "Hinge");
+  hinge.body0 = a.name;
+  hinge.body1 = b.name;
+  hinge.anchor = (a.position + b.position) * 0.5;
+  Vec3 across = cross(normalize(b.position - a.position), {0.0, 1.0, 0.0});
+  hinge.axis = length(across) > 1e-6 ? normalize(across) : Vec3{1.0, 0.0, 0.0};
+  hinge.limit_low_deg = -90.0;
+  hinge.limit_high_deg = 90.0;
+  structure.hinges.push_back(hinge);
+  project.task.controlled_joints.push_back(hinge.name);
+  return structure.hinges.size() - 1;
+}
+
+std::optional<std::size_t> addFixedJoint(Project& project, std::size_t body0, std::size_t body1, std::string& error) {
+  Structure& structure = project.structure;
+  if (!checkJoinable(structure, body0, body1, error)) return std::nullopt;
+  FixedJoint joint;
+  joint.name = uniqueName(structure, "Fixed");
+  joint.body0 = structure.bodies[body0].name;
+  joint.body1 = structure.bodies[body1].name;
+  structure.fixed_joints.push_back(joint);
+  return structure.fixed_joints.size() - 1;
+}
+
+bool renameBody(Project& project, std::size_t body, const std::string& name) {
+  Structure& structure = project.structure;
+  if (body >= structure.bodies.size() || name.empty()) return false;
+  std::string old_name = structure.bodies[body].name;
+  if (name == old_name) return true;
+  if (nameTaken(structure, name)) return false;
+  structure.bodies[body].name = name;
+  auto follow = [&](std::string& reference) {
+    if (reference == old_name) reference = name;
+  };
+  for (HingeJoint& hinge : structure.hinges) follow(hinge.body0), follow(hinge.body1);
+  for (FixedJoint& joint : structure.fixed_joints) follow(joint.body0), follow(joint.body1);
+  Task& task = project.task;
+  for (PositionGoal& goal : task.body_position_goals) follow(goal.body);
+  for (VelocityGoal& goal : task.body_velocity_goals) follow(goal.body);
+  for (KeyPose& pose : task.key_poses)
+    for (KeyPoseTarget& target : pose.targets) follow(target.body);
+  if (auto weight = task.energy_weights.extract(old_name)) {
+    weight.key() = name;
+    task.energy_weights.insert(std::move(weight));
+  }
+  return true;
+}
+
+bool renameHinge(Project& project, std::size_t hinge, const std::string& name) {
+  Structure& structure = project.structure;
+  if (hinge >= structure.hinges.size() || name.empty()) return false;
+  std::string old_name = structure.hinges[hinge].name;
+  if (name == old_name) return true;
+  if (nameTaken(structure, name)) return false;
+  structure.hinges[hinge].name = name;
+  for (std::string& controlled : project.task.controlled_joints)
+    if (controlled == old_name) controlled = name;
+  return true;
+}
+
+void deleteHinge(Project& project, std::size_t hinge) {
+  Structure& structure = project.structure;
+  if (hinge >= structure.hinges.size()) return;
+  std::string name = structure.hinges[hinge].name;
+  structure.hinges.erase(structure.hinges.begin() + static_cast<std::ptrdiff_t>(hinge));
+  std::erase(project.task.controlled_joints, name);
+  project.evolution.ga.joint_gene_ranges.erase(name);
+}
+
+void deleteFixedJoint(Project& project, std::size_t joint) {
+  Structure& structure = project.structure;
+  if (joint >= structure.fixed_joints.size()) return;
+  structure.fixed_joints.erase(structure.fixed_joints.begin() + static_cast<std::ptrdiff_t>(joint));
+}
+
+void deleteBodies(Project& project, std::vector<std::size_t> bodies) {
+  Structure& structure = project.structure;
+  std::set<std::string> names;
+  for (std::size_t index : bodies)
+    if (index < structure.bodies.size()) names.insert(structure.bodies[index].name);
+  auto gone = [&](const std::string& name) { return names.count(name) > 0; };
+  std::erase_if(structure.bodies, [&](const Body& body) { return gone(body.name); });
+  for (std::size_t i = structure.hinges.size(); i-- > 0;)
+    if (gone(structure.hinges[i].body0) || gone(structure.hinges[i].body1)) deleteHinge(project, i);
+  std::erase_if(structure.fixed_joints, [&](const FixedJoint& j) { return gone(j.body0) || gone(j.body1); });
+  Task& task = project.task;
+  std::erase_if(task.body_position_goals, [&](const PositionGoal& goal) { return gone(goal.body); });
+  std::erase_if(task.body_velocity_goals, [&](const VelocityGoal& goal) { return gone(goal.body); });
+  for (KeyPose& pose : task.key_poses)
+    std::erase_if(pose.targets, [&](const KeyPoseTarget& target) { return gone(target.body); });
+  for (const std::string& name : names) task.energy_weights.erase(name);
+}
+
+std::vector<std::size_t> duplicateBodies(Project& project, const std::vector<std::size_t>& bodies) {
+  Structure& structure = project.structure;
+  std::map<std::string, std::string> copy_of;
+  std::vector<std::size_t> copies;
+  double shift = 0.0;
+  for (std::size_t index : bodies)
+    if (index < structure.bodies.size()) shift = std::max(shift, 2.0 * halfWidthX(structure.bodies[index]) + 0.2);
+  for (std::size_t index : bodies) {
+    if (index >= structure.bodies.size()) continue;
+    Body copy = structure.bodies[index];
+    copy.name = uniqueName(structure, copy.name + "_copy");
+    copy.position.z += shift;
+    copy.source = {};
+    copy_of[structure.bodies[index].name] = copy.name;
+    structure.bodies.push_back(copy);
+    copies.push_back(structure.bodies.size() - 1);
+  }
+  auto both_copied = [&](const auto& joint) { return copy_of.count(joint.body0) && copy_of.count(joint.body1); };
+  std::size_t hinge_count = structure.hinges.size();
+  for (std::size_t i = 0; i < hinge_count; ++i) {
+    if (!both_copied(structure.hinges[i])) continue;
+    HingeJoint copy = structure.hinges[i];
+    copy.name = uniqueName(structure, copy.name + "_copy");
+    copy.body0 = copy_of[copy.body0];
+    copy.body1 = copy_of[copy.body1];
+    copy.anchor.z += shift;
+    copy.source = {};
+    structure.hinges.push_back(copy);
+    project.task.controlled_joints.push_back(copy.name);
+  }
+  std::size_t fixed_count = structure.fixed_joints.size();
+  for (std::size_t i = 0; i < fixed_count; ++i) {
+    if (!both_copied(structure.fixed_joints[i])) continue;
+    FixedJoint copy = structure.fixed_joints[i];
+    copy.name = uniqueName(structure, (copy.name.empty() ? "Fixed" : copy.name) + "_copy");
+    copy.body0 = copy_of[copy.body0];
+    copy.body1 = copy_of[copy.body1];
+    copy.source = {};
+    structure.fixed_joints.push_back(copy);
+  }
+  return copies;
+}
+
+std::string mirroredName(const std::string& name) {
+  std::string out = name;
+  if (swapSideWords(out)) return out;
+  auto is_separator = [](char c) { return c == '_' || c == '.' || c == '-' || c == ' '; };
+  auto other_side = [](char c) { return c == 'L' ? 'R' : (c == 'R' ? 'L' : (c == 'l' ? 'r' : 'l')); };
+  auto is_side = [](char c) { return c == 'L' || c == 'R' || c == 'l' || c == 'r'; };
+  // Suffix: "Arm_L", "arm.l".
+  if (out.size() >= 3 && is_side(out.back()) && is_separator(out[out.size() - 2])) {
+    out.back() = other_side(out.back());
+    return out;
+  }
+  // Prefix: "LArm", "L_Arm", "l_arm".
+  if (out.size() >= 2 && is_side(out[0]) &&
+      (is_separator(out[1]) || std::isupper(static_cast<unsigned char>(out[1])) ||
+       std::isdigit(static_cast<unsigned char>(out[1])))) {
+    out[0] = other_side(out[0]);
+    return out;
+  }
+  return out;
+}
+
+std::vector<std::size_t> mirrorBodies(Project& project, const std::vector<std::size_t>& bodies) {
+  Structure& structure = project.structure;
+  std::map<std::string, std::string> counterpart;  // original -> mirrored name (itself if it has no side)
+  std::vector<std::size_t> results;
+  for (std::size_t index : bodies) {
+    if (index >= structure.bodies.size()) continue;
+    Body original = structure.bodies[index];
+    std::string name = mirroredName(original.name);
+    counterpart[original.name] = name;
+    if (name == original.name) continue;  // no side: it is its own mirror image
+    Body mirrored = original;
+    mirrored.name = name;
+    mirrored.position = mirroredPoint(original.position);
+    mirrored.orientation = mirroredRotation(original.orientation);
+    mirrored.com_offset = mirroredPoint(original.com_offset);
+    mirrored.source = {};
+    if (auto existing = structure.findBody(name)) {
+      mirrored.colour = structure.bodies[*existing].colour;
+      mirrored.source = structure.bodies[*existing].source;
+      structure.bodies[*existing] = mirrored;
+      results.push_back(*existing);
+    } else {
+      structure.bodies.push_back(mirrored);
+      results.push_back(structure.bodies.size() - 1);
+    }
+  }
+  auto mapped = [&](const std::string& body) -> std::optional<std::string> {
+    if (auto found = counterpart.find(body); found != counterpart.end()) return found->second;
+    if (mirroredName(body) == body && structure.findBody(body)) return body;  // a centre body, e.g. the torso
+    return std::nullopt;
+  };
+  std::size_t hinge_count = structure.hinges.size();
+  for (std::size_t i = 0; i < hinge_count; ++i) {
+    HingeJoint original = structure.hinges[i];
+    auto body0 = mapped(original.body0), body1 = mapped(original.body1);
+    if (!counterpart.count(original.body0) && !counterpart.count(original.body1)) continue;
+    if (!body0 || !body1 || (*body0 == original.body0 && *body1 == original.body1)) continue;
+    HingeJoint mirrored = original;
+    mirrored.name = mirroredName(original.name);
+    if (mirrored.name == original.name) mirrored.name = uniqueName(structure, original.name + "_mirrored");
+    mirrored.body0 = *body0;
+    mirrored.body1 = *body1;
+    mirrored.anchor = mirroredPoint(original.anchor);
+    mirrored.axis = {original.axis.x, -original.axis.y, -original.axis.z};
+    mirrored.source = {};
+    if (auto existing = structure.findHinge(mirrored.name)) {
+      structure.hinges[*existing] = mirrored;
+    } else {
+      structure.hinges.push_back(mirrored);
+      auto& controlled = project.task.controlled_joints;
+      if (std::find(controlled.begin(), controlled.end(), original.name) != controlled.end())
+        controlled.push_back(mirrored.name);
+    }
+  }
+  std::size_t fixed_count = structure.fixed_joints.size();
+  for (std::size_t i = 0; i < fixed_count; ++i) {
+    FixedJoint original = structure.fixed_joints[i];
+    if (!counterpart.count(original.body0) && !counterpart.count(original.body1)) continue;
+    auto body0 = mapped(original.body0), body1 = mapped(original.body1);
+    if (!body0 || !body1 || (*body0 == original.body0 && *body1 == original.body1)) continue;
+    if (jointExists(structure, *body0, *body1)) continue;
+    FixedJoint mirrored = original;
+    mirrored.name = original.name.empty() ? "" : mirroredName(original.name);
+    if (!mirrored.name.empty() && (mirrored.name == original.name || nameTaken(structure, mirrored.name)))
+      mirrored.name = uniqueName(structure, original.name + "_mirrored");
+    mirrored.body0 = *body0;
+    mirrored.body1 = *body1;
+    mirrored.source = {};
+    structure.fixed_joints.push_back(mirrored);
+  }
+  return results;
+}
+
+Vec3 centreOfMass(const Structure& structure) {
+  Vec3 weighted;
+  double total = 0.0;
+  for (const Body& body : structure.bodies) {
+    if (body.is_static) continue;
+    Vec3 com = body.position + rotate(quatFromAngleAxis(body.orientation), body.com_offset);
+    weighted = weighted + com * body.mass;
+    total += body.mass;
+  }
+  return total > 0.0 ? weighted / total : Vec3{};
+}
+
+}  // namespace gac::editor

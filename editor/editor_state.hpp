@@ -1,0 +1,127 @@
+#pragma once
+// Everything the editor knows: the open document, selection, undo history, camera,
+// which panels are shown, and what the background jobs report. One instance, owned by
+// the application loop, passed to every panel.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/model/project.hpp"
+#include "core/util/diagnostics.hpp"
+#include "editor/selection.hpp"
+#include "editor/undo_stack.hpp"
+#include "editor/viewport/camera.hpp"
+#include "editor/viewport/gizmo_math.hpp"
+#include "editor/viewport/viewport_drag.hpp"
+
+namespace gac::editor {
+
+/// What the evolution back end reports to the UI (filled by the evolution panel).
+struct EvolutionStatusView {
+  bool running = false;
+  int generation = 0;
+  std::optional<double> best_fitness;
+};
+
+/// The file browser dialog: what it is choosing a path for.
+struct FileDialogState {
+  enum class Purpose { Open, SaveAs, ImportFolder };
+  Purpose purpose = Purpose::Open;
+  bool requested = false;      // open it on the next frame
+  std::string directory;       // the folder being listed
+  std::string file_name;       // typed or picked name
+};
+
+/// What to do once the unsaved-changes prompt is answered with Save or Discard.
+struct PendingDocumentAction {
+  enum class Kind { None, Quit, New, Open } kind = Kind::None;
+  std::string path;            // Open: the file to open
+};
+
+/// Where the user's per-machine files go (recent files, autosaves of untitled documents).
+struct UserPaths {
+  std::string config_dir;  // empty: nothing is persisted (scripted runs)
+};
+
+struct EditorState {
+  // --- the document ---
+  Project project;
+  std::string document_path;  // empty while untitled
+  Diagnostics diagnostics;    // validation of `project`, refreshed after every edit
+
+  // --- what the user works on ---
+  Selection selection;
+  PoseRef active_pose;            // the key-pose (or final pose) being edited, if any
+  std::string active_pose_body;   // the body whose target in the active pose is selected
+  GizmoMode gizmo_mode = GizmoMode::Move;
+  double timeline_time = 0.0;     // seconds
+  OrbitCamera camera;
+  PixelRect viewport_rect;        // where the 3-D view is this frame (window pixels)
+  ViewportDrag viewport_drag;     // a drag in the viewport in progress (defers the undo entry)
+  bool snap = false;              // gizmo drags snap (0.1 units, 15 degrees); Ctrl toggles while dragging
+
+  // --- panels ---
+  bool show_toolbar = true;
+  bool show_outliner = true;
+  bool show_inspector = true;
+  bool show_timeline = true;
+  bool show_status_bar = true;
+  bool show_grid = true;
+  bool show_joints = true;
+  bool show_goals = true;
+  bool show_com = true;
+  bool show_evolution = false;   // the Evolution panel (added on top of this shell)
+  bool show_about = false;
+
+  // --- application ---
+  UserPaths user_paths;
+  bool scripted = false;          // driven by --script/--frames: no ini, no prompts that block
+  std::vector<std::string> recent_files;  // most recent first
+  std::string status_message;
+  double status_message_time = 0.0;  // seconds of application time it was set at
+  std::string error_message;         // shown in a modal until dismissed
+  bool quit_confirmed = false;       // the loop ends
+  FileDialogState file_dialog;
+  PendingDocumentAction pending_action;  // waits for the unsaved-changes prompt
+  bool unsaved_prompt_requested = false;
+  double time_seconds = 0.0;         // application time (fixed step when scripted)
+  double last_autosave_time = 0.0;
+  double autosave_interval = 120.0;  // seconds between autosaves of a dirty document
+  EvolutionStatusView evolution;
+
+  // --- documents and undo ---
+  /// Replaces the document (New/Open): clears history and selection, marks it saved.
+  void replaceDocument(Project document, std::string path);
+  /// Names the edit in progress; it becomes one undo entry when the frame ends.
+  void noteEdit(std::string label);
+  /// Ends a frame: turns the changes since the last entry into one undo entry, unless a
+  /// drag (`interaction_active`) is still going on. Refreshes validation after a change.
+  void commitPendingEdit(bool interaction_active);
+  void undo();
+  void redo();
+  bool canUndo() const { return undo_stack_.canUndo() || changedSinceCommit(); }
+  bool canRedo() const { return undo_stack_.canRedo(); }
+  const UndoStack& undoStack() const { return undo_stack_; }
+  /// The document differs from what was last opened or saved.
+  bool dirty() const { return dirty_; }
+  /// Records that the document was written to `path` as it is now.
+  void markSaved(std::string path);
+  /// Re-runs validation on the current document.
+  void revalidate();
+  /// Shows `message` in the status bar for a few seconds.
+  void setStatus(std::string message);
+
+ private:
+  bool changedSinceCommit() const;
+  UndoStack undo_stack_;
+  Project committed_;  // the document as of the newest undo entry
+  Project saved_;      // the document as of the last open/save
+  std::string pending_label_;
+  bool dirty_ = false;
+};
+
+/// Whether two documents differ in content (the camera view does not count).
+bool sameDocumentContent(const Project& a, const Project& b);
+
+}  // namespace gac::editor

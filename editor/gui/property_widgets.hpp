@@ -1,0 +1,25 @@
+#pragma once
+// Inspector rows for the model's value types (doubles, Vec3, AxisFlags, body names).
+// Each returns true when the user changed the value this frame.
+
+#include <string>
+
+#include <vector>
+
+#include "core/model/structure.hpp"
+
+namespace gac::editor::gui {
+
+bool editDouble(const char* label, double& value, float speed = 0.01f, double min = 0.0, double max = 0.0,
+                const char* format = "%.3f");
+bool editVec3(const char* label, Vec3& value, float speed = 0.01f, const char* format = "%.3f");
+bool editAxisFlags(const char* label, AxisFlags& flags);
+bool editInt(const char* label, int& value, int min, int max);
+/// A combo of the structure's bodies; with `allow_com`, "" is offered as "centre of mass".
+bool editBodyReference(const char* label, std::string& body, const Structure& structure, bool allow_com);
+/// A text field over a std::string.
+bool editText(const char* label, std::string& text);
+/// Problems in red, one per line, wrapped.
+void problemList(const std::vector<const Diagnostic*>& problems);
+
+}  // namespace gac::editor::gui

@@ -1,0 +1,194 @@
+// Modal dialogs: a file browser (Open / Save As / Import thesis folder), the unsaved
+// changes prompt, error messages and the shortcut reference.
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <filesystem>
+
+#include "core/io/project_files.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/gui/widgets.hpp"
+#include "editor/panels/panels.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const char* dialogTitle(FileDialogState::Purpose purpose) {
+  switch (purpose) {
+    case FileDialogState::Purpose::Open: return "Open project###FileDialog";
+    case FileDialogState::Purpose::SaveAs: return "Save project as###FileDialog";
+    case FileDialogState::Purpose::ImportFolder: return "Import thesis folder###FileDialog";
+  }
+  return "###FileDialog";
+}
+
+/// True for folders holding the thesis' Structure.xml.
+bool isThesisFolder(const fs::path& path) {
+  std::error_code error;
+  return fs::is_regular_file(path / "Structure.xml", error);
+}
+
+void acceptFileDialog(EditorState& state, const fs::path& chosen) {
+  FileDialogState& dialog = state.file_dialog;
+  switch (dialog.purpose) {
+    case FileDialogState::Purpose::Open:
+    case FileDialogState::Purpose::ImportFolder:
+      requestDocumentAction(state, {PendingDocumentAction::Kind::Open, chosen.string()});
+      break;
+    case FileDialogState::Purpose::SaveAs: saveDocument(state, chosen.string()); break;
+  }
+  ImGui::CloseCurrentPopup();
+}
+
+void drawFileDialog(EditorState& state) {
+  FileDialogState& dialog = state.file_dialog;
+  if (dialog.requested) {
+    ImGui::OpenPopup("###FileDialog");
+    dialog.requested = false;
+  }
+  ImGui::SetNextWindowSize(ImVec2(640, 460), ImGuiCond_Appearing);
+  if (!ImGui::BeginPopupModal(dialogTitle(dialog.purpose), nullptr)) return;
+  std::error_code error;
+  fs::path directory = dialog.directory.empty() ? fs::current_path(error) : fs::path(dialog.directory);
+  ImGui::SetNextItemWidth(-1);
+  std::string typed_directory = directory.string();
+  if (ImGui::InputText("##directory", &typed_directory, ImGuiInputTextFlags_EnterReturnsTrue)) dialog.directory = typed_directory;
+  if (gui::button("Up") && directory.has_parent_path()) dialog.directory = directory.parent_path().string();
+  ImGui::SameLine();
+  bool import = dialog.purpose == FileDialogState::Purpose::ImportFolder;
+  ImGui::TextDisabled(import ? "Folders with Structure.xml are thesis folders" : "Project files end in .gac.json");
+
+  ImGui::BeginChild("##entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2.2f), true);
+  std::vector<fs::directory_entry> entries;
+  for (const auto& entry : fs::directory_iterator(directory, fs::directory_options::skip_permission_denied, error))
+    entries.push_back(entry);
+  std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+    std::error_code e;
+    if (a.is_directory(e) != b.is_directory(e)) return a.is_directory(e);
+    return a.path().filename() < b.path().filename();
+  });
+  for (const auto& entry : entries) {
+    std::string name = entry.path().filename().string();
+    if (name.empty() || name[0] == '.') continue;
+    bool folder = entry.is_directory(error);
+    if (!folder && !io::isProjectJsonPath(entry.path())) continue;
+    std::string label = (folder ? "[dir] " : "      ") + name + (folder && isThesisFolder(entry.path()) ? "   (thesis)" : "");
+    if (ImGui::Selectable(label.c_str(), dialog.file_name == name, ImGuiSelectableFlags_AllowDoubleClick)) {
+      dialog.file_name = name;
+      if (ImGui::IsMouseDoubleClicked(0)) {
+        if (folder && !(import && isThesisFolder(entry.path()))) {
+          dialog.directory = entry.path().string();
+          dialog.file_name.clear();
+        } else {
+          acceptFileDialog(state, entry.path());
+        }
+      }
+    }
+  }
+  ImGui::EndChild();
+  ImGui::SetNextItemWidth(-220);
+  ImGui::InputText("##file", &dialog.file_name);
+  ImGui::SameLine();
+  const char* accept = dialog.purpose == FileDialogState::Purpose::SaveAs ? "Save" : (import ? "Import" : "Open");
+  if (gui::button(accept, ImVec2(100, 0)) && !dialog.file_name.empty()) {
+    fs::path chosen = fs::path(dialog.file_name).is_absolute() ? fs::path(dialog.file_name) : directory / dialog.file_name;
+    acceptFileDialog(state, chosen);
+  }
+  ImGui::SameLine();
+  if (gui::button("Cancel", ImVec2(100, 0))) ImGui::CloseCurrentPopup();
+  ImGui::EndPopup();
+}
+
+void drawUnsavedPrompt(EditorState& state) {
+  if (state.unsaved_prompt_requested) {
+    ImGui::OpenPopup("Unsaved changes");
+    state.unsaved_prompt_requested = false;
+  }
+  if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("\"%s\" has changes that are not saved.", windowTitle(state).c_str());
+  ImGui::Text("Save them first?");
+  ImGui::Spacing();
+  PendingDocumentAction action = state.pending_action;
+  if (gui::button("Save", ImVec2(110, 0))) {
+    ImGui::CloseCurrentPopup();
+    if (state.document_path.empty()) openFileDialog(state, FileDialogState::Purpose::SaveAs);
+    else if (saveDocument(state, state.document_path)) performDocumentAction(state, action);
+    state.pending_action = {};
+  }
+  ImGui::SameLine();
+  if (gui::button("Discard", ImVec2(110, 0))) {
+    ImGui::CloseCurrentPopup();
+    state.pending_action = {};
+    performDocumentAction(state, action);
+  }
+  ImGui::SameLine();
+  if (gui::button("Cancel", ImVec2(110, 0))) {
+    ImGui::CloseCurrentPopup();
+    state.pending_action = {};
+  }
+  ImGui::EndPopup();
+}
+
+void drawErrorMessage(EditorState& state) {
+  if (!state.error_message.empty() && !ImGui::IsPopupOpen("Problem")) ImGui::OpenPopup("Problem");
+  ImGui::SetNextWindowSizeConstraints(ImVec2(360, 0), ImVec2(900, 600));
+  if (!ImGui::BeginPopupModal("Problem", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::PushTextWrapPos(860);
+  ImGui::TextUnformatted(state.error_message.c_str());
+  ImGui::PopTextWrapPos();
+  if (gui::button("OK", ImVec2(120, 0))) {
+    state.error_message.clear();
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
+void drawAbout(EditorState& state) {
+  if (!state.show_about) return;
+  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
+  if (ImGui::Begin("About GAC Editor", &state.show_about, ImGuiWindowFlags_NoCollapse)) {
+    ImGui::TextUnformatted("GAC - Genetic Animation Creator");
+    ImGui::Separator();
+    const char* rows[][2] = {
+        {"Orbit", "drag in the viewport (left or right button)"},
+        {"Pan", "middle drag, or Shift + drag"},
+        {"Zoom", "mouse wheel"},
+        {"Camera", "arrows move, PgUp / PgDn raise and lower"},
+        {"Frame selection", "F"},
+        {"Gizmo", "W move, E rotate, R resize; Ctrl snaps while dragging"},
+        {"Select", "click; Ctrl+click adds a body"},
+        {"Undo / redo", "Ctrl+Z / Ctrl+Shift+Z or Ctrl+Y"},
+        {"Duplicate / mirror", "Ctrl+D / Ctrl+M"},
+        {"Delete", "Del"},
+        {"Key-pose", "K adds one at the time cursor; Esc leaves pose editing"},
+        {"Files", "Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S; drop a file on the window"},
+    };
+    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg)) {
+      for (auto& row : rows) {
+        ImGui::TableNextRow();
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(row[0]);
+        ImGui::TableNextColumn();
+        ImGui::TextUnformatted(row[1]);
+      }
+      ImGui::EndTable();
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace
+
+void drawDialogs(EditorState& state) {
+  drawFileDialog(state);
+  drawUnsavedPrompt(state);
+  drawErrorMessage(state);
+  drawAbout(state);
+}
+
+}  // namespace gac::editor

@@ -1,0 +1,93 @@
+// The main menu bar: File, Edit, Add, View, Debug, Help.
+
+#include <imgui.h>
+
+#include "editor/editor_actions.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/gui/widgets.hpp"
+#include "editor/panels/panels.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+void drawFileMenu(EditorState& state) {
+  if (!gui::beginMenu("File")) return;
+  if (gui::menuItem("New", "Ctrl+N")) requestDocumentAction(state, {PendingDocumentAction::Kind::New, ""});
+  if (gui::menuItem("Open...", "Ctrl+O")) openFileDialog(state, FileDialogState::Purpose::Open);
+  if (gui::beginMenu("Open Recent", !state.recent_files.empty())) {
+    for (const std::string& path : state.recent_files)
+      if (gui::menuItem(path.c_str())) requestDocumentAction(state, {PendingDocumentAction::Kind::Open, path});
+    ImGui::EndMenu();
+  }
+  if (gui::menuItem("Import thesis folder...")) openFileDialog(state, FileDialogState::Purpose::ImportFolder);
+  ImGui::Separator();
+  if (gui::menuItem("Save", "Ctrl+S")) saveOrAskForPath(state);
+  if (gui::menuItem("Save As...", "Ctrl+Shift+S")) openFileDialog(state, FileDialogState::Purpose::SaveAs);
+  ImGui::Separator();
+  if (gui::menuItem("Quit", "Ctrl+Q")) requestDocumentAction(state, {PendingDocumentAction::Kind::Quit, ""});
+  ImGui::EndMenu();
+}
+
+void drawEditMenu(EditorState& state) {
+  if (!gui::beginMenu("Edit")) return;
+  std::string undo = "Undo " + state.undoStack().undoLabel();
+  std::string redo = "Redo " + state.undoStack().redoLabel();
+  if (gui::menuItem((undo + "###Undo").c_str(), "Ctrl+Z", false, state.canUndo())) state.undo();
+  if (gui::menuItem((redo + "###Redo").c_str(), "Ctrl+Shift+Z", false, state.canRedo())) state.redo();
+  ImGui::Separator();
+  bool bodies = state.selection.kind == SelectionKind::Bodies;
+  if (gui::menuItem("Duplicate", "Ctrl+D", false, bodies)) duplicateSelectionAction(state);
+  if (gui::menuItem("Mirror left/right", "Ctrl+M", false, bodies)) mirrorSelectionAction(state);
+  if (gui::menuItem("Delete", "Del", false, state.selection.kind != SelectionKind::None)) deleteSelectionAction(state);
+  ImGui::EndMenu();
+}
+
+void drawAddMenu(EditorState& state) {
+  if (!gui::beginMenu("Add")) return;
+  if (gui::menuItem("Add box")) addBodyAction(state, BodyShape::Box);
+  if (gui::menuItem("Add sphere")) addBodyAction(state, BodyShape::Sphere);
+  ImGui::Separator();
+  if (gui::menuItem("Add hinge")) addHingeAction(state);
+  if (gui::menuItem("Add fixed joint")) addFixedJointAction(state);
+  ImGui::Separator();
+  if (gui::menuItem("Add key-pose")) addKeyPoseAction(state);
+  ImGui::EndMenu();
+}
+
+void drawViewMenu(EditorState& state) {
+  if (!gui::beginMenu("View")) return;
+  ImGui::MenuItem("Toolbar", nullptr, &state.show_toolbar);
+  ImGui::MenuItem("Outliner", nullptr, &state.show_outliner);
+  ImGui::MenuItem("Inspector", nullptr, &state.show_inspector);
+  ImGui::MenuItem("Timeline", nullptr, &state.show_timeline);
+  ImGui::MenuItem("Status bar", nullptr, &state.show_status_bar);
+  ImGui::Separator();
+  ImGui::MenuItem("Grid", nullptr, &state.show_grid);
+  ImGui::MenuItem("Joints", nullptr, &state.show_joints);
+  ImGui::MenuItem("Goals", nullptr, &state.show_goals);
+  ImGui::MenuItem("Centre of mass", nullptr, &state.show_com);
+  ImGui::Separator();
+  if (gui::menuItem("Frame selection", "F")) frameSelectionAction(state);
+  ImGui::EndMenu();
+}
+
+void drawHelpMenu(EditorState& state) {
+  if (!gui::beginMenu("Help")) return;
+  if (gui::menuItem("Keyboard shortcuts and about")) state.show_about = true;
+  ImGui::EndMenu();
+}
+
+}  // namespace
+
+void drawMenuBar(EditorState& state) {
+  if (!ImGui::BeginMainMenuBar()) return;
+  drawFileMenu(state);
+  drawEditMenu(state);
+  drawAddMenu(state);
+  drawViewMenu(state);
+  drawHelpMenu(state);
+  ImGui::EndMainMenuBar();
+}
+
+}  // namespace gac::editor

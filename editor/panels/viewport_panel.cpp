@@ -1,0 +1,546 @@
+// The viewport: camera control, picking, the move/rotate/resize gizmo, dragging goal
+// targets and their tolerance boxes, and 2-D overlays (joints, COM, axes, labels).
+// The shaded 3-D scene itself is drawn by SceneRenderer under this transparent window.
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "editor/edit/pose_targets.hpp"
+#include "editor/edit/structure_edits.hpp"
+#include "editor/editor_actions.hpp"
+#include "editor/panels/panels.hpp"
+#include "editor/viewport/picking.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+constexpr double kClickSlopPixels = 3.0;
+constexpr double kHandlePickPixels = 9.0;
+constexpr double kMoveSnap = 0.1;          // units
+constexpr double kRotateSnapDeg = 15.0;
+const ImU32 kAxisColours[3] = {IM_COL32(235, 80, 80, 255), IM_COL32(110, 210, 90, 255), IM_COL32(80, 140, 245, 255)};
+const ImU32 kHoverColour = IM_COL32(255, 225, 90, 255);
+const ImU32 kHingeColour = IM_COL32(250, 205, 70, 255);
+const ImU32 kFixedColour = IM_COL32(90, 215, 225, 255);
+const ImU32 kTargetColour = IM_COL32(120, 235, 140, 255);
+
+/// What the gizmo acts on this frame, and its handles' frame.
+struct GizmoTarget {
+  enum class Kind { None, Body, HingeAnchor, PoseTarget } kind = Kind::None;
+  Vec3 origin;
+  Vec3 axes[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+  GizmoMode mode = GizmoMode::Move;
+  std::size_t index = 0;   // body or hinge
+  std::string target_body; // pose target
+};
+
+struct ViewContext {
+  EditorState& state;
+  PixelRect rect;
+  ImDrawList* draw = nullptr;
+  double mouse_x = 0, mouse_y = 0;
+
+  bool toScreen(Vec3 p, ImVec2& out) const {
+    double x = 0, y = 0;
+    if (!state.camera.project(rect, p, x, y)) return false;
+    out = ImVec2(static_cast<float>(x), static_cast<float>(y));
+    return true;
+  }
+  Ray mouseRay() const { return state.camera.rayThroughPixel(rect, mouse_x, mouse_y); }
+  /// World length of the gizmo's handles: a constant size on screen.
+  double handleLength(Vec3 at) const { return length(at - state.camera.eye()) * 0.16; }
+};
+
+GizmoTarget currentGizmoTarget(EditorState& state) {
+  GizmoTarget gizmo;
+  Project& project = state.project;
+  if (state.active_pose.active()) {
+    if (auto target = findPoseTarget(project, state.active_pose, state.active_pose_body)) {
+      gizmo.kind = GizmoTarget::Kind::PoseTarget;
+      gizmo.origin = targetWorldPosition(project, *target);
+      gizmo.target_body = state.active_pose_body;
+      gizmo.mode = state.gizmo_mode == GizmoMode::Resize ? GizmoMode::Resize : GizmoMode::Move;
+    }
+    return gizmo;
+  }
+  if (const std::size_t* primary = state.selection.primaryBody()) {
+    const Body& body = project.structure.bodies[*primary];
+    gizmo.kind = GizmoTarget::Kind::Body;
+    gizmo.origin = body.position;
+    gizmo.index = *primary;
+    gizmo.mode = state.gizmo_mode;
+    if (gizmo.mode == GizmoMode::Resize) {  // sizes are along the body's own axes
+      Quat q = quatFromAngleAxis(body.orientation);
+      for (int axis = 0; axis < 3; ++axis) gizmo.axes[axis] = rotate(q, unitAxis(axis));
+    }
+  } else if (state.selection.kind == SelectionKind::Hinge) {
+    gizmo.kind = GizmoTarget::Kind::HingeAnchor;
+    gizmo.index = state.selection.joint;
+    gizmo.origin = project.structure.hinges[gizmo.index].anchor;
+    gizmo.mode = GizmoMode::Move;
+  }
+  return gizmo;
+}
+
+/// Points of the rotate ring about `axis` (screen space); false if mostly behind the eye.
+std::vector<ImVec2> ringPoints(const ViewContext& view, const GizmoTarget& gizmo, int axis, double radius) {
+  Vec3 normal = gizmo.axes[axis];
+  Vec3 u = normalize(cross(normal, std::abs(normal.y) < 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0}));
+  Vec3 v = cross(normal, u);
+  std::vector<ImVec2> points;
+  for (int i = 0; i <= 48; ++i) {
+    double angle = 2.0 * kPi * i / 48.0;
+    ImVec2 p;
+    if (view.toScreen(gizmo.origin + (u * std::cos(angle) + v * std::sin(angle)) * radius, p)) points.push_back(p);
+  }
+  return points;
+}
+
+/// The gizmo handle under the mouse, or -1.
+int hoveredHandle(const ViewContext& view, const GizmoTarget& gizmo) {
+  if (gizmo.kind == GizmoTarget::Kind::None) return -1;
+  double len = view.handleLength(gizmo.origin);
+  ImVec2 origin;
+  if (!view.toScreen(gizmo.origin, origin)) return -1;
+  int best = -1;
+  double best_distance = kHandlePickPixels;
+  for (int axis = 0; axis < 3; ++axis) {
+    double distance = 1e9;
+    if (gizmo.mode == GizmoMode::Rotate) {
+      auto points = ringPoints(view, gizmo, axis, len * 0.8);
+      for (std::size_t i = 1; i < points.size(); ++i)
+        distance = std::min(distance, distanceToSegment(view.mouse_x, view.mouse_y, points[i - 1].x, points[i - 1].y,
+                                                        points[i].x, points[i].y));
+    } else {
+      ImVec2 tip;
+      if (!view.toScreen(gizmo.origin + gizmo.axes[axis] * len, tip)) continue;
+      distance = distanceToSegment(view.mouse_x, view.mouse_y, origin.x, origin.y, tip.x, tip.y);
+    }
+    if (distance < best_distance) best_distance = distance, best = axis;
+  }
+  return best;
+}
+
+void drawGizmo(const ViewContext& view, const GizmoTarget& gizmo, int hovered, int dragging) {
+  if (gizmo.kind == GizmoTarget::Kind::None) return;
+  double len = view.handleLength(gizmo.origin);
+  ImVec2 origin;
+  if (!view.toScreen(gizmo.origin, origin)) return;
+  for (int axis = 0; axis < 3; ++axis) {
+    ImU32 colour = (axis == hovered || axis == dragging) ? kHoverColour : kAxisColours[axis];
+    if (gizmo.mode == GizmoMode::Rotate) {
+      auto points = ringPoints(view, gizmo, axis, len * 0.8);
+      if (points.size() > 1) view.draw->AddPolyline(points.data(), static_cast<int>(points.size()), colour, 0, 2.5f);
+      continue;
+    }
+    ImVec2 tip;
+    if (!view.toScreen(gizmo.origin + gizmo.axes[axis] * len, tip)) continue;
+    view.draw->AddLine(origin, tip, colour, 3.0f);
+    if (gizmo.mode == GizmoMode::Move) {
+      view.draw->AddCircleFilled(tip, 6.0f, colour);
+    } else {
+      view.draw->AddRectFilled(ImVec2(tip.x - 5, tip.y - 5), ImVec2(tip.x + 5, tip.y + 5), colour);
+    }
+  }
+  view.draw->AddCircleFilled(origin, 4.0f, IM_COL32(240, 240, 240, 255));
+}
+
+void drawArrowLine(const ViewContext& view, Vec3 a, Vec3 b, ImU32 colour, float thickness) {
+  ImVec2 pa, pb;
+  if (view.toScreen(a, pa) && view.toScreen(b, pb)) view.draw->AddLine(pa, pb, colour, thickness);
+}
+
+/// Hinge axes with their limit arcs, fixed joints as links between the bodies.
+void drawJoints(const ViewContext& view) {
+  const Structure& structure = view.state.project.structure;
+  for (std::size_t i = 0; i < structure.hinges.size(); ++i) {
+    const HingeJoint& hinge = structure.hinges[i];
+    bool selected = view.state.selection.kind == SelectionKind::Hinge && view.state.selection.joint == i;
+    ImU32 colour = selected ? kHoverColour : kHingeColour;
+    Vec3 axis = normalize(hinge.axis);
+    if (length(axis) == 0.0) continue;
+    double half = 0.45;
+    drawArrowLine(view, hinge.anchor - axis * half, hinge.anchor + axis * half, colour, selected ? 3.0f : 2.0f);
+    ImVec2 anchor;
+    if (view.toScreen(hinge.anchor, anchor)) view.draw->AddCircleFilled(anchor, selected ? 5.5f : 4.0f, colour);
+    if (!hinge.isLimited()) continue;
+    // The limit arc: in the plane across the axis, from the low to the high limit, with
+    // zero pointing from the anchor towards the child body.
+    Vec3 towards_child{0, -1, 0};
+    if (auto child = structure.findBody(hinge.body1)) towards_child = structure.bodies[*child].position - hinge.anchor;
+    Vec3 zero = towards_child - axis * dot(towards_child, axis);
+    zero = length(zero) > 1e-6 ? normalize(zero) : normalize(cross(axis, std::abs(axis.y) < 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0}));
+    Vec3 side = cross(axis, zero);
+    double radius = 0.35;
+    std::vector<ImVec2> arc;
+    ImVec2 centre = anchor;
+    arc.push_back(centre);
+    for (int step = 0; step <= 24; ++step) {
+      double angle = radians(hinge.limit_low_deg + (hinge.limit_high_deg - hinge.limit_low_deg) * step / 24.0);
+      ImVec2 p;
+      if (view.toScreen(hinge.anchor + (zero * std::cos(angle) + side * std::sin(angle)) * radius, p)) arc.push_back(p);
+    }
+    arc.push_back(centre);
+    view.draw->AddConvexPolyFilled(arc.data() + 1, static_cast<int>(arc.size()) - 2, IM_COL32(250, 205, 70, 40));
+    view.draw->AddPolyline(arc.data(), static_cast<int>(arc.size()), IM_COL32(250, 205, 70, 170), 0, 1.5f);
+  }
+  for (std::size_t i = 0; i < structure.fixed_joints.size(); ++i) {
+    const FixedJoint& joint = structure.fixed_joints[i];
+    auto a = structure.findBody(joint.body0), b = structure.findBody(joint.body1);
+    if (!a || !b) continue;
+    bool selected = view.state.selection.kind == SelectionKind::FixedJoint && view.state.selection.joint == i;
+    Vec3 pa = structure.bodies[*a].position, pb = structure.bodies[*b].position;
+    ImU32 colour = selected ? kHoverColour : kFixedColour;
+    drawArrowLine(view, pa, pb, colour, selected ? 3.0f : 2.0f);
+    ImVec2 middle;
+    if (view.toScreen((pa + pb) * 0.5, middle)) {
+      float s = selected ? 7.0f : 5.5f;
+      view.draw->AddQuadFilled(ImVec2(middle.x, middle.y - s), ImVec2(middle.x + s, middle.y), ImVec2(middle.x, middle.y + s),
+                               ImVec2(middle.x - s, middle.y), colour);
+    }
+  }
+}
+
+void drawCentreOfMass(const ViewContext& view) {
+  if (view.state.project.structure.bodies.empty()) return;
+  Vec3 com = centreOfMass(view.state.project.structure);
+  ImVec2 p, ground;
+  if (!view.toScreen(com, p)) return;
+  if (view.toScreen({com.x, 0.0, com.z}, ground))
+    view.draw->AddLine(p, ground, IM_COL32(255, 255, 255, 70), 1.0f);
+  view.draw->AddCircleFilled(p, 7.0f, IM_COL32(20, 20, 20, 220));
+  view.draw->PathArcTo(p, 7.0f, 0.0f, 1.5708f);
+  view.draw->PathLineTo(p);
+  view.draw->PathFillConvex(IM_COL32(255, 255, 255, 230));
+  view.draw->PathArcTo(p, 7.0f, 3.14159f, 4.7124f);
+  view.draw->PathLineTo(p);
+  view.draw->PathFillConvex(IM_COL32(255, 255, 255, 230));
+  view.draw->AddCircle(p, 7.0f, IM_COL32(255, 255, 255, 230), 0, 1.5f);
+}
+
+/// The twelve edges of the tolerance boxes (and target crosses) of the pose being edited.
+void drawPoseTargets(const ViewContext& view) {
+  EditorState& state = view.state;
+  if (!state.active_pose.active()) return;
+  for (const std::string& body : poseTargetBodies(state.project, state.active_pose)) {
+    auto target = findPoseTarget(state.project, state.active_pose, body);
+    if (!target) continue;
+    Vec3 centre = targetWorldPosition(state.project, *target);
+    Vec3 h = *target->tolerance;
+    bool active = body == state.active_pose_body;
+    ImU32 colour = active ? kHoverColour : kTargetColour;
+    Vec3 corners[8];
+    for (int i = 0; i < 8; ++i)
+      corners[i] = centre + Vec3{(i & 1) ? h.x : -h.x, (i & 2) ? h.y : -h.y, (i & 4) ? h.z : -h.z};
+    for (int i = 0; i < 8; ++i)
+      for (int bit : {1, 2, 4})
+        if (!(i & bit)) drawArrowLine(view, corners[i], corners[i | bit], colour, active ? 2.0f : 1.2f);
+    ImVec2 p;
+    if (view.toScreen(centre, p)) {
+      view.draw->AddLine(ImVec2(p.x - 5, p.y), ImVec2(p.x + 5, p.y), colour, 1.5f);
+      view.draw->AddLine(ImVec2(p.x, p.y - 5), ImVec2(p.x, p.y + 5), colour, 1.5f);
+      // A line from where the body starts to its target shows the movement asked for.
+      ImVec2 start;
+      if (view.toScreen(startPosition(state.project, body), start))
+        view.draw->AddLine(start, p, IM_COL32(120, 235, 140, 110), 1.0f);
+      if (body.empty()) view.draw->AddText(ImVec2(p.x + 8, p.y - 8), colour, "COM target");
+    }
+  }
+}
+
+/// The world axes in the bottom-left corner, turning with the camera.
+void drawAxisTriad(const ViewContext& view) {
+  ImVec2 centre(static_cast<float>(view.rect.x + 42), static_cast<float>(view.rect.y + view.rect.height - 42));
+  const char* names[3] = {"X", "Y", "Z"};
+  Vec3 right = view.state.camera.right(), up = view.state.camera.up();
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 a = unitAxis(axis);
+    ImVec2 tip(centre.x + static_cast<float>(dot(a, right) * 28.0), centre.y - static_cast<float>(dot(a, up) * 28.0));
+    view.draw->AddLine(centre, tip, kAxisColours[axis], 2.5f);
+    view.draw->AddText(ImVec2(tip.x - 4, tip.y - 8), kAxisColours[axis], names[axis]);
+  }
+}
+
+void drawViewportCaption(const ViewContext& view) {
+  EditorState& state = view.state;
+  char text[256];
+  const char* mode = state.gizmo_mode == GizmoMode::Move ? "Move (W)" : state.gizmo_mode == GizmoMode::Rotate ? "Rotate (E)" : "Resize (R)";
+  if (state.active_pose.kind == PoseRef::Kind::Final)
+    std::snprintf(text, sizeof text, "Final pose at %.2f s: drag a body to set where it must end", state.project.task.duration());
+  else if (state.active_pose.kind == PoseRef::Kind::KeyPose)
+    std::snprintf(text, sizeof text, "Key-pose %zu at %.2f s: drag a body to set its target", state.active_pose.index + 1,
+                  poseTime(state.project.task, state.active_pose));
+  else
+    std::snprintf(text, sizeof text, "Perspective  |  %s  |  F frame  |  drag: orbit, middle/shift: pan, wheel: zoom", mode);
+  ImVec2 at(static_cast<float>(view.rect.x + 10), static_cast<float>(view.rect.y + 8));
+  view.draw->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 160), text);
+  view.draw->AddText(at, IM_COL32(230, 232, 236, 230), text);
+}
+
+/// The body (or COM, "") whose ghost or body the ray hits in the pose being edited.
+std::optional<std::string> pickInPose(EditorState& state, const Ray& ray) {
+  std::optional<std::string> best;
+  double best_distance = 1e30;
+  for (const std::string& name : poseTargetBodies(state.project, state.active_pose)) {
+    auto target = findPoseTarget(state.project, state.active_pose, name);
+    Vec3 at = targetWorldPosition(state.project, *target);
+    std::optional<double> t;
+    if (name.empty()) {
+      t = intersectSphere(ray, at, 0.25);
+    } else if (auto index = state.project.structure.findBody(name)) {
+      Body ghost = state.project.structure.bodies[*index];
+      ghost.position = at;
+      t = intersectBody(ray, ghost);
+    }
+    if (t && *t < best_distance) best_distance = *t, best = name;
+  }
+  if (auto hit = pickBody(ray, state.project.structure); hit && hit->distance < best_distance)
+    best = state.project.structure.bodies[hit->body].name;
+  return best;
+}
+
+/// The hinge whose anchor is under the mouse, if any.
+std::optional<std::size_t> pickHingeAnchor(const ViewContext& view) {
+  const auto& hinges = view.state.project.structure.hinges;
+  for (std::size_t i = 0; i < hinges.size(); ++i) {
+    ImVec2 p;
+    if (view.toScreen(hinges[i].anchor, p) && std::hypot(p.x - view.mouse_x, p.y - view.mouse_y) < 7.0) return i;
+  }
+  return std::nullopt;
+}
+
+void beginGizmoDrag(ViewContext& view, const GizmoTarget& gizmo, int axis) {
+  EditorState& state = view.state;
+  ViewportDrag& drag = state.viewport_drag;
+  Ray ray = view.mouseRay();
+  drag.axis = axis;
+  drag.start_mouse_x = view.mouse_x, drag.start_mouse_y = view.mouse_y;
+  drag.start_position = gizmo.origin;
+  drag.body = gizmo.index;
+  drag.hinge_anchor = gizmo.kind == GizmoTarget::Kind::HingeAnchor;
+  drag.start_parameter = axisParameterUnderRay(ray, gizmo.origin, gizmo.axes[axis], state.camera.forward()).value_or(0.0);
+  if (gizmo.kind == GizmoTarget::Kind::PoseTarget) {
+    auto target = findPoseTarget(state.project, state.active_pose, gizmo.target_body);
+    drag.target_body = gizmo.target_body;
+    drag.start_size = *target->tolerance;
+    drag.kind = gizmo.mode == GizmoMode::Resize ? ViewportDragKind::ToleranceResize : ViewportDragKind::TargetMove;
+    drag.target_on_axis = true;
+    return;
+  }
+  if (gizmo.kind == GizmoTarget::Kind::HingeAnchor) {
+    drag.kind = ViewportDragKind::GizmoMove;
+    return;
+  }
+  const Body& body = state.project.structure.bodies[gizmo.index];
+  drag.start_orientation = body.orientation;
+  drag.start_size = body.shape == BodyShape::Sphere ? Vec3{body.radius, body.radius, body.radius} : body.half_extents;
+  if (gizmo.mode == GizmoMode::Move) drag.kind = ViewportDragKind::GizmoMove;
+  if (gizmo.mode == GizmoMode::Resize) drag.kind = ViewportDragKind::GizmoResize;
+  if (gizmo.mode == GizmoMode::Rotate) {
+    drag.kind = ViewportDragKind::GizmoRotate;
+    drag.start_direction = directionInRotationPlane(ray, gizmo.origin, gizmo.axes[axis]).value_or(Vec3{1, 0, 0});
+  }
+}
+
+void continueDrag(ViewContext& view, const GizmoTarget& gizmo) {
+  EditorState& state = view.state;
+  ViewportDrag& drag = state.viewport_drag;
+  ImGuiIO& io = ImGui::GetIO();
+  bool snapping = state.snap != io.KeyCtrl;
+  Ray ray = view.mouseRay();
+  Vec3 forward = state.camera.forward();
+  Vec3 axis = gizmo.axes[drag.axis];
+  auto along_axis = [&]() -> std::optional<double> {
+    auto parameter = axisParameterUnderRay(ray, drag.start_position, axis, forward);
+    if (!parameter) return std::nullopt;
+    double delta = *parameter - drag.start_parameter;
+    return snapping ? snap(delta, kMoveSnap) : delta;
+  };
+  Structure& structure = state.project.structure;
+  switch (drag.kind) {
+    case ViewportDragKind::Orbit: state.camera.orbit(io.MouseDelta.x, io.MouseDelta.y); break;
+    case ViewportDragKind::Pan: state.camera.pan(io.MouseDelta.x, io.MouseDelta.y, view.rect.height); break;
+    case ViewportDragKind::GizmoMove:
+      if (auto delta = along_axis()) {
+        if (drag.hinge_anchor && drag.body < structure.hinges.size()) {
+          structure.hinges[drag.body].anchor = drag.start_position + axis * *delta;
+          state.noteEdit("Move hinge anchor");
+        } else if (drag.body < structure.bodies.size()) {
+          structure.bodies[drag.body].position = drag.start_position + axis * *delta;
+          state.noteEdit("Move " + structure.bodies[drag.body].name);
+        }
+      }
+      break;
+    case ViewportDragKind::GizmoResize:
+      if (auto delta = along_axis(); delta && drag.body < structure.bodies.size()) {
+        Body& body = structure.bodies[drag.body];
+        double size = std::max(0.02, component(drag.start_size, drag.axis) + *delta);
+        if (body.shape == BodyShape::Sphere) body.radius = size;
+        else component(body.half_extents, drag.axis) = size;
+        state.noteEdit("Resize " + body.name);
+      }
+      break;
+    case ViewportDragKind::GizmoRotate:
+      if (auto direction = directionInRotationPlane(ray, drag.start_position, axis); direction && drag.body < structure.bodies.size()) {
+        double angle = degrees(signedAngle(drag.start_direction, *direction, axis));
+        if (snapping) angle = snap(angle, kRotateSnapDeg);
+        Quat turned = quatFromAngleAxis({angle, axis}) * quatFromAngleAxis(drag.start_orientation);
+        structure.bodies[drag.body].orientation = angleAxisFromQuat(turned);
+        state.noteEdit("Rotate " + structure.bodies[drag.body].name);
+      }
+      break;
+    case ViewportDragKind::TargetMove: {
+      std::optional<Vec3> world;
+      if (drag.target_on_axis) {
+        if (auto delta = along_axis()) world = drag.start_position + axis * *delta;
+      } else if (auto hit = pointOnViewPlane(ray, drag.start_point, forward)) {
+        Vec3 moved = drag.start_position + (*hit - drag.start_point);
+        if (snapping)
+          for (int i = 0; i < 3; ++i) component(moved, i) = snap(component(moved, i), kMoveSnap);
+        world = moved;
+      }
+      if (world) {
+        PoseTarget target = ensurePoseTarget(state.project, state.active_pose, drag.target_body);
+        setTargetWorldPosition(state.project, target, *world);
+        state.noteEdit("Move target");
+      }
+      break;
+    }
+    case ViewportDragKind::ToleranceResize:
+      if (auto delta = along_axis()) {
+        if (auto target = findPoseTarget(state.project, state.active_pose, drag.target_body)) {
+          component(*target->tolerance, drag.axis) = std::max(0.0, component(drag.start_size, drag.axis) + *delta);
+          state.noteEdit("Resize tolerance box");
+        }
+      }
+      break;
+    case ViewportDragKind::None:
+    case ViewportDragKind::Pending: break;
+  }
+}
+
+/// A press that did not become a drag: select what is under the mouse.
+void clickAt(ViewContext& view) {
+  EditorState& state = view.state;
+  bool add = ImGui::GetIO().KeyCtrl || ImGui::GetIO().KeyShift;
+  Ray ray = view.mouseRay();
+  if (state.active_pose.active()) {
+    if (auto name = pickInPose(state, ray)) {
+      state.active_pose_body = *name;
+      if (auto index = state.project.structure.findBody(*name)) state.selection.selectBody(*index);
+      else state.selection.clear();
+    } else {
+      state.active_pose_body.clear();
+      state.selection.clear();
+    }
+    return;
+  }
+  if (auto hinge = pickHingeAnchor(view)) {
+    state.selection.selectHinge(*hinge);
+    return;
+  }
+  if (auto hit = pickBody(ray, state.project.structure)) selectBodyAction(state, hit->body, add);
+  else if (!add) state.selection.clear();
+}
+
+void handleMouse(ViewContext& view, const GizmoTarget& gizmo, bool hovered, int hovered_axis) {
+  EditorState& state = view.state;
+  ViewportDrag& drag = state.viewport_drag;
+  ImGuiIO& io = ImGui::GetIO();
+  if (hovered && io.MouseWheel != 0.0f) state.camera.zoom(io.MouseWheel);
+
+  bool left_pressed = hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Left);
+  bool right_pressed = hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Right);
+  bool middle_pressed = hovered && ImGui::IsMouseClicked(ImGuiMouseButton_Middle);
+  if (drag.kind == ViewportDragKind::None) {
+    if (left_pressed && hovered_axis >= 0) {
+      beginGizmoDrag(view, gizmo, hovered_axis);
+    } else if (left_pressed) {
+      drag = {};
+      drag.kind = ViewportDragKind::Pending;
+      drag.start_mouse_x = view.mouse_x, drag.start_mouse_y = view.mouse_y;
+      if (state.active_pose.active() && !io.KeyShift) {
+        if (auto name = pickInPose(state, view.mouseRay())) {
+          drag.pressed_on_body = true;
+          drag.target_body = *name;
+          auto existing = findPoseTarget(state.project, state.active_pose, *name);
+          drag.start_position = existing ? targetWorldPosition(state.project, *existing) : startPosition(state.project, *name);
+          drag.start_point = pointOnViewPlane(view.mouseRay(), drag.start_position, state.camera.forward()).value_or(drag.start_position);
+        }
+      }
+    } else if (right_pressed) {
+      drag = {};
+      drag.kind = ViewportDragKind::Orbit;
+    } else if (middle_pressed) {
+      drag = {};
+      drag.kind = ViewportDragKind::Pan;
+    }
+    return;
+  }
+
+  bool any_down = io.MouseDown[0] || io.MouseDown[1] || io.MouseDown[2];
+  if (drag.kind == ViewportDragKind::Pending) {
+    double moved = std::hypot(view.mouse_x - drag.start_mouse_x, view.mouse_y - drag.start_mouse_y);
+    if (!io.MouseDown[0]) {
+      clickAt(view);
+      drag = {};
+      return;
+    }
+    if (moved < kClickSlopPixels) return;
+    if (drag.pressed_on_body) {
+      drag.kind = ViewportDragKind::TargetMove;
+      drag.target_on_axis = false;
+      state.active_pose_body = drag.target_body;
+      if (auto index = state.project.structure.findBody(drag.target_body)) state.selection.selectBody(*index);
+    } else {
+      drag.kind = io.KeyShift ? ViewportDragKind::Pan : ViewportDragKind::Orbit;
+    }
+  }
+  if (!any_down) {
+    drag = {};
+    return;
+  }
+  continueDrag(view, gizmo);
+}
+
+}  // namespace
+
+void drawViewportPanel(EditorState& state) {
+  const PixelRect& rect = state.viewport_rect;
+  ImGui::SetNextWindowPos(ImVec2(static_cast<float>(rect.x), static_cast<float>(rect.y)));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(rect.width), static_cast<float>(rect.height)));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(0, 0));
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowBorderSize, 0.0f);
+  ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoBackground | ImGuiWindowFlags_NoMove |
+                           ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus |
+                           ImGuiWindowFlags_NoScrollWithMouse;
+  ImGui::Begin("Viewport", nullptr, flags);
+  ImGui::PopStyleVar(2);
+  ImGui::InvisibleButton("##viewport", ImVec2(static_cast<float>(rect.width), static_cast<float>(rect.height)),
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight |
+                             ImGuiButtonFlags_MouseButtonMiddle);
+  bool hovered = ImGui::IsItemHovered();
+
+  ViewContext view{state, rect, ImGui::GetWindowDrawList(), ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y};
+  GizmoTarget gizmo = currentGizmoTarget(state);
+  int hovered_axis = hovered && state.viewport_drag.kind == ViewportDragKind::None ? hoveredHandle(view, gizmo) : -1;
+  handleMouse(view, gizmo, hovered, hovered_axis);
+  gizmo = currentGizmoTarget(state);  // the drag may have moved it
+
+  if (state.show_joints) drawJoints(view);
+  if (state.show_com) drawCentreOfMass(view);
+  if (state.show_goals) drawPoseTargets(view);
+  bool gizmo_dragging = state.viewport_drag.kind != ViewportDragKind::None &&
+                        state.viewport_drag.kind != ViewportDragKind::Pending &&
+                        state.viewport_drag.kind != ViewportDragKind::Orbit && state.viewport_drag.kind != ViewportDragKind::Pan;
+  drawGizmo(view, gizmo, hovered_axis, gizmo_dragging ? state.viewport_drag.axis : -1);
+  drawAxisTriad(view);
+  drawViewportCaption(view);
+  ImGui::End();
+}
+
+}  // namespace gac::editor

@@ -1,0 +1,31 @@
+#include "editor/render/screenshot.hpp"
+
+#include <epoxy/gl.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <vector>
+
+#include "editor/files/atomic_write.hpp"
+
+namespace gac::editor {
+
+bool saveFramebufferPng(const std::string& path, int width, int height, std::string& error) {
+  std::vector<unsigned char> pixels(static_cast<std::size_t>(width) * static_cast<std::size_t>(height) * 3);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, pixels.data());
+  // GL's first row is the bottom one; PNG's is the top one.
+  std::vector<unsigned char> flipped(pixels.size());
+  std::size_t row_bytes = static_cast<std::size_t>(width) * 3;
+  for (int row = 0; row < height; ++row)
+    std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>(row_bytes * static_cast<std::size_t>(height - 1 - row)),
+                row_bytes, flipped.begin() + static_cast<std::ptrdiff_t>(row_bytes * static_cast<std::size_t>(row)));
+  std::string temporary = temporaryPathFor(path);
+  if (!stbi_write_png(temporary.c_str(), width, height, 3, flipped.data(), static_cast<int>(row_bytes))) {
+    error = "cannot write screenshot " + path;
+    return false;
+  }
+  return replaceFile(temporary, path, error);
+}
+
+}  // namespace gac::editor

@@ -1,0 +1,22 @@
+#include "editor/script/widget_registry.hpp"
+
+namespace gac::editor {
+
+std::string visibleLabel(std::string_view label) {
+  auto hashes = label.find("##");
+  return std::string(label.substr(0, hashes));
+}
+
+void WidgetRegistry::record(std::string_view label, double min_x, double min_y, double max_x, double max_y) {
+  std::string visible = visibleLabel(label);
+  if (visible.empty() || max_x <= min_x || max_y <= min_y) return;
+  rects_[visible] = {min_x, min_y, max_x, max_y, frame_};
+}
+
+std::optional<WidgetRect> WidgetRegistry::find(const std::string& label) const {
+  auto found = rects_.find(label);
+  if (found == rects_.end()) return std::nullopt;
+  return found->second;
+}
+
+}  // namespace gac::editor

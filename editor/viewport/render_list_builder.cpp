@@ -1,0 +1,82 @@
+#include "editor/viewport/render_list_builder.hpp"
+
+#include <algorithm>
+
+#include "editor/edit/pose_targets.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+MeshInstance instanceOf(const Body& body, Vec3 position, Quat orientation) {
+  MeshInstance instance;
+  instance.mesh = body.shape == BodyShape::Sphere ? MeshKind::Sphere : MeshKind::Box;
+  instance.position = position;
+  instance.orientation = orientation;
+  instance.half_size = body.shape == BodyShape::Sphere ? Vec3{body.radius, body.radius, body.radius} : body.half_extents;
+  instance.colour = {body.colour.r, body.colour.g, body.colour.b, 1.0f};
+  return instance;
+}
+
+void addPoseGhosts(const EditorState& state, RenderList& list) {
+  // findPoseTarget hands out pointers into a project; a copy keeps the state const.
+  Project project = state.project;
+  for (const std::string& body : poseTargetBodies(project, state.active_pose)) {
+    auto target = findPoseTarget(project, state.active_pose, body);
+    if (!target) continue;
+    Vec3 at = targetWorldPosition(project, *target);
+    bool active = body == state.active_pose_body;
+    if (body.empty()) {
+      MeshInstance marker;
+      marker.mesh = MeshKind::Sphere;
+      marker.position = at;
+      marker.half_size = {0.12, 0.12, 0.12};
+      marker.colour = {0.47f, 0.92f, 0.55f, 1.0f};
+      marker.lit = false;
+      list.instances.push_back(marker);
+    } else if (auto index = project.structure.findBody(body)) {
+      const Body& original = project.structure.bodies[*index];
+      MeshInstance ghost = instanceOf(original, at, quatFromAngleAxis(original.orientation));
+      ghost.colour.a = active ? 0.55f : 0.38f;
+      list.instances.push_back(ghost);
+    }
+    Vec3 tolerance = *target->tolerance;
+    if (tolerance.x > 0 || tolerance.y > 0 || tolerance.z > 0) {
+      MeshInstance box;
+      box.mesh = MeshKind::Box;
+      box.position = at;
+      box.half_size = {std::max(tolerance.x, 0.002), std::max(tolerance.y, 0.002), std::max(tolerance.z, 0.002)};
+      box.colour = active ? RgbaColour{1.0f, 0.85f, 0.35f, 0.18f} : RgbaColour{0.47f, 0.92f, 0.55f, 0.14f};
+      box.lit = false;
+      list.instances.push_back(box);
+    }
+  }
+}
+
+}  // namespace
+
+RenderList buildRenderList(const EditorState& state, const std::vector<BodyPlacement>* placements) {
+  RenderList list;
+  list.show_grid = state.show_grid;
+  list.show_ground = state.project.scene.has_ground;
+  const auto& bodies = state.project.structure.bodies;
+  bool use_placements = placements && placements->size() == bodies.size();
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    const Body& body = bodies[i];
+    Vec3 position = use_placements ? (*placements)[i].position : body.position;
+    Quat orientation = use_placements ? (*placements)[i].orientation : quatFromAngleAxis(body.orientation);
+    MeshInstance instance = instanceOf(body, position, orientation);
+    instance.outlined = state.selection.hasBody(i);
+    if (state.active_pose.active()) {
+      // While a pose is edited, the start pose is dimmed so the targets stand out.
+      instance.colour.r *= 0.75f, instance.colour.g *= 0.75f, instance.colour.b *= 0.75f;
+    }
+    list.instances.push_back(instance);
+    double radius = body.shape == BodyShape::Sphere ? body.radius : std::max(body.half_extents.x, body.half_extents.z);
+    list.shadows.push_back({position, radius});
+  }
+  if (state.active_pose.active() && state.show_goals) addPoseGhosts(state, list);
+  return list;
+}
+
+}  // namespace gac::editor
