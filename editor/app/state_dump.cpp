@@ -52,7 +52,15 @@ void writeHistory(JsonWriter& json, const EditorState& state) {
   json.value("problem_count", state.diagnostics.items().size());
 }
 
-void writeStructure(JsonWriter& json, const Structure& structure) {
+/// Where a world point is in the window (pixels), so scripts can click or drag it.
+void writeScreenPosition(JsonWriter& json, const EditorState& state, Vec3 point) {
+  double x = 0, y = 0;
+  if (state.camera.project(state.viewport_rect, point, x, y)) json.value("screen", Vec3{x, y, 0.0});
+  else json.null("screen");
+}
+
+void writeStructure(JsonWriter& json, const EditorState& state) {
+  const Structure& structure = state.project.structure;
   json.beginArray("bodies");
   for (const Body& body : structure.bodies) {
     json.beginObject();
@@ -65,6 +73,7 @@ void writeStructure(JsonWriter& json, const Structure& structure) {
     json.value("radius", body.radius);
     json.value("mass", body.mass);
     json.value("colour", Vec3{body.colour.r, body.colour.g, body.colour.b});
+    writeScreenPosition(json, state, body.position);
     json.endObject();
   }
   json.endArray();
@@ -143,7 +152,7 @@ std::string stateDumpJson(const EditorState& state) {
   writeEvolution(json, state);
   writeSelection(json, state);
   writeHistory(json, state);
-  writeStructure(json, state.project.structure);
+  writeStructure(json, state);
   writeGoals(json, state.project.task);
   writeCamera(json, state.camera);
   json.endObject();

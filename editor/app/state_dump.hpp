@@ -3,7 +3,8 @@
 // (always present): body_count, joint_count, hinge_count, fixed_joint_count,
 // key_pose_count, position_goal_count, generation, best_fitness, evolution_running,
 // selected, selected_kind, dirty, undo_count, redo_count, document_path; then detail
-// sections (bodies, hinges, fixed_joints, key_poses, position_goals, camera, ...).
+// sections (bodies with their window position "screen" [x, y, 0], hinges, fixed_joints,
+// key_poses, position_goals, camera, ...).
 // New features add a section function in state_dump.cpp; keys are never renamed.
 
 #include <string>

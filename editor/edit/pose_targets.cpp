@@ -23,7 +23,8 @@ std::size_t addKeyPose(Task& task, double time) {
   auto at = std::find_if(poses.begin(), poses.end(), [&](const KeyPose& pose) { return pose.time > time; });
   KeyPose pose;
   pose.time = time;
-  return static_cast<std::size_t>(poses.insert(at, pose) - poses.begin());
+  auto inserted = poses.insert(at, pose);
+  return static_cast<std::size_t>(inserted - poses.begin());
 }
 
 double poseTime(const Task& task, const PoseRef& pose) {

@@ -3,6 +3,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "editor/gui/widgets.hpp"
+
 namespace gac::editor::gui {
 
 bool editDouble(const char* label, double& value, float speed, double min, double max, const char* format) {
@@ -46,7 +48,11 @@ bool editBodyReference(const char* label, std::string& body, const Structure& st
   return changed;
 }
 
-bool editText(const char* label, std::string& text) { return ImGui::InputText(label, &text); }
+bool editText(const char* label, std::string& text) {
+  bool changed = ImGui::InputText(label, &text);
+  recordLastItem(label);
+  return changed;
+}
 
 void problemList(const std::vector<const Diagnostic*>& problems) {
   if (problems.empty()) return;

@@ -102,9 +102,13 @@ ScriptFrameActions ScriptPlayer::beginFrame(ImGuiIO& io, const WidgetRegistry& r
       break;
     }
     case ScriptCommandKind::Key:
-      held_keys_ = command.key;
-      io.KeysDown[command.key.key] = true;
-      finishCommand();  // released at the start of the next frame
+      // Down for one frame, up for the next, so that a repeated key is pressed again.
+      if (step_++ == 0) {
+        held_keys_ = command.key;
+        io.KeysDown[command.key.key] = true;
+      } else {
+        finishCommand();
+      }
       break;
     case ScriptCommandKind::Type:
       io.AddInputCharactersUTF8(command.text.c_str());

@@ -1,0 +1,57 @@
+#!/usr/bin/env bash
+# Shared helpers of the editor's GUI tests. Each test is `bash TEST.sh EDITOR PROBE WORKDIR`.
+set -euo pipefail
+EDITOR="$1"
+PROBE="$2"
+WORK="$3"
+rm -rf "$WORK"
+mkdir -p "$WORK"
+
+fail() {
+  echo "FAIL: $*" >&2
+  exit 1
+}
+
+# run_editor ARGS...: gac-editor under Xvfb at 1280x720; sets EXIT_CODE, keeps stderr in
+# $WORK/stderr.txt and fails on the ImGui OpenGL backend's silent shader errors.
+run_editor() {
+  EXIT_CODE=0
+  xvfb-run -a -s "-screen 0 1280x720x24" "$EDITOR" "$@" 2>"$WORK/stderr.txt" || EXIT_CODE=$?
+  cat "$WORK/stderr.txt" >&2
+  if grep -q "ERROR: ImGui_ImplOpenGL3" "$WORK/stderr.txt"; then fail "the ImGui OpenGL3 backend reported an error"; fi
+}
+
+# expect_success ARGS...: run_editor, which must exit 0.
+expect_success() {
+  run_editor "$@"
+  [ "$EXIT_CODE" -eq 0 ] || fail "gac-editor $* exited with $EXIT_CODE"
+}
+
+# dump_value DUMP KEY: the value of a top-level key of a --dump-state file (one line).
+dump_value() {
+  grep -m1 "^  \"$2\": " "$1" | sed -e "s/^  \"$2\": //" -e 's/,$//'
+}
+
+# expect_dump DUMP KEY VALUE
+expect_dump() {
+  local actual
+  actual="$(dump_value "$1" "$2")"
+  [ "$actual" = "$3" ] || fail "$2 is '$actual' in $1, expected '$3'"
+}
+
+# body_field DUMP BODY FIELD: a field of the named body in the dump's "bodies" list.
+body_field() {
+  awk -v body="\"name\": \"$2\"" -v field="\"$3\": " '
+    index($0, body) { found = 1 }
+    found && index($0, field) { sub(/^ *"[a-z_]+": /, ""); sub(/,$/, ""); print; exit }' "$1"
+}
+
+# body_screen DUMP BODY: "X Y" of the body's centre in the window, whole pixels.
+body_screen() {
+  body_field "$1" "$2" screen | tr -d '[],' | awk '{ printf "%d %d\n", $1, $2 }'
+}
+
+# probe PNG X0 Y0 X1 Y1 CHECKS...: png_probe, failing the test with its message.
+probe() {
+  "$PROBE" "$@" || fail "pixel check failed: $*"
+}

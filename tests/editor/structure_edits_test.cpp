@@ -1,0 +1,155 @@
+#include "editor/edit/structure_edits.hpp"
+
+#include <gtest/gtest.h>
+
+namespace gac::editor {
+namespace {
+
+Body box(const std::string& name, Vec3 position) {
+  Body body;
+  body.name = name;
+  body.position = position;
+  return body;
+}
+
+TEST(StructureEdits, AddedBodiesGetFreshNamesAndTouchTheirNeighbour) {
+  Project project;
+  std::size_t first = addBody(project, BodyShape::Box, std::nullopt);
+  std::size_t second = addBody(project, BodyShape::Sphere, first);
+  const auto& bodies = project.structure.bodies;
+  EXPECT_EQ(bodies[first].name, "Box1");
+  EXPECT_EQ(bodies[second].name, "Sphere1");
+  EXPECT_DOUBLE_EQ(bodies[first].position.y, 0.5);  // resting on the ground
+  EXPECT_DOUBLE_EQ(bodies[second].position.x, bodies[first].position.x + 0.5 + 0.5);
+  EXPECT_EQ(addBody(project, BodyShape::Box, std::nullopt), 2u);
+  EXPECT_EQ(bodies[2].name, "Box2");
+}
+
+TEST(StructureEdits, HingeJoinsTwoBodiesOnceAndIsControlled) {
+  Project project;
+  project.structure.bodies = {box("A", {0, 1, 0}), box("B", {2, 1, 0})};
+  std::string error;
+  auto hinge = addHinge(project, 0, 1, error);
+  ASSERT_TRUE(hinge) << error;
+  const HingeJoint& h = project.structure.hinges[*hinge];
+  EXPECT_EQ(h.body0, "A");
+  EXPECT_EQ(h.body1, "B");
+  EXPECT_DOUBLE_EQ(h.anchor.x, 1.0);
+  EXPECT_NEAR(std::abs(h.axis.z), 1.0, 1e-12);  // across the line from A to B
+  EXPECT_EQ(project.task.controlled_joints, std::vector<std::string>{h.name});
+  EXPECT_FALSE(addHinge(project, 1, 0, error));
+  EXPECT_NE(error.find("already joined"), std::string::npos);
+  EXPECT_FALSE(addFixedJoint(project, 0, 0, error));
+}
+
+TEST(StructureEdits, RenameFollowsIntoJointsAndGoals) {
+  Project project;
+  project.structure.bodies = {box("A", {}), box("B", {1, 0, 0})};
+  std::string error;
+  addHinge(project, 0, 1, error);
+  PositionGoal goal;
+  goal.body = "B";
+  project.task.body_position_goals.push_back(goal);
+  project.task.energy_weights["B"] = 2.0;
+  EXPECT_TRUE(renameBody(project, 1, "Foot"));
+  EXPECT_EQ(project.structure.hinges[0].body1, "Foot");
+  EXPECT_EQ(project.task.body_position_goals[0].body, "Foot");
+  EXPECT_EQ(project.task.energy_weights.at("Foot"), 2.0);
+  EXPECT_FALSE(renameBody(project, 1, "A"));
+  EXPECT_FALSE(renameBody(project, 1, ""));
+  EXPECT_TRUE(renameHinge(project, 0, "Ankle"));
+  EXPECT_EQ(project.task.controlled_joints[0], "Ankle");
+}
+
+TEST(StructureEdits, DeletingABodyRemovesWhatReferredToIt) {
+  Project project;
+  project.structure.bodies = {box("A", {}), box("B", {1, 0, 0}), box("C", {2, 0, 0})};
+  std::string error;
+  addHinge(project, 0, 1, error);
+  addFixedJoint(project, 1, 2, error);
+  KeyPose pose;
+  pose.targets.push_back({"B", true, {}, {}, {}});
+  pose.targets.push_back({"C", true, {}, {}, {}});
+  project.task.key_poses.push_back(pose);
+  deleteBodies(project, {1});
+  EXPECT_EQ(project.structure.bodies.size(), 2u);
+  EXPECT_TRUE(project.structure.hinges.empty());
+  EXPECT_TRUE(project.structure.fixed_joints.empty());
+  EXPECT_TRUE(project.task.controlled_joints.empty());
+  ASSERT_EQ(project.task.key_poses[0].targets.size(), 1u);
+  EXPECT_EQ(project.task.key_poses[0].targets[0].body, "C");
+}
+
+TEST(StructureEdits, DuplicateCopiesBodiesAndTheJointsBetweenThem) {
+  Project project;
+  project.structure.bodies = {box("A", {}), box("B", {1, 0, 0})};
+  std::string error;
+  addHinge(project, 0, 1, error);
+  auto copies = duplicateBodies(project, {0, 1});
+  ASSERT_EQ(copies.size(), 2u);
+  EXPECT_EQ(project.structure.bodies[copies[0]].name, "A_copy1");
+  ASSERT_EQ(project.structure.hinges.size(), 2u);
+  EXPECT_EQ(project.structure.hinges[1].body0, "A_copy1");
+  EXPECT_EQ(project.structure.hinges[1].body1, "B_copy1");
+  EXPECT_GT(project.structure.bodies[copies[0]].position.z, 0.0);
+  EXPECT_EQ(project.task.controlled_joints.size(), 2u);
+}
+
+TEST(StructureEdits, MirroredNamesSwapSides) {
+  EXPECT_EQ(mirroredName("LeftArm"), "RightArm");
+  EXPECT_EQ(mirroredName("right_leg"), "left_leg");
+  EXPECT_EQ(mirroredName("UPPER_LEFT"), "UPPER_RIGHT");
+  EXPECT_EQ(mirroredName("LArm"), "RArm");
+  EXPECT_EQ(mirroredName("Arm_L"), "Arm_R");
+  EXPECT_EQ(mirroredName("l_thigh"), "r_thigh");
+  EXPECT_EQ(mirroredName("Leg"), "Leg");
+  EXPECT_EQ(mirroredName("Torso"), "Torso");
+  EXPECT_EQ(mirroredName("Root"), "Root");
+}
+
+TEST(StructureEdits, MirrorCreatesTheOtherSideThroughXZero) {
+  Project project;
+  Body torso = box("Torso", {0, 2, 0});
+  Body arm = box("LeftArm", {1.5, 2, 0.25});
+  arm.orientation = {30.0, {0, 0, 1}};
+  project.structure.bodies = {torso, arm};
+  std::string error;
+  addHinge(project, 0, 1, error);
+  project.structure.hinges[0].name = "LeftShoulder";
+  project.structure.hinges[0].anchor = {1.0, 2.0, 0.25};
+  project.structure.hinges[0].axis = {0, 0, 1};
+  project.task.controlled_joints = {"LeftShoulder"};
+  auto mirrored = mirrorBodies(project, {1});
+  ASSERT_EQ(mirrored.size(), 1u);
+  const Body& right = project.structure.bodies[mirrored[0]];
+  EXPECT_EQ(right.name, "RightArm");
+  EXPECT_DOUBLE_EQ(right.position.x, -1.5);
+  EXPECT_DOUBLE_EQ(right.position.z, 0.25);
+  EXPECT_DOUBLE_EQ(right.orientation.axis.z, -1.0);  // the reflected rotation turns the other way
+  ASSERT_EQ(project.structure.hinges.size(), 2u);
+  const HingeJoint& shoulder = project.structure.hinges[1];
+  EXPECT_EQ(shoulder.name, "RightShoulder");
+  EXPECT_EQ(shoulder.body0, "Torso");
+  EXPECT_EQ(shoulder.body1, "RightArm");
+  EXPECT_DOUBLE_EQ(shoulder.anchor.x, -1.0);
+  EXPECT_EQ(project.task.controlled_joints.size(), 2u);
+  // Mirroring again updates the existing counterpart instead of adding a third arm.
+  project.structure.bodies[1].position.y = 3.0;
+  mirrorBodies(project, {1});
+  EXPECT_EQ(project.structure.bodies.size(), 3u);
+  EXPECT_DOUBLE_EQ(project.structure.bodies[2].position.y, 3.0);
+  EXPECT_EQ(project.structure.hinges.size(), 2u);
+}
+
+TEST(StructureEdits, CentreOfMassIsMassWeighted) {
+  Structure structure;
+  Body a = box("A", {0, 0, 0});
+  a.mass = 3.0;
+  Body b = box("B", {4, 0, 0});
+  b.mass = 1.0;
+  structure.bodies = {a, b};
+  EXPECT_DOUBLE_EQ(centreOfMass(structure).x, 1.0);
+}
+
+}  // namespace
+}  // namespace gac::editor
