@@ -15,8 +15,14 @@ fail() {
 # run_editor ARGS...: gac-editor under Xvfb at 1280x720; sets EXIT_CODE, keeps stderr in
 # $WORK/stderr.txt and fails on the ImGui OpenGL backend's silent shader errors.
 run_editor() {
-  EXIT_CODE=0
-  xvfb-run -a -s "-screen 0 1280x720x24" "$EDITOR" "$@" 2>"$WORK/stderr.txt" || EXIT_CODE=$?
+  local attempt
+  for attempt in 1 2 3; do
+    EXIT_CODE=0
+    # A random first display number: other test runs on this machine start Xvfb too.
+    xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x720x24" "$EDITOR" "$@" 2>"$WORK/stderr.txt" ||
+      EXIT_CODE=$?
+    grep -q -e "Xvfb failed to start" -e "no display" -e "cannot open a window" "$WORK/stderr.txt" || break
+  done
   cat "$WORK/stderr.txt" >&2
   if grep -q "ERROR: ImGui_ImplOpenGL3" "$WORK/stderr.txt"; then fail "the ImGui OpenGL3 backend reported an error"; fi
 }
