@@ -3,6 +3,7 @@
 // which panels are shown, and what the background jobs report. One instance, owned by
 // the application loop, passed to every panel.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -17,7 +18,9 @@
 
 namespace gac::editor {
 
-/// What the evolution back end reports to the UI (filled by the evolution panel).
+class EvolutionWorkspace;
+
+/// What the evolution back end reports to the UI (filled by updateEvolution every frame).
 struct EvolutionStatusView {
   bool running = false;
   int generation = 0;
@@ -89,6 +92,7 @@ struct EditorState {
   double last_autosave_time = 0.0;
   double autosave_interval = 120.0;  // seconds between autosaves of a dirty document
   EvolutionStatusView evolution;
+  std::shared_ptr<EvolutionWorkspace> evolution_workspace;  // the run and its playback (editor/evolution/)
 
   // --- documents and undo ---
   /// Replaces the document (New/Open): clears history and selection, marks it saved.

@@ -42,7 +42,7 @@ class EvolutionRunner::Session {
     snapshot->history = history_;
     snapshot->population.reserve(population.individuals.size());
     for (const auto& individual : population.individuals)
-      snapshot->population.push_back({individual.result.fitness, individual.result.terms});
+      snapshot->population.push_back({individual.result.fitness, individual.result.terms, individual.genome});
     snapshot->locked_genes = algorithm.lockedGenes();
     snapshot->settings = algorithm.settings();
     return snapshot;

@@ -16,7 +16,8 @@ namespace gac::evolution {
 /// One individual of the current generation as the population table shows it.
 struct PopulationRow {
   double fitness = 0.0;
-  std::vector<double> terms;  // EvolutionSnapshot::term_names order
+  std::vector<double> terms;   // EvolutionSnapshot::term_names order
+  std::vector<double> genome;  // every gene in [0,1] (the editor replays a clicked row)
 };
 
 /// Per-generation history of a run (from the generation the runner started at).

@@ -15,6 +15,7 @@
 #include "editor/app/platform.hpp"
 #include "editor/app/state_dump.hpp"
 #include "editor/files/atomic_write.hpp"
+#include "editor/evolution/evolution_hooks.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/gui/theme.hpp"
 #include "editor/panels/panels.hpp"
@@ -142,7 +143,8 @@ int runEditor(const EditorOptions& options) {
   std::string title;
   Clock::time_point previous = Clock::now();
   for (;;) {
-    bool idle = !state.scripted && state.viewport_drag.kind == ViewportDragKind::None && !io.WantTextInput;
+    bool idle = !state.scripted && state.viewport_drag.kind == ViewportDragKind::None && !io.WantTextInput &&
+                !evolutionAnimating(state);
     if (idle && frame > kWarmUpFrames) platform->waitEvents(kIdleWaitSeconds);
     else platform->pollEvents();
     for (const std::string& dropped : platform->takeDroppedFiles())
@@ -158,6 +160,7 @@ int runEditor(const EditorOptions& options) {
     state.time_seconds += delta;
     platform->newFrame(delta);
     io.DeltaTime = static_cast<float>(std::max(delta, 1e-4));
+    updateEvolution(state, delta);
     ScriptFrameActions actions;
     if (script) actions = script->beginFrame(io, registry, state.evolution);
     if (actions.save_path && !saveDocument(state, *actions.save_path)) {
@@ -177,7 +180,8 @@ int runEditor(const EditorOptions& options) {
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    renderer->render(buildRenderList(state), state.camera, state.viewport_rect, fb_height, platform->pixelScale());
+    std::vector<BodyPlacement> placements = evolutionPlacements(state);
+    renderer->render(buildRenderList(state, placements.empty() ? nullptr : &placements), state.camera, state.viewport_rect, fb_height, platform->pixelScale());
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
     auto screenshot = [&](const std::string& path) {

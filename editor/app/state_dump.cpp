@@ -1,6 +1,7 @@
 #include "editor/app/state_dump.hpp"
 
 #include "editor/app/json_writer.hpp"
+#include "editor/evolution/evolution_hooks.hpp"
 
 namespace gac::editor {
 
@@ -20,6 +21,7 @@ void writeEvolution(JsonWriter& json, const EditorState& state) {
   json.value("generation", state.evolution.generation);
   json.value("best_fitness", state.evolution.best_fitness);
   json.value("evolution_running", state.evolution.running);
+  writeEvolutionDump(json, state);
 }
 
 void writeSelection(JsonWriter& json, const EditorState& state) {

@@ -14,6 +14,7 @@ namespace {
 constexpr float kToolbarHeight = 42.0f;
 constexpr float kOutlinerWidth = 250.0f;
 constexpr float kInspectorWidth = 370.0f;
+constexpr float kEvolutionWidth = 450.0f;  // takes the inspector's place while shown
 constexpr float kTimelineHeight = 150.0f;
 constexpr float kStatusHeight = 26.0f;
 
@@ -46,14 +47,19 @@ void drawEditor(EditorState& state) {
     top += kToolbarHeight;
   }
   float left = state.show_outliner ? kOutlinerWidth : 0.0f;
-  float right = state.show_inspector ? std::min(kInspectorWidth, width * 0.4f) : 0.0f;
+  float right = state.show_evolution  ? std::min(kEvolutionWidth, width * 0.45f)
+                : state.show_inspector ? std::min(kInspectorWidth, width * 0.4f)
+                                       : 0.0f;
   float timeline = state.show_timeline ? kTimelineHeight : 0.0f;
 
   if (state.show_outliner) {
     if (beginPanel("Outliner", ImVec2(0, top), ImVec2(left, bottom - top))) drawOutlinerPanel(state);
     ImGui::End();
   }
-  if (state.show_inspector) {
+  if (state.show_evolution) {
+    if (beginPanel("Evolution", ImVec2(width - right, top), ImVec2(right, bottom - top))) drawEvolutionPanel(state);
+    ImGui::End();
+  } else if (state.show_inspector) {
     if (beginPanel("Inspector", ImVec2(width - right, top), ImVec2(right, bottom - top))) drawInspectorPanel(state);
     ImGui::End();
   }

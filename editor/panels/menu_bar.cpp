@@ -62,6 +62,7 @@ void drawViewMenu(EditorState& state) {
   ImGui::MenuItem("Inspector", nullptr, &state.show_inspector);
   ImGui::MenuItem("Timeline", nullptr, &state.show_timeline);
   ImGui::MenuItem("Status bar", nullptr, &state.show_status_bar);
+  ImGui::MenuItem("Evolution panel", nullptr, &state.show_evolution);
   ImGui::Separator();
   ImGui::MenuItem("Grid", nullptr, &state.show_grid);
   ImGui::MenuItem("Joints", nullptr, &state.show_joints);

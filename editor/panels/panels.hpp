@@ -15,6 +15,8 @@ void drawToolbarPanel(EditorState& state);
 void drawOutlinerPanel(EditorState& state);
 void drawInspectorPanel(EditorState& state);
 void drawTimelinePanel(EditorState& state);
+/// Evolution: settings, Start/Pause/Resume/Stop, live plots, population, gene tweaking.
+void drawEvolutionPanel(EditorState& state);
 void drawStatusBar(EditorState& state);
 /// The 3-D view's input (camera, picking, gizmo, goal dragging) and its 2-D overlays.
 void drawViewportPanel(EditorState& state);

@@ -55,6 +55,9 @@ void drawToolbarPanel(EditorState& state) {
   if (gui::button("Delete")) deleteSelectionAction(state);
   separator();
   if (gui::button("Frame")) frameSelectionAction(state);
+  separator();
+  if (toggleButton("Evolution", state.show_evolution)) state.show_evolution = !state.show_evolution;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show the Evolution panel in place of the inspector");
 }
 
 }  // namespace gac::editor

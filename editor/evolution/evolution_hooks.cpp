@@ -1,0 +1,132 @@
+#include "editor/evolution/evolution_hooks.hpp"
+
+#include "editor/app/json_writer.hpp"
+#include "editor/evolution/evolution_workspace.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+const char* stateName(const EvolutionWorkspace& workspace) {
+  if (!workspace.hasRun()) return "not_started";
+  switch (workspace.status().state) {
+    case evolution::RunnerState::NotStarted: return "not_started";
+    case evolution::RunnerState::Running: return "running";
+    case evolution::RunnerState::Paused: return "paused";
+    case evolution::RunnerState::Finished: return "finished";
+    case evolution::RunnerState::Failed: return "failed";
+  }
+  return "";
+}
+
+const char* shownName(ShownIndividual shown) {
+  switch (shown) {
+    case ShownIndividual::Best: return "best";
+    case ShownIndividual::PopulationRow: return "population_row";
+    case ShownIndividual::Tweaked: return "tweaked";
+  }
+  return "";
+}
+
+void writeNumbers(JsonWriter& json, const char* key, const std::vector<double>& numbers) {
+  json.beginArray(key);
+  for (double number : numbers) json.value(nullptr, number);
+  json.endArray();
+}
+
+}  // namespace
+
+EvolutionWorkspace& evolutionWorkspace(EditorState& state) {
+  if (!state.evolution_workspace) state.evolution_workspace = std::make_shared<EvolutionWorkspace>();
+  return *state.evolution_workspace;
+}
+
+void startEvolutionAction(EditorState& state) {
+  EvolutionWorkspace& workspace = evolutionWorkspace(state);
+  state.commitPendingEdit(false);
+  if (workspace.start(state.project)) {
+    state.show_evolution = true;
+    // The viewport plays the evolving animation: leave pose editing, which shows the start pose.
+    state.active_pose = {};
+    state.active_pose_body.clear();
+    state.setStatus("Evolution started");
+  } else {
+    state.setStatus("Cannot start the evolution: " + workspace.startError());
+  }
+  state.evolution.running = workspace.running();
+}
+
+void updateEvolution(EditorState& state, double real_seconds) {
+  if (!state.evolution_workspace) return;
+  EvolutionWorkspace& workspace = *state.evolution_workspace;
+  workspace.update(real_seconds);
+  state.evolution.running = workspace.running();
+  if (const auto* snapshot = workspace.snapshot()) {
+    state.evolution.generation = snapshot->stats.generation;
+    state.evolution.best_fitness = snapshot->stats.best;
+  } else {
+    state.evolution.generation = 0;
+    state.evolution.best_fitness.reset();
+  }
+}
+
+bool evolutionAnimating(const EditorState& state) {
+  const auto& workspace = state.evolution_workspace;
+  return workspace && state.show_evolution && (workspace->running() || workspace->previewPending() ||
+                                               (workspace->playback().playing && workspace->playbackDuration() > 0.0));
+}
+
+std::vector<BodyPlacement> evolutionPlacements(const EditorState& state) {
+  const auto& workspace = state.evolution_workspace;
+  if (!workspace || !state.show_evolution || state.active_pose.active() || !workspace->shownTrajectory()) return {};
+  return sampleTrajectory(*workspace->shownTrajectory(), state.project.structure, workspace->playback().time);
+}
+
+void writeEvolutionDump(JsonWriter& json, const EditorState& state) {
+  if (!state.evolution_workspace) {
+    json.value("evolution_state", "not_started");
+    return;
+  }
+  const EvolutionWorkspace& workspace = *state.evolution_workspace;
+  json.value("evolution_state", stateName(workspace));
+  json.value("evolution_error", workspace.hasRun() ? workspace.status().error : workspace.startError());
+  json.value("evolution_command_errors", workspace.status().command_errors);
+  if (const auto* snapshot = workspace.snapshot()) {
+    json.value("mean_fitness", snapshot->stats.mean);
+    json.value("evaluations", static_cast<std::size_t>(snapshot->stats.evaluations));
+    json.value("population_size", snapshot->population.size());
+    json.value("settings_population", snapshot->settings.number_of_individuals);
+    json.value("mutation_probability", snapshot->stats.mutation_probability);
+    writeNumbers(json, "best_genome", snapshot->best_genome);
+    if (snapshot->history) writeNumbers(json, "best_fitness_history", snapshot->history->best_fitness);
+    // The genes the runner holds (what it acknowledged, not what the UI asked for).
+    json.beginArray("locked_genes");
+    for (const ga::LockedGene& gene : snapshot->locked_genes) {
+      json.beginObject();
+      json.value("index", gene.index);
+      json.value("value", gene.value);
+      json.endObject();
+    }
+    json.endArray();
+  }
+  json.value("injected_count", workspace.injectedCount());
+  json.value("shown_individual", shownName(workspace.shown()));
+  json.value("shown_row", workspace.shownRow());
+  writeNumbers(json, "shown_genome", workspace.shownGenome());
+  if (workspace.shownResult()) json.value("shown_fitness", workspace.shownResult()->fitness);
+  else json.null("shown_fitness");
+  json.value("animation_switches", workspace.animationSwitches());
+  json.value("playback_time", workspace.playback().time);
+  json.value("playback_duration", workspace.playbackDuration());
+  std::vector<BodyPlacement> placements = evolutionPlacements(state);
+  json.beginArray("shown_bodies");
+  for (std::size_t i = 0; i < placements.size(); ++i) {
+    json.beginObject();
+    json.value("name", state.project.structure.bodies[i].name);
+    json.value("position", placements[i].position);
+    json.endObject();
+  }
+  json.endArray();
+}
+
+}  // namespace gac::editor

@@ -1,0 +1,66 @@
+// The Evolution panel's Population tab: the current generation, best first, with its
+// fitness terms. Clicking a row plays that individual (re-simulated on the preview worker).
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <string>
+
+#include "editor/gui/widgets.hpp"
+#include "editor/panels/evolution_tabs.hpp"
+
+namespace gac::editor {
+
+namespace {
+constexpr int kMostTermColumns = 6;  // more terms than this do not fit the panel's width
+}
+
+void drawEvolutionPopulationTab(EvolutionWorkspace& workspace) {
+  const auto* snapshot = workspace.snapshot();
+  if (!snapshot) {
+    ImGui::TextDisabled("The population appears after the first generation.");
+    return;
+  }
+  ImGui::Text("Generation %d, %zu individuals. Click a row to play it.", snapshot->stats.generation,
+              snapshot->population.size());
+  const int terms = std::min(static_cast<int>(snapshot->term_names.size()), kMostTermColumns);
+  ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
+                          ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("Population", 2 + terms, flags, ImVec2(0.0f, ImGui::GetContentRegionAvail().y))) return;
+  ImGui::TableSetupScrollFreeze(1, 1);
+  ImGui::TableSetupColumn("Rank");
+  ImGui::TableSetupColumn("Fitness");
+  for (int t = 0; t < terms; ++t) ImGui::TableSetupColumn(snapshot->term_names[static_cast<std::size_t>(t)].c_str());
+  ImGui::TableHeadersRow();
+
+  ImGuiListClipper clipper;
+  clipper.Begin(static_cast<int>(snapshot->population.size()));
+  while (clipper.Step()) {
+    for (int row = clipper.DisplayStart; row < clipper.DisplayEnd; ++row) {
+      const evolution::PopulationRow& individual = snapshot->population[static_cast<std::size_t>(row)];
+      bool shown = row == 0 ? workspace.shown() == ShownIndividual::Best
+                            : workspace.shown() == ShownIndividual::PopulationRow &&
+                                  workspace.shownRow() == static_cast<std::size_t>(row);
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      char label[32];
+      std::snprintf(label, sizeof label, "%d##row", row + 1);
+      if (ImGui::Selectable(label, shown, ImGuiSelectableFlags_SpanAllColumns))
+        workspace.showPopulationRow(static_cast<std::size_t>(row));
+      // Scripts click rows as "Population row N".
+      std::string name = "Population row " + std::to_string(row + 1);
+      gui::recordLastItem(name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::Text("%.5g", individual.fitness);
+      for (int t = 0; t < terms; ++t) {
+        ImGui::TableNextColumn();
+        if (static_cast<std::size_t>(t) < individual.terms.size())
+          ImGui::Text("%.4g", individual.terms[static_cast<std::size_t>(t)]);
+      }
+    }
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace gac::editor

@@ -1,0 +1,157 @@
+// The Evolution panel's Run tab: the run's buttons and live numbers, what the viewport
+// plays (with its scrubber and speed), and the progress plots.
+
+#include <imgui.h>
+
+#include <cmath>
+#include <string>
+
+#include "editor/evolution/evolution_hooks.hpp"
+#include "editor/gui/widgets.hpp"
+#include "editor/panels/evolution_tabs.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+const ImVec4 kErrorColour(0.95f, 0.45f, 0.40f, 1.0f);
+
+/// "1 h 02 min", "3 min 05 s" or "12 s".
+std::string formatDuration(double seconds) {
+  long total = std::lround(seconds);
+  char text[32];
+  if (total >= 3600) std::snprintf(text, sizeof text, "%ld h %02ld min", total / 3600, total / 60 % 60);
+  else if (total >= 60) std::snprintf(text, sizeof text, "%ld min %02ld s", total / 60, total % 60);
+  else std::snprintf(text, sizeof text, "%ld s", total);
+  return text;
+}
+
+const char* stateText(const EvolutionWorkspace& workspace) {
+  if (!workspace.hasRun()) return "Not started";
+  const evolution::RunnerStatus& status = workspace.status();
+  switch (status.state) {
+    case evolution::RunnerState::NotStarted: return "Starting";
+    case evolution::RunnerState::Running: return status.stop_requested ? "Stopping after this generation" : "Running";
+    case evolution::RunnerState::Paused: return "Paused";
+    case evolution::RunnerState::Finished: return "Finished";
+    case evolution::RunnerState::Failed: return "Failed";
+  }
+  return "";
+}
+
+/// A button that is drawn greyed out (and does nothing) unless `enabled`.
+bool buttonIf(const char* label, bool enabled) {
+  ImGui::BeginDisabled(!enabled);
+  bool pressed = gui::button(label);
+  ImGui::EndDisabled();
+  return pressed && enabled;
+}
+
+void drawRunButtons(EditorState& state, EvolutionWorkspace& workspace) {
+  const evolution::RunnerStatus& status = workspace.status();
+  bool active = workspace.running() && !status.stop_requested;
+  if (buttonIf("Start evolution", workspace.canStart())) startEvolutionAction(state);
+  if (!workspace.canStart() && ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("An evolution is running: Stop it to start another");
+  ImGui::SameLine();
+  bool pause_pending = active && !workspace.paused();
+  if (buttonIf("Pause", pause_pending)) workspace.pause();
+  ImGui::SameLine();
+  if (buttonIf("Resume", active)) workspace.resume();
+  ImGui::SameLine();
+  if (buttonIf("Stop", active)) workspace.stop();
+}
+
+void drawLiveNumbers(const EvolutionWorkspace& workspace) {
+  ImGui::Text("%s", stateText(workspace));
+  if (!workspace.startError().empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "%s", workspace.startError().c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (!workspace.status().error.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "%s", workspace.status().error.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  if (!workspace.status().command_errors.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "Rejected: %s", workspace.status().command_errors.c_str());
+    ImGui::PopTextWrapPos();
+  }
+  const auto* snapshot = workspace.snapshot();
+  if (!snapshot) {
+    if (workspace.running()) ImGui::TextDisabled("Evaluating the first generation...");
+    return;
+  }
+  const ga::GenerationStats& stats = snapshot->stats;
+  const EvolutionRates& rates = workspace.rates();
+  if (ImGui::BeginTable("LiveNumbers", 4, ImGuiTableFlags_SizingStretchProp)) {
+    auto cell = [](const char* name, const std::string& value) {
+      ImGui::TableNextColumn();
+      ImGui::TextDisabled("%s", name);
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(value.c_str());
+    };
+    char text[64];
+    std::snprintf(text, sizeof text, "%d / %d", stats.generation, snapshot->settings.number_of_generations);
+    cell("Generation", text);
+    std::snprintf(text, sizeof text, "%.1f", rates.evaluations_per_second);
+    cell("Evaluations/s", text);
+    std::snprintf(text, sizeof text, "%.5g", stats.best);
+    cell("Best", text);
+    std::snprintf(text, sizeof text, "%.5g", stats.mean);
+    cell("Mean", text);
+    cell("ETA", workspace.running() && rates.eta_seconds ? formatDuration(*rates.eta_seconds) : "-");
+    std::snprintf(text, sizeof text, "%.3f", stats.mutation_probability);
+    cell("Mutation p", text);
+    ImGui::EndTable();
+  }
+}
+
+void drawPlayback(EvolutionWorkspace& workspace) {
+  gui::sectionTitle("Playback");
+  const char* what = "nothing yet";
+  std::string row;
+  switch (workspace.shown()) {
+    case ShownIndividual::Best: what = "the best individual (follows new bests)"; break;
+    case ShownIndividual::PopulationRow:
+      row = "population row " + std::to_string(workspace.shownRow() + 1);
+      what = row.c_str();
+      break;
+    case ShownIndividual::Tweaked: what = "the tweaked genome"; break;
+  }
+  if (!workspace.shownTrajectory()) what = workspace.hasRun() ? "waiting for the first generation" : "nothing yet";
+  ImGui::TextWrapped("Playing %s%s", what, workspace.previewPending() ? " (simulating...)" : "");
+  if (workspace.shownResult()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("fitness %.5g", workspace.shownResult()->fitness);
+  }
+  PlaybackClock& clock = workspace.playback();
+  gui::checkbox("Play", &clock.playing);
+  ImGui::SameLine();
+  if (gui::button("Show best")) workspace.showBest();
+  float duration = static_cast<float>(workspace.playbackDuration());
+  float time = static_cast<float>(clock.time);
+  ImGui::SetNextItemWidth(-70.0f);
+  if (ImGui::SliderFloat("Time", &time, 0.0f, std::max(duration, 0.001f), "%.2f s")) {
+    clock.time = time;
+    clock.playing = false;  // scrubbing holds the frame
+  }
+  gui::recordLastItem("Time");
+  float speed = static_cast<float>(clock.speed);
+  ImGui::SetNextItemWidth(-70.0f);
+  if (ImGui::SliderFloat("Speed", &speed, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) clock.speed = speed;
+  gui::recordLastItem("Speed");
+}
+
+}  // namespace
+
+void drawEvolutionRunTab(EditorState& state, EvolutionWorkspace& workspace) {
+  drawRunButtons(state, workspace);
+  drawLiveNumbers(workspace);
+  drawPlayback(workspace);
+  drawEvolutionPlots(workspace);
+}
+
+}  // namespace gac::editor

@@ -1,0 +1,52 @@
+# Builds a two-body character with a hinge, drags its final pose, sets a tiny population in
+# the Settings tab, starts the evolution and waits for generation 2: the dump follows the
+# runner, the plots have points, the viewport plays the animation.
+source "$(dirname "$0")/evolution_lib.sh"
+cat >"$WORK/build.txt" <<SCRIPT
+click Add box
+click Add sphere
+click Box1
+ctrl+click Sphere1
+click Add hinge
+click Final pose
+frames 1
+SCRIPT
+expect_success --script "$WORK/build.txt" --dump-state "$WORK/built.json"
+read -r sx sy <<<"$(body_screen "$WORK/built.json" Sphere1)"
+{ cat "$WORK/build.txt"; cat <<SCRIPT
+drag $sx $sy $((sx + 100)) $((sy - 40))
+frames 2
+click Evolution
+click Settings
+ctrl+click Individuals
+key ctrl+a
+type 8
+key enter
+frames 2
+click Run
+click Start evolution
+click_at 1050 78
+wait_until generation 2 timeout 60
+screenshot $WORK/first.png
+frames 45
+screenshot $WORK/later.png
+SCRIPT
+} >"$WORK/evolve.txt"
+expect_success --script "$WORK/evolve.txt" --dump-state "$WORK/dump.json"
+expect_dump "$WORK/dump.json" position_goal_count 1
+expect_json "$WORK/dump.json" '.generation >= 2'
+expect_json "$WORK/dump.json" '(.best_fitness | type) == "number"'
+expect_json "$WORK/dump.json" '.evolution_running and .evolution_state == "running"'
+# The Settings tab's edit reached the document and the run.
+expect_json "$WORK/dump.json" '.settings_population == 8 and .population_size == 8'
+expect_json "$WORK/dump.json" '(.best_genome | length) == 3 and .shown_genome == .best_genome'
+expect_json "$WORK/dump.json" '(.best_fitness_history | length) == .generation'
+# The viewport plays the best individual's 5-s animation: both bodies have a place in it.
+expect_json "$WORK/dump.json" '(.shown_bodies | length) == 2 and .playback_duration > 4.9'
+# The plots have points: the best fitness line is green, the mean line blue.
+probe "$WORK/later.png" 840 412 1258 476 --colour 102 209 128 40 0.002
+probe "$WORK/later.png" 840 482 1258 545 --colour 92 153 242 40 0.002
+# The animation moves: 45 frames apart the viewport shows the bodies elsewhere.
+changed="$(differing_pixels "$WORK/first.png" "$WORK/later.png" 250 100 830 540)"
+[ "$changed" -gt 200 ] || fail "the viewport did not change while the animation played ($changed pixels)"
+echo "ok"
