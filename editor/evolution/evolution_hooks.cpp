@@ -99,6 +99,15 @@ void writeEvolutionDump(JsonWriter& json, const EditorState& state) {
     json.value("mutation_probability", snapshot->stats.mutation_probability);
     writeNumbers(json, "best_genome", snapshot->best_genome);
     if (snapshot->history) writeNumbers(json, "best_fitness_history", snapshot->history->best_fitness);
+    std::vector<double> fitness;
+    bool contains_shown = false;
+    for (const evolution::PopulationRow& row : snapshot->population) {
+      fitness.push_back(row.fitness);
+      contains_shown = contains_shown || row.genome == workspace.shownGenome();
+    }
+    writeNumbers(json, "population_fitness", fitness);
+    // Whether the runner's population holds the genome the viewport shows (e.g. once injected).
+    json.value("population_contains_shown", contains_shown);
     // The genes the runner holds (what it acknowledged, not what the UI asked for).
     json.beginArray("locked_genes");
     for (const ga::LockedGene& gene : snapshot->locked_genes) {
