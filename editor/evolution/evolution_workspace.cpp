@@ -41,8 +41,8 @@ bool EvolutionWorkspace::start(const Project& project) {
     error = "nothing to evolve: the task controls no joint (tick \"controlled\" on a hinge)";
     return false;
   }
-  // The previous run's threads have ended (canStart), so this never waits long.
-  preview_.reset();
+  // The previous run's thread has ended (canStart); its preview may still be simulating.
+  if (preview_) retired_previews_.push_back(std::move(preview_));
   runner_.reset();
   problem_ = std::move(problem).value();
   genes_ = describeGenes(problem_->model());
@@ -105,6 +105,7 @@ void EvolutionWorkspace::update(double real_seconds) {
       if (shown_ == ShownIndividual::Best) adoptBest();
     }
   }
+  std::erase_if(retired_previews_, [](const auto& preview) { return !preview->busy(); });
   if (preview_) {
     if (auto result = preview_->takeResult(); result && result->request == awaited_preview_) {
       awaited_preview_ = 0;

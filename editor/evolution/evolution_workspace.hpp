@@ -121,6 +121,8 @@ class EvolutionWorkspace {
   std::shared_ptr<const fitness::AnimationProblem> problem_;
   std::unique_ptr<evolution::EvolutionRunner> runner_;
   std::unique_ptr<PreviewSimulator> preview_;
+  // Previews of earlier runs still simulating: dropped once idle, so Start never waits.
+  std::vector<std::unique_ptr<PreviewSimulator>> retired_previews_;
   std::vector<GeneInfo> genes_;
   std::vector<std::string> term_names_;
   std::string start_error_;
