@@ -58,8 +58,11 @@ void drawEvolutionGenesTab(EvolutionWorkspace& workspace) {
   const char* what = workspace.shown() == ShownIndividual::Best            ? "the best individual"
                      : workspace.shown() == ShownIndividual::PopulationRow ? "a population row"
                                                                            : "a tweaked genome";
-  ImGui::TextWrapped("Genes of %s%s", what, workspace.previewPending() ? " (simulating...)" : "");
-  if (workspace.shownResult()) ImGui::Text("Fitness %.5g", workspace.shownResult()->fitness);
+  // Two lines whatever the state, so that the sliders below never move under the mouse.
+  ImGui::Text("Genes of %s", what);
+  if (workspace.previewPending()) ImGui::TextDisabled("Fitness: simulating...");
+  else if (workspace.shownResult()) ImGui::Text("Fitness %.5g", workspace.shownResult()->fitness);
+  else ImGui::TextDisabled("Fitness: not known yet");
   ImGui::BeginDisabled(!workspace.running());
   bool inject = gui::button("Inject into population");
   ImGui::EndDisabled();

@@ -111,19 +111,19 @@ void drawLiveNumbers(const EvolutionWorkspace& workspace) {
 
 void drawPlayback(EvolutionWorkspace& workspace) {
   gui::sectionTitle("Playback");
-  const char* what = "nothing yet";
-  std::string row;
+  std::string what;
   switch (workspace.shown()) {
-    case ShownIndividual::Best: what = "the best individual (follows new bests)"; break;
-    case ShownIndividual::PopulationRow:
-      row = "population row " + std::to_string(workspace.shownRow() + 1);
-      what = row.c_str();
-      break;
+    case ShownIndividual::Best: what = "the best (follows new bests)"; break;
+    case ShownIndividual::PopulationRow: what = "population row " + std::to_string(workspace.shownRow() + 1); break;
     case ShownIndividual::Tweaked: what = "the tweaked genome"; break;
   }
-  if (!workspace.shownTrajectory()) what = workspace.hasRun() ? "waiting for the first generation" : "nothing yet";
-  ImGui::TextWrapped("Playing %s%s", what, workspace.previewPending() ? " (simulating...)" : "");
-  if (workspace.shownResult()) {
+  if (!workspace.shownTrajectory()) what = workspace.hasRun() ? "nothing until the first generation" : "nothing yet";
+  // One line whatever the state, so that the widgets below never move under the mouse.
+  ImGui::Text("Playing %s", what.c_str());
+  if (workspace.previewPending()) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("simulating...");
+  } else if (workspace.shownResult()) {
     ImGui::SameLine();
     ImGui::TextDisabled("fitness %.5g", workspace.shownResult()->fitness);
   }
