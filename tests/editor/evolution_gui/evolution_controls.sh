@@ -10,7 +10,9 @@ wait_until generation 1 timeout 60"
 # Paused: the generation stays put, and a wait for a later one times out.
 printf '%s\nclick Pause\nframes 20\nwait_until generation 1000 timeout 3\n' "$start" >"$WORK/pause.txt"
 run_editor "$WORK/tiny.gac.json" --script "$WORK/pause.txt" --dump-state "$WORK/paused.json"
-[ "$EXIT_CODE" -eq 3 ] || fail "waiting while paused gave exit code $EXIT_CODE, expected 3"
+# xvfb-run itself exits 5 (hiding the editor's code) when it cannot clean up after Xvfb.
+[ "$EXIT_CODE" -eq 3 ] || { [ "$EXIT_CODE" -eq 5 ] && grep -q "xvfb-run: error: problem while cleaning up" "$WORK/stderr.txt"; } ||
+  fail "waiting while paused gave exit code $EXIT_CODE, expected 3"
 grep -q "pause.txt:7: wait_until generation 1000: timed out after 3 s" "$WORK/stderr.txt" || fail "the timeout does not say so"
 expect_json "$WORK/paused.json" '.evolution_state == "paused" and .evolution_running'
 paused_at="$(json "$WORK/paused.json" .generation)"
