@@ -19,6 +19,7 @@
 namespace gac::editor {
 
 class EvolutionWorkspace;
+class StructureDebugSession;
 
 /// What the evolution back end reports to the UI (filled by updateEvolution every frame).
 struct EvolutionStatusView {
@@ -93,6 +94,7 @@ struct EditorState {
   double autosave_interval = 120.0;  // seconds between autosaves of a dirty document
   EvolutionStatusView evolution;
   std::shared_ptr<EvolutionWorkspace> evolution_workspace;  // the run and its playback (editor/evolution/)
+  std::shared_ptr<StructureDebugSession> debug;  // structure debug running (thesis appendix B)
 
   // --- documents and undo ---
   /// Replaces the document (New/Open): clears history and selection, marks it saved.

@@ -14,6 +14,8 @@
 #include "editor/app/frame_stats.hpp"
 #include "editor/app/platform.hpp"
 #include "editor/app/state_dump.hpp"
+#include "editor/debug/debug_actions.hpp"
+#include "editor/debug/structure_debug.hpp"
 #include "editor/files/atomic_write.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/files/document_files.hpp"
@@ -143,8 +145,8 @@ int runEditor(const EditorOptions& options) {
   std::string title;
   Clock::time_point previous = Clock::now();
   for (;;) {
-    bool idle = !state.scripted && state.viewport_drag.kind == ViewportDragKind::None && !io.WantTextInput &&
-                !evolutionAnimating(state);
+    bool idle = !state.scripted && !state.debug && state.viewport_drag.kind == ViewportDragKind::None &&
+                !io.WantTextInput && !evolutionAnimating(state);
     if (idle && frame > kWarmUpFrames) platform->waitEvents(kIdleWaitSeconds);
     else platform->pollEvents();
     for (const std::string& dropped : platform->takeDroppedFiles())
@@ -181,6 +183,7 @@ int runEditor(const EditorOptions& options) {
     glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     std::vector<BodyPlacement> placements = evolutionPlacements(state);
+    if (placements.empty() && state.debug) placements = state.debug->placements();
     renderer->render(buildRenderList(state, placements.empty() ? nullptr : &placements), state.camera, state.viewport_rect, fb_height, platform->pixelScale());
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 
@@ -195,6 +198,7 @@ int runEditor(const EditorOptions& options) {
     if (last_frame && !options.screenshot_path.empty()) screenshot(options.screenshot_path);
     platform->present();
 
+    updateStructureDebug(state, delta);
     state.commitPendingEdit(state.viewport_drag.kind != ViewportDragKind::None || ImGui::IsAnyItemActive());
     if (!state.scripted) autosaveIfDue(state);
     if (std::string wanted = windowTitle(state); wanted != title) platform->setTitle(title = wanted);

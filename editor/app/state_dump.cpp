@@ -2,6 +2,7 @@
 
 #include "editor/app/json_writer.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
+#include "editor/debug/structure_debug.hpp"
 
 namespace gac::editor {
 
@@ -136,6 +137,24 @@ void writeGoals(JsonWriter& json, const Task& task) {
   json.endArray();
 }
 
+void writeStructureDebug(JsonWriter& json, const EditorState& state) {
+  json.beginObject("structure_debug");
+  json.value("running", state.debug != nullptr);
+  if (state.debug) {
+    json.value("ragdoll", state.debug->ragdoll());
+    json.value("time", state.debug->time());
+    json.value("joint", state.debug->currentJointName());
+    json.value("motor_velocity", state.debug->currentVelocity());
+    json.beginArray("joint_angles_rad");
+    for (double angle : state.debug->jointAngles()) json.value(nullptr, angle);
+    json.endArray();
+    json.beginArray("body_positions");
+    for (const BodyPlacement& placement : state.debug->placements()) json.value(nullptr, placement.position);
+    json.endArray();
+  }
+  json.endObject();
+}
+
 void writeCamera(JsonWriter& json, const OrbitCamera& camera) {
   json.beginObject("camera");
   json.value("target", camera.target);
@@ -156,6 +175,7 @@ std::string stateDumpJson(const EditorState& state) {
   writeHistory(json, state);
   writeStructure(json, state);
   writeGoals(json, state.project.task);
+  writeStructureDebug(json, state);
   writeCamera(json, state.camera);
   json.endObject();
   return json.str();

@@ -79,6 +79,7 @@ void drawEditor(EditorState& state) {
   }
   state.viewport_rect = {left, top, std::max(1.0f, width - left - right), std::max(1.0f, bottom - timeline - top)};
   drawViewportPanel(state);
+  drawStructureDebugOverlay(state);
   drawDialogs(state);
 }
 

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include "editor/debug/debug_actions.hpp"
+#include "editor/debug/structure_debug.hpp"
 #include "editor/editor_actions.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/gui/widgets.hpp"
@@ -73,6 +75,17 @@ void drawViewMenu(EditorState& state) {
   ImGui::EndMenu();
 }
 
+void drawDebugMenu(EditorState& state) {
+  if (!gui::beginMenu("Debug")) return;
+  if (gui::menuItem("Structure debug", nullptr, state.debug != nullptr)) toggleStructureDebugAction(state);
+  if (gui::menuItem("Ragdoll", "F5", state.debug && state.debug->ragdoll())) ragdollAction(state);
+  bool running = state.debug != nullptr;
+  if (gui::menuItem("Reset simulation", nullptr, false, running)) state.debug->reset();
+  if (gui::menuItem("Save environment", "F4", false, running)) saveEnvironmentAction(state);
+  if (gui::menuItem("Load environment", "F3", false, running)) loadEnvironmentAction(state);
+  ImGui::EndMenu();
+}
+
 void drawHelpMenu(EditorState& state) {
   if (!gui::beginMenu("Help")) return;
   if (gui::menuItem("Keyboard shortcuts and about")) state.show_about = true;
@@ -87,6 +100,7 @@ void drawMenuBar(EditorState& state) {
   drawEditMenu(state);
   drawAddMenu(state);
   drawViewMenu(state);
+  drawDebugMenu(state);
   drawHelpMenu(state);
   ImGui::EndMainMenuBar();
 }

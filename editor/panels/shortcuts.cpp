@@ -3,6 +3,8 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
+#include "editor/debug/debug_actions.hpp"
+#include "editor/debug/structure_debug.hpp"
 #include "editor/editor_actions.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/panels/panels.hpp"
@@ -29,6 +31,18 @@ void handleShortcuts(EditorState& state) {
     else if (pressed(GLFW_KEY_D)) duplicateSelectionAction(state);
     else if (pressed(GLFW_KEY_M)) mirrorSelectionAction(state);
     return;
+  }
+  // Structure debug (thesis appendix B): F5 ragdoll, 1/2 joint, 3/4/5 velocity, F4/F3 save/load.
+  if (pressed(GLFW_KEY_F5)) ragdollAction(state);
+  if (state.debug) {
+    StructureDebugSession& debug = *state.debug;
+    if (pressed(GLFW_KEY_1)) debug.selectJoint(-1);
+    if (pressed(GLFW_KEY_2)) debug.selectJoint(1);
+    if (pressed(GLFW_KEY_3)) debug.changeVelocity(StructureDebugSession::kVelocityStep);
+    if (pressed(GLFW_KEY_4)) debug.changeVelocity(-StructureDebugSession::kVelocityStep);
+    if (pressed(GLFW_KEY_5)) debug.zeroVelocity();
+    if (pressed(GLFW_KEY_F4)) saveEnvironmentAction(state);
+    if (pressed(GLFW_KEY_F3)) loadEnvironmentAction(state);
   }
   if (pressed(GLFW_KEY_DELETE)) deleteSelectionAction(state);
   if (pressed(GLFW_KEY_F)) frameSelectionAction(state);

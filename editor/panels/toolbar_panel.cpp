@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "editor/debug/debug_actions.hpp"
 #include "editor/editor_actions.hpp"
 #include "editor/gui/widgets.hpp"
 #include "editor/panels/panels.hpp"
@@ -58,6 +59,8 @@ void drawToolbarPanel(EditorState& state) {
   separator();
   if (toggleButton("Evolution", state.show_evolution)) state.show_evolution = !state.show_evolution;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("Show the Evolution panel in place of the inspector");
+  ImGui::SameLine();
+  if (toggleButton("Structure debug", state.debug != nullptr)) toggleStructureDebugAction(state);
 }
 
 }  // namespace gac::editor

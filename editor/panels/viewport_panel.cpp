@@ -167,7 +167,10 @@ void drawJoints(const ViewContext& view) {
     drawArrowLine(view, hinge.anchor - axis * half, hinge.anchor + axis * half, colour, selected ? 3.0f : 2.0f);
     ImVec2 anchor;
     if (view.toScreen(hinge.anchor, anchor)) view.draw->AddCircleFilled(anchor, selected ? 5.5f : 4.0f, colour);
-    if (!hinge.isLimited()) continue;
+    // Limit arcs only for the hinges being worked on: on a whole humanoid they would hide it.
+    auto body0 = structure.findBody(hinge.body0), body1 = structure.findBody(hinge.body1);
+    bool near_selection = (body0 && view.state.selection.hasBody(*body0)) || (body1 && view.state.selection.hasBody(*body1));
+    if (!hinge.isLimited() || !(selected || near_selection || structure.hinges.size() <= 3)) continue;
     // The limit arc: in the plane across the axis, from the low to the high limit, with
     // zero pointing from the anchor towards the child body.
     Vec3 towards_child{0, -1, 0};
