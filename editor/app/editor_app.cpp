@@ -16,7 +16,7 @@
 #include "editor/app/state_dump.hpp"
 #include "editor/debug/debug_actions.hpp"
 #include "editor/debug/structure_debug.hpp"
-#include "editor/files/atomic_write.hpp"
+#include "core/io/atomic_write.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/gui/theme.hpp"
@@ -62,9 +62,9 @@ std::optional<ScriptPlayer> loadScript(const std::string& path, std::string& err
 }
 
 bool writeOutput(const std::string& path, const std::string& content) {
-  std::string error;
-  if (writeFileAtomically(path, content, error)) return true;
-  std::cerr << "gac-editor: " << error << "\n";
+  Diagnostics problems = io::writeFileAtomically(path, content);
+  if (!problems.hasErrors()) return true;
+  std::cerr << "gac-editor: " << problems.toString();
   return false;
 }
 

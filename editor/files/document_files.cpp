@@ -5,7 +5,7 @@
 #include <fstream>
 
 #include "core/io/project_files.hpp"
-#include "editor/files/atomic_write.hpp"
+#include "core/io/atomic_write.hpp"
 
 namespace gac::editor {
 
@@ -26,8 +26,7 @@ void storeRecentFiles(const EditorState& state) {
   fs::create_directories(state.user_paths.config_dir, ignored);
   std::string content;
   for (const std::string& file : state.recent_files) content += file + "\n";
-  std::string error;
-  writeFileAtomically(path, content, error);  // losing the history is not worth a dialog
+  io::writeFileAtomically(path, content);  // losing the history is not worth a dialog
 }
 
 std::string withProjectSuffix(std::string path) {

@@ -88,13 +88,13 @@ void drawOutlinerPanel(EditorState& state) {
   if (ImGui::CollapsingHeader(header, ImGuiTreeNodeFlags_DefaultOpen)) {
     if (gui::selectable("Start pose", !state.active_pose.active())) selectPoseAction(state, {});
     for (std::size_t i = 0; i < task.key_poses.size(); ++i) {
-      char label[64];
+      char label[400];  // room for any double, so the label is never cut
       std::snprintf(label, sizeof label, "Key-pose %zu (%.2f s)##pose%zu", i + 1, task.key_poses[i].time, i);
       PoseRef pose{PoseRef::Kind::KeyPose, i};
       if (gui::selectable(label, state.active_pose == pose)) selectPoseAction(state, pose);
       problemMark(problemsAbout(diagnostics, ProblemSubject::KeyPose, i));
     }
-    char label[64];
+    char label[400];
     std::snprintf(label, sizeof label, "Final pose (%.2f s)##final", task.duration());
     PoseRef final_pose{PoseRef::Kind::Final, 0};
     if (gui::selectable(label, state.active_pose == final_pose)) selectPoseAction(state, final_pose);

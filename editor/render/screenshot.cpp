@@ -6,7 +6,7 @@
 #include <algorithm>
 #include <vector>
 
-#include "editor/files/atomic_write.hpp"
+#include "core/io/atomic_write.hpp"
 
 namespace gac::editor {
 
@@ -20,12 +20,21 @@ bool saveFramebufferPng(const std::string& path, int width, int height, std::str
   for (int row = 0; row < height; ++row)
     std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>(row_bytes * static_cast<std::size_t>(height - 1 - row)),
                 row_bytes, flipped.begin() + static_cast<std::ptrdiff_t>(row_bytes * static_cast<std::size_t>(row)));
-  std::string temporary = temporaryPathFor(path);
-  if (!stbi_write_png(temporary.c_str(), width, height, 3, flipped.data(), static_cast<int>(row_bytes))) {
-    error = "cannot write screenshot " + path;
+  // Encode in memory, then write through core's atomic write (temp file + rename).
+  std::string png;
+  auto append = [](void* target, void* data, int size) {
+    static_cast<std::string*>(target)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
+  };
+  if (!stbi_write_png_to_func(append, &png, width, height, 3, flipped.data(), static_cast<int>(row_bytes))) {
+    error = "cannot encode screenshot " + path;
     return false;
   }
-  return replaceFile(temporary, path, error);
+  Diagnostics problems = io::writeFileAtomically(path, png);
+  if (problems.hasErrors()) {
+    error = problems.toString();
+    return false;
+  }
+  return true;
 }
 
 }  // namespace gac::editor
