@@ -13,18 +13,6 @@
 
 namespace gac::sim {
 
-std::optional<int> Model::findBody(const std::string& name) const {
-  for (std::size_t i = 0; i < bodies.size(); ++i)
-    if (bodies[i].name == name) return static_cast<int>(i);
-  return std::nullopt;
-}
-
-std::optional<int> Model::findHinge(const std::string& name) const {
-  for (std::size_t i = 0; i < hinges.size(); ++i)
-    if (hinges[i].name == name) return static_cast<int>(i);
-  return std::nullopt;
-}
-
 namespace {
 
 // Bodies closer than this (length units) at the start count as touching: they never collide.

@@ -7,6 +7,9 @@
 #include <string>
 #include <vector>
 
+#include "core/sim/model.hpp"
+#include "core/util/diagnostics.hpp"
+
 namespace gac::sim {
 
 struct BodyState {
@@ -33,5 +36,10 @@ struct EnvironmentState {
   std::vector<JointState> joints;
   friend bool operator==(const EnvironmentState&, const EnvironmentState&) = default;
 };
+
+/// The problems that keep `state` from being a start state of `model` (unknown, duplicate
+/// or missing bodies and joints, non-finite numbers, non-unit quaternions); each names
+/// `file` and the offending entry.
+Diagnostics checkEnvironmentState(const Model& model, const EnvironmentState& state, const std::string& file);
 
 }  // namespace gac::sim

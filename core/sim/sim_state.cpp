@@ -1,313 +1,22 @@
 #include "core/sim/sim_state.hpp"
 
-#include <btBulletDynamicsCommon.h>
-
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
-#include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-
 #include <algorithm>
 #include <cmath>
-#include <cstring>
-#include <optional>
-#include <set>
-#include <vector>
+
+#include "core/sim/bullet_world.hpp"
 
 namespace gac::sim {
 
 namespace {
 
-// A limit is a hard stop: its impulse bound is far above anything a motor or contact needs.
-constexpr btScalar kLimitMaxImpulse = btScalar(1e12);
 // Contact points this close (length units) count as touching the ground.
 constexpr btScalar kGroundContactDistance = btScalar(0.005);
 // stepDebug never advances more than this per call (seconds), so a stall cannot snowball.
 constexpr double kMaxDebugAdvance = 1.0;
 
-btVector3 toBt(const Vec3& v) { return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z)); }
-btQuaternion toBt(const Quat& q) { return btQuaternion(btScalar(q.x), btScalar(q.y), btScalar(q.z), btScalar(q.w)); }
-Vec3 toVec3(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-Quat toQuat(const btQuaternion& q) { return {q.x(), q.y(), q.z(), q.w()}; }
-std::array<double, 3> toArray(const btVector3& v) { return {v.x(), v.y(), v.z()}; }
-btVector3 fromArray(const std::array<double, 3>& a) {
-  return btVector3(btScalar(a[0]), btScalar(a[1]), btScalar(a[2]));
-}
-
-/// Keeps pairs the model excludes (joined, or touching at the start) out of the broadphase.
-class ExcludedPairFilter : public btOverlapFilterCallback {
- public:
-  explicit ExcludedPairFilter(const Model& model) : model_(model) {}
-  bool needBroadphaseCollision(btBroadphaseProxy* a, btBroadphaseProxy* b) const override {
-    if ((a->m_collisionFilterGroup & b->m_collisionFilterMask) == 0 ||
-        (b->m_collisionFilterGroup & a->m_collisionFilterMask) == 0)
-      return false;
-    const int body_a = static_cast<const btCollisionObject*>(a->m_clientObject)->getUserIndex();
-    const int body_b = static_cast<const btCollisionObject*>(b->m_clientObject)->getUserIndex();
-    return body_a < 0 || body_b < 0 || !model_.collisionExcluded(body_a, body_b);
-  }
-
- private:
-  const Model& model_;
-};
-
-constexpr int kGroundIndex = -1;  // user index of the ground plane; bodies use their index
-constexpr int kDynamicGroup = btBroadphaseProxy::DefaultFilter;
-constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
-constexpr int kDynamicMask = btBroadphaseProxy::AllFilter;
-constexpr int kStaticMask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
-
 }  // namespace
 
-/// Everything Bullet: shapes and the collision configuration live as long as the SimState;
-/// the world and all its objects are rebuilt by every reset().
-struct SimState::World {
-  explicit World(const Model& model) : model(model), filter(model) { makeShapes(); }
-  ~World() { tearDown(); }
-
-  const Model& model;
-  ExcludedPairFilter filter;
-  btDefaultCollisionConfiguration configuration;
-  std::vector<std::unique_ptr<btCollisionShape>> shapes;      // per body: the body's own shape
-  std::vector<std::unique_ptr<btCompoundShape>> com_shifted;  // per body: shape seen from the COM, if offset
-  btStaticPlaneShape ground_shape{btVector3(0, 1, 0), 0};
-
-  std::unique_ptr<btCollisionDispatcher> dispatcher;
-  std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> dynamics;
-  std::vector<std::unique_ptr<btMultiBody>> multibodies;          // per group
-  std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body (null when static)
-  std::vector<std::unique_ptr<btCollisionObject>> static_objects;   // ground and static bodies
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       // per hinge
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;  // per hinge (null if unlimited)
-
-  std::optional<EnvironmentState> start_state;
-  std::int64_t steps = 0;
-  double max_limit_violation = 0.0;  // radians
-  bool ragdoll = false;
-  double debug_remainder = 0.0;      // seconds not yet stepped by stepDebug
-
-  // Scratch for frames, sized once per reset.
-  mutable btAlignedObjectArray<btQuaternion> world_to_local;
-  mutable btAlignedObjectArray<btVector3> local_origin;
-  mutable btAlignedObjectArray<btVector3> local_omega;
-  mutable btAlignedObjectArray<btVector3> local_velocity;
-
-  btCollisionShape* colliderShape(int body) const {
-    return com_shifted[body] ? static_cast<btCollisionShape*>(com_shifted[body].get()) : shapes[body].get();
-  }
-
-  btMultiBody& groupOf(int hinge) const { return *multibodies[model.hinges[hinge].group]; }
-
-  void makeShapes() {
-    for (const ModelBody& body : model.bodies) {
-      std::unique_ptr<btCollisionShape> shape;
-      if (body.shape == BodyShape::Sphere) {
-        shape = std::make_unique<btSphereShape>(btScalar(body.radius));
-      } else {
-        auto box = std::make_unique<btBoxShape>(toBt(body.half_extents));
-        const double smallest = std::min({body.half_extents.x, body.half_extents.y, body.half_extents.z});
-        box->setMargin(btScalar(std::min(0.04, 0.25 * smallest)));  // thin boxes keep their shape
-        shape = std::move(box);
-      }
-      std::unique_ptr<btCompoundShape> shifted;
-      if (!body.is_static && (body.com_offset.x != 0.0 || body.com_offset.y != 0.0 || body.com_offset.z != 0.0)) {
-        // Bullet's link frame sits at the centre of mass; the shape sits at -com_offset from it.
-        shifted = std::make_unique<btCompoundShape>(false, 1);
-        btTransform local;
-        local.setIdentity();
-        local.setOrigin(-toBt(body.com_offset));
-        shifted->addChildShape(local, shape.get());
-      }
-      shapes.push_back(std::move(shape));
-      com_shifted.push_back(std::move(shifted));
-    }
-  }
-
-  /// The motor's impulse bound per physics step: Bullet wants impulses, so torque x step.
-  btScalar motorImpulse(int hinge) const {
-    const ModelHinge& joint = model.hinges[hinge];
-    if (ragdoll) return 0;
-    if (joint.controlled < 0 && model.scene.uncontrolled_joints == UncontrolledJointMode::Passive) return 0;
-    return btScalar(joint.max_force * model.scene.physics_step);
-  }
-
-  void tearDown() {
-    dynamics.reset();  // unregisters every object while they and the broadphase still exist
-    limits.clear();
-    motors.clear();
-    colliders.clear();
-    static_objects.clear();
-    multibodies.clear();
-    solver.reset();
-    broadphase.reset();
-    dispatcher.reset();
-  }
-
-  void build() {
-    tearDown();
-    dispatcher = std::make_unique<btCollisionDispatcher>(&configuration);
-    broadphase = std::make_unique<btDbvtBroadphase>();
-    broadphase->getOverlappingPairCache()->setOverlapFilterCallback(&filter);
-    solver = std::make_unique<btMultiBodyConstraintSolver>();
-    dynamics = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(), &configuration);
-    dynamics->setGravity(toBt(model.scene.gravity));
-    dynamics->getSolverInfo().m_numIterations = model.scene.solver_iterations;
-    steps = 0;
-    max_limit_violation = 0.0;
-    ragdoll = false;
-    debug_remainder = 0.0;
-
-    addStaticObjects();
-    colliders.resize(model.bodies.size());
-    for (const ModelGroup& group : model.groups) addGroup(group);
-    if (start_state) applyState(*start_state);
-    for (auto& multibody : multibodies) multibody->updateCollisionObjectWorldTransforms(world_to_local, local_origin);
-    for (std::size_t b = 0; b < colliders.size(); ++b)
-      if (colliders[b]) dynamics->addCollisionObject(colliders[b].get(), kDynamicGroup, kDynamicMask);
-    addJointConstraints();
-  }
-
-  void addStaticObjects() {
-    const Scene& scene = model.scene;
-    auto add = [&](btCollisionShape* shape, const btTransform& where, int user_index) {
-      auto object = std::make_unique<btCollisionObject>();
-      object->setCollisionShape(shape);
-      object->setWorldTransform(where);
-      // Bullet multiplies the two objects' coefficients; dynamic bodies have friction 1, so a
-      // contact with the ground gets the scene's friction. Bullet has one coefficient: the
-      // scene's dynamic one (docs/simulation.md).
-      object->setFriction(btScalar(scene.ground_dynamic_friction));
-      object->setRestitution(btScalar(scene.ground_restitution));
-      object->setUserIndex(user_index);
-      dynamics->addCollisionObject(object.get(), kStaticGroup, kStaticMask);
-      static_objects.push_back(std::move(object));
-    };
-    if (scene.has_ground) add(&ground_shape, btTransform::getIdentity(), kGroundIndex);
-    for (std::size_t b = 0; b < model.bodies.size(); ++b) {
-      const ModelBody& body = model.bodies[b];
-      if (body.is_static)
-        add(shapes[b].get(), btTransform(toBt(body.orientation), toBt(body.position)), static_cast<int>(b));
-    }
-  }
-
-  void addGroup(const ModelGroup& group) {
-    const ModelBody& root = model.bodies[group.root_body];
-    auto multibody = std::make_unique<btMultiBody>(static_cast<int>(group.links.size()), btScalar(root.mass),
-                                                   toBt(root.inertia), false, false);
-    for (std::size_t i = 0; i < group.links.size(); ++i) {
-      const ModelLink& link = group.links[i];
-      const ModelBody& body = model.bodies[link.body];
-      if (link.hinge < 0)
-        multibody->setupFixed(static_cast<int>(i), btScalar(body.mass), toBt(body.inertia), link.parent_link,
-                              toBt(link.rot_parent_to_this), toBt(link.parent_com_to_pivot), toBt(link.pivot_to_com));
-      else
-        multibody->setupRevolute(static_cast<int>(i), btScalar(body.mass), toBt(body.inertia), link.parent_link,
-                                 toBt(link.rot_parent_to_this), toBt(link.axis_in_link), toBt(link.parent_com_to_pivot),
-                                 toBt(link.pivot_to_com), true);
-    }
-    multibody->finalizeMultiDof();
-    multibody->setBaseWorldTransform(btTransform(toBt(root.orientation), toBt(root.com_position)));
-    multibody->setLinearDamping(0);
-    multibody->setAngularDamping(0);
-    multibody->setHasSelfCollision(true);
-    multibody->setCanSleep(false);
-    dynamics->addMultiBody(multibody.get(), kDynamicGroup, kDynamicMask);
-
-    for (int link = -1; link < static_cast<int>(group.links.size()); ++link) {
-      const int body = link < 0 ? group.root_body : group.links[link].body;
-      auto collider = std::make_unique<btMultiBodyLinkCollider>(multibody.get(), link);
-      collider->setCollisionShape(colliderShape(body));
-      collider->setUserIndex(body);
-      collider->setFriction(1);
-      // Loose bodies (balls) bounce off the ground as the scene says; character bodies do not
-      // bounce (Bullet multiplies restitutions; docs/simulation.md).
-      collider->setRestitution(group.links.empty() ? 1 : 0);
-      collider->setActivationState(DISABLE_DEACTIVATION);
-      if (link < 0) multibody->setBaseCollider(collider.get());
-      else multibody->getLink(link).m_collider = collider.get();
-      colliders[body] = std::move(collider);
-    }
-    multibodies.push_back(std::move(multibody));
-  }
-
-  /// Each hinge's limit goes in before its motor: in that order the solver keeps the limit
-  /// hard even against a strong motor (the other order let a 5000 N m motor push 85 degrees
-  /// past a limit; measured in docs/simulation.md).
-  void addJointConstraints() {
-    motors.clear();
-    limits.clear();
-    for (std::size_t h = 0; h < model.hinges.size(); ++h) {
-      const ModelHinge& hinge = model.hinges[h];
-      btMultiBody* multibody = multibodies[hinge.group].get();
-      std::unique_ptr<btMultiBodyJointLimitConstraint> limit;
-      if (hinge.limited) {
-        limit = std::make_unique<btMultiBodyJointLimitConstraint>(multibody, hinge.link, btScalar(hinge.limit_low),
-                                                                  btScalar(hinge.limit_high));
-        limit->setMaxAppliedImpulse(kLimitMaxImpulse);
-        dynamics->addMultiBodyConstraint(limit.get());
-      }
-      limits.push_back(std::move(limit));
-      auto motor = std::make_unique<btMultiBodyJointMotor>(multibody, hinge.link, btScalar(0), motorImpulse(static_cast<int>(h)));
-      dynamics->addMultiBodyConstraint(motor.get());
-      motors.push_back(std::move(motor));
-    }
-  }
-
-  /// Puts every root body and hinge where `state` says (it was checked against the model).
-  void applyState(const EnvironmentState& state) {
-    for (const BodyState& saved : state.bodies) {
-      const auto body = model.findBody(saved.name);
-      if (!body || model.bodies[*body].link != -1 || model.bodies[*body].is_static) continue;
-      btMultiBody& multibody = *multibodies[model.bodies[*body].group];
-      multibody.setBasePos(fromArray(saved.com_position));
-      const auto& q = saved.orientation;
-      // Bullet stores the inverse rotation; negating the vector part is exact.
-      multibody.setWorldToBaseRot(btQuaternion(btScalar(-q[0]), btScalar(-q[1]), btScalar(-q[2]), btScalar(q[3])));
-      multibody.setBaseVel(fromArray(saved.linear_velocity));
-      multibody.setBaseOmega(fromArray(saved.angular_velocity));
-    }
-    for (const JointState& saved : state.joints) {
-      const auto hinge = model.findHinge(saved.name);
-      if (!hinge) continue;
-      btMultiBody& multibody = groupOf(*hinge);
-      multibody.setJointPos(model.hinges[*hinge].link, btScalar(saved.angle));
-      multibody.setJointVel(model.hinges[*hinge].link, btScalar(saved.velocity));
-    }
-  }
-
-  void updateLimitViolation() {
-    for (std::size_t h = 0; h < model.hinges.size(); ++h) {
-      const ModelHinge& hinge = model.hinges[h];
-      if (!hinge.limited) continue;
-      const double angle = groupOf(static_cast<int>(h)).getJointPos(hinge.link);
-      const double violation = std::max(hinge.limit_low - angle, angle - hinge.limit_high);
-      if (violation > max_limit_violation) max_limit_violation = violation;
-    }
-  }
-
-  /// World pose and local velocities of every link of `multibody` into the scratch arrays.
-  void computeLinkStates(const btMultiBody& multibody) const {
-    const int links = multibody.getNumLinks();
-    world_to_local.resize(links + 1);
-    local_origin.resize(links + 1);
-    local_omega.resize(links + 1);
-    local_velocity.resize(links + 1);
-    world_to_local[0] = multibody.getWorldToBaseRot();
-    local_origin[0] = multibody.getBasePos();
-    for (int k = 0; k < links; ++k) {
-      const int parent = multibody.getParent(k);
-      world_to_local[k + 1] = multibody.getParentToLocalRot(k) * world_to_local[parent + 1];
-      local_origin[k + 1] = local_origin[parent + 1] + quatRotate(world_to_local[k + 1].inverse(), multibody.getRVector(k));
-    }
-    multibody.compTreeLinkVelocities(&local_omega[0], &local_velocity[0]);
-  }
-};
-
-SimState::SimState(const Model& model) : model_(model), world_(std::make_unique<World>(model)) { world_->build(); }
+SimState::SimState(const Model& model) : model_(model), world_(std::make_unique<BulletWorld>(model)) { world_->build(); }
 
 SimState::~SimState() = default;
 
@@ -383,7 +92,7 @@ int SimState::stepDebug(double seconds) {
 void SimState::fillFrame(SimFrame& frame) const {
   frame.resize(model_);
   frame.time = time();
-  const World& w = *world_;
+  const BulletWorld& w = *world_;
   frame.total_kinetic_energy = 0.0;
   for (std::size_t g = 0; g < model_.groups.size(); ++g) {
     const ModelGroup& group = model_.groups[g];
@@ -448,7 +157,7 @@ void SimState::fillFrame(SimFrame& frame) const {
 EnvironmentState SimState::captureState() const {
   EnvironmentState state;
   state.time = time();
-  const World& w = *world_;
+  const BulletWorld& w = *world_;
   for (std::size_t g = 0; g < model_.groups.size(); ++g) {
     const ModelGroup& group = model_.groups[g];
     const btMultiBody& multibody = *w.multibodies[g];
@@ -497,57 +206,6 @@ std::uint64_t SimState::stateHash() const {
       if (multibody->getLink(link).m_posVarCount > 0) mixScalars(multibody->getJointPosMultiDof(link), 1);
   }
   return hash;
-}
-
-Diagnostics checkEnvironmentState(const Model& model, const EnvironmentState& state, const std::string& file) {
-  Diagnostics problems;
-  auto at = [&](const std::string& element) { return SourceRef{file, 0, element}; };
-  auto finiteAll = [](const auto& values) {
-    return std::all_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); });
-  };
-  if (!std::isfinite(state.time)) problems.error(at("/time"), "time must be finite");
-  std::set<std::string> seen;
-  for (std::size_t i = 0; i < state.bodies.size(); ++i) {
-    const BodyState& body = state.bodies[i];
-    const std::string element = "/bodies/" + std::to_string(i);
-    const auto index = model.findBody(body.name);
-    if (!index) {
-      problems.error(at(element), "body \"" + body.name + "\" is not a body of this structure");
-      continue;
-    }
-    if (model.bodies[*index].is_static) {
-      problems.error(at(element), "body \"" + body.name + "\" is static in this structure");
-      continue;
-    }
-    if (!seen.insert(body.name).second) problems.error(at(element), "body \"" + body.name + "\" appears twice");
-    if (!finiteAll(body.com_position) || !finiteAll(body.orientation) || !finiteAll(body.linear_velocity) ||
-        !finiteAll(body.angular_velocity))
-      problems.error(at(element), "body \"" + body.name + "\" has a non-finite number");
-    const auto& q = body.orientation;
-    const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (std::abs(norm - 1.0) > 1e-3)
-      problems.error(at(element), "body \"" + body.name + "\" orientation is not a unit quaternion");
-  }
-  for (const ModelGroup& group : model.groups)
-    for (int b : group.bodies)
-      if (!seen.count(model.bodies[b].name))
-        problems.error(at("/bodies"), "body \"" + model.bodies[b].name + "\" of the structure is missing");
-  std::set<std::string> joints_seen;
-  for (std::size_t i = 0; i < state.joints.size(); ++i) {
-    const JointState& joint = state.joints[i];
-    const std::string element = "/joints/" + std::to_string(i);
-    if (!model.findHinge(joint.name)) {
-      problems.error(at(element), "joint \"" + joint.name + "\" is not a hinge of this structure");
-      continue;
-    }
-    if (!joints_seen.insert(joint.name).second) problems.error(at(element), "joint \"" + joint.name + "\" appears twice");
-    if (!std::isfinite(joint.angle) || !std::isfinite(joint.velocity))
-      problems.error(at(element), "joint \"" + joint.name + "\" has a non-finite number");
-  }
-  for (const ModelHinge& hinge : model.hinges)
-    if (!joints_seen.count(hinge.name))
-      problems.error(at("/joints"), "joint \"" + hinge.name + "\" of the structure is missing");
-  return problems;
 }
 
 }  // namespace gac::sim

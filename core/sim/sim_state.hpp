@@ -15,9 +15,7 @@
 
 namespace gac::sim {
 
-/// The problems that keep `state` from being a start state of `model` (unknown or missing
-/// bodies and joints, non-finite numbers); each names `file` and the offending entry.
-Diagnostics checkEnvironmentState(const Model& model, const EnvironmentState& state, const std::string& file);
+struct BulletWorld;
 
 class SimState {
  public:
@@ -68,9 +66,8 @@ class SimState {
   std::uint64_t stateHash() const;
 
  private:
-  struct World;
   const Model& model_;
-  std::unique_ptr<World> world_;
+  std::unique_ptr<BulletWorld> world_;
 };
 
 }  // namespace gac::sim
