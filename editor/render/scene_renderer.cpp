@@ -67,6 +67,7 @@ uniform vec3 u_eye;
 uniform int u_show_grid;
 uniform int u_shadow_count;
 uniform vec4 u_shadows[48];  // x, z, radius, height above the ground
+uniform vec4 u_shadow_bounds;  // min x, min z, max x, max z of every shadow's disc
 out vec4 o_colour;
 float gridLine(vec2 coord, float spacing) {
   vec2 g = abs(fract(coord / spacing - 0.5) - 0.5) / fwidth(coord / spacing);
@@ -83,9 +84,14 @@ void main() {
     if (abs(v_world.x) < axis_width) colour = vec3(0.26, 0.36, 0.66);               // the z axis
   }
   float shadow = 0.0;
-  for (int i = 0; i < u_shadow_count; ++i) {
+  // Most of the ground is far from every body: skip the per-caster loop there (llvmpipe
+  // shades each pixel on the CPU, and this loop was most of a humanoid frame).
+  bool near_casters = all(greaterThanEqual(v_world.xz, u_shadow_bounds.xy)) &&
+                      all(lessThanEqual(v_world.xz, u_shadow_bounds.zw));
+  int casters = near_casters ? u_shadow_count : 0;
+  for (int i = 0; i < casters; ++i) {
     vec4 s = u_shadows[i];
-    float spread = s.z * (1.1 + 0.6 * s.w);
+    float spread = s.z * (1.1 + 0.6 * s.w);  // as shadowSpread() on the CPU
     float d = length(v_world.xz - s.xy) / spread;
     float strength = 0.55 / (1.0 + 0.8 * s.w);
     shadow = max(shadow, strength * (1.0 - smoothstep(0.35, 1.0, d)));
@@ -113,6 +119,9 @@ void main() {
   o_colour = vec4(mix(vec3(0.13, 0.14, 0.16), vec3(0.27, 0.30, 0.35), clamp(v_height, 0.0, 1.0)), 1.0);
 }
 )";
+
+/// Radius of a caster's shadow disc on the ground; the ground shader uses the same formula.
+float shadowSpread(float radius, float height_above_ground) { return radius * (1.1f + 0.6f * height_above_ground); }
 
 /// Rotation times inverse scale: transforms normals of a scaled, rotated shape.
 std::array<float, 9> normalMatrix(const Quat& orientation, Vec3 scale) {
@@ -188,13 +197,21 @@ void SceneRenderer::render(const RenderList& list, const OrbitCamera& camera, co
     ground_program_.setInt("u_show_grid", list.show_grid ? 1 : 0);
     std::vector<float> shadows;
     int count = std::min<int>(kMaxShadowCasters, static_cast<int>(list.shadows.size()));
+    float bounds[4] = {0.0f, 0.0f, -1.0f, -1.0f};  // empty unless a caster widens it
     for (int i = 0; i < count; ++i) {
       const ShadowCaster& s = list.shadows[static_cast<std::size_t>(i)];
-      double height_above = std::max(0.0, s.position.y - s.radius);
-      shadows.insert(shadows.end(), {static_cast<float>(s.position.x), static_cast<float>(s.position.z),
-                                     static_cast<float>(s.radius), static_cast<float>(height_above)});
+      float x = static_cast<float>(s.position.x), z = static_cast<float>(s.position.z);
+      float height_above = static_cast<float>(std::max(0.0, s.position.y - s.radius));
+      float radius = static_cast<float>(s.radius);
+      shadows.insert(shadows.end(), {x, z, radius, height_above});
+      float reach = shadowSpread(radius, height_above);
+      bounds[0] = i == 0 ? x - reach : std::min(bounds[0], x - reach);
+      bounds[1] = i == 0 ? z - reach : std::min(bounds[1], z - reach);
+      bounds[2] = i == 0 ? x + reach : std::max(bounds[2], x + reach);
+      bounds[3] = i == 0 ? z + reach : std::max(bounds[3], z + reach);
     }
     ground_program_.setInt("u_shadow_count", count);
+    ground_program_.setVec4("u_shadow_bounds", bounds[0], bounds[1], bounds[2], bounds[3]);
     if (count > 0) glUniform4fv(ground_program_.uniform("u_shadows"), count, shadows.data());
     // Pull the ground back a little so shapes resting on it win the depth test.
     glEnable(GL_POLYGON_OFFSET_FILL);
