@@ -7,6 +7,10 @@ WORK="$3"
 rm -rf "$WORK"
 mkdir -p "$WORK"
 
+# Under the asan preset: Mesa's GL threads leave allocations LeakSanitizer cannot attribute
+# (an "unknown module"), so leak checking is off for the editor; every other test keeps it.
+export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
+
 fail() {
   echo "FAIL: $*" >&2
   exit 1
