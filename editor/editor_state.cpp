@@ -43,13 +43,7 @@ void EditorState::undo() {
   commitPendingEdit(false);
   if (auto previous = undo_stack_.undo(project)) {
     setStatus("Undid " + undo_stack_.redoLabel());
-    Project restored = std::move(*previous);
-    restored.view = project.view;
-    project = std::move(restored);
-    committed_ = project;
-    dirty_ = !sameDocumentContent(project, saved_);
-    selection.clampTo(project.structure);
-    revalidate();
+    restoreFromHistory(std::move(*previous));
   }
 }
 
@@ -57,14 +51,17 @@ void EditorState::redo() {
   commitPendingEdit(false);
   if (auto next = undo_stack_.redo(project)) {
     setStatus("Redid " + undo_stack_.undoLabel());
-    Project restored = std::move(*next);
-    restored.view = project.view;
-    project = std::move(restored);
-    committed_ = project;
-    dirty_ = !sameDocumentContent(project, saved_);
-    selection.clampTo(project.structure);
-    revalidate();
+    restoreFromHistory(std::move(*next));
   }
+}
+
+void EditorState::restoreFromHistory(Project restored) {
+  restored.view = project.view;
+  project = std::move(restored);
+  committed_ = project;
+  dirty_ = !sameDocumentContent(project, saved_);
+  selection.clampTo(project.structure);
+  revalidate();
 }
 
 void EditorState::markSaved(std::string path) {

@@ -120,6 +120,8 @@ struct EditorState {
 
  private:
   bool changedSinceCommit() const;
+  /// Makes `restored` (from the undo history) the document, keeping the camera view.
+  void restoreFromHistory(Project restored);
   UndoStack undo_stack_;
   Project committed_;  // the document as of the newest undo entry
   Project saved_;      // the document as of the last open/save
