@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <set>
 
+#include "core/util/json_pointer.hpp"
+
 namespace gac::io {
 
 namespace {
@@ -172,16 +174,6 @@ JsonLocations locateJsonValues(std::string_view text, std::size_t max_depth) {
 int lineOfOffset(std::string_view text, std::size_t offset) {
   offset = std::min(offset, text.size());
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
-}
-
-std::string jsonPointerToken(std::string_view name) {
-  std::string token;
-  for (char c : name) {
-    if (c == '~') token += "~0";
-    else if (c == '/') token += "~1";
-    else token += c;
-  }
-  return token;
 }
 
 }  // namespace gac::io

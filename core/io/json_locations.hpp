@@ -22,7 +22,4 @@ JsonLocations locateJsonValues(std::string_view text, std::size_t max_depth = 64
 /// The 1-based line holding byte `offset` of `text`.
 int lineOfOffset(std::string_view text, std::size_t offset);
 
-/// `name` escaped as one JSON-pointer token ("~" -> "~0", "/" -> "~1").
-std::string jsonPointerToken(std::string_view name);
-
 }  // namespace gac::io

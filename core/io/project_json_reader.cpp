@@ -11,6 +11,7 @@
 #include "core/io/parsed_project.hpp"
 #include "core/io/project_files.hpp"
 #include "core/model/enum_names.hpp"
+#include "core/util/json_pointer.hpp"
 
 namespace gac::io {
 

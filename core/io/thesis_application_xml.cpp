@@ -6,6 +6,7 @@
 #include "core/io/json_locations.hpp"
 #include "core/io/thesis_xml.hpp"
 #include "core/model/enum_names.hpp"
+#include "core/util/json_pointer.hpp"
 
 namespace gac::io {
 

@@ -6,6 +6,7 @@
 #include <set>
 #include <vector>
 
+#include "core/util/json_pointer.hpp"
 #include "core/util/number_format.hpp"
 
 namespace gac {
@@ -15,17 +16,6 @@ namespace {
 std::string quoted(const std::string& name) { return "\"" + name + "\""; }
 
 std::string indexed(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
-
-/// A name as one JSON-pointer token ("~" -> "~0", "/" -> "~1").
-std::string pointerToken(const std::string& name) {
-  std::string token;
-  for (char c : name) {
-    if (c == '~') token += "~0";
-    else if (c == '/') token += "~1";
-    else token += c;
-  }
-  return token;
-}
 
 /// Joins bodies into connected groups; a joint between two bodies of one group closes a loop.
 class BodyGroups {
@@ -242,7 +232,7 @@ class ProjectValidator {
       checkVelocityGoal(goal, indexed("/task/body_velocity_goals", i), "velocity goal of body " + quoted(goal.body), true);
     }
     for (const auto& [body, weight] : task.energy_weights) {
-      const std::string path = "/task/energy_weights/" + pointerToken(body);
+      const std::string path = "/task/energy_weights/" + jsonPointerToken(body);
       if (!hasBody(body)) error(path, {}, "energy weight names a missing body " + quoted(body));
       nonNegative(weight, path, {}, "energy weight of body " + quoted(body));
     }
@@ -374,7 +364,7 @@ class ProjectValidator {
     nonNegative(ga.elite_similarity_threshold, base + "elite_similarity_threshold", {}, "elite_similarity_threshold");
     checkSinusoidRanges(ga.gene_ranges, base + "gene_ranges", "gene ranges");
     for (const auto& [joint, ranges] : ga.joint_gene_ranges) {
-      const std::string path = base + "joint_gene_ranges/" + pointerToken(joint);
+      const std::string path = base + "joint_gene_ranges/" + jsonPointerToken(joint);
       if (!project_.structure.findHinge(joint)) error(path, {}, "gene ranges name a missing revolute joint " + quoted(joint));
       checkSinusoidRanges(ranges, path, "gene ranges of joint " + quoted(joint));
     }
