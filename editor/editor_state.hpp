@@ -45,7 +45,20 @@ struct PendingDocumentAction {
 
 /// Where the user's per-machine files go (recent files, autosaves of untitled documents).
 struct UserPaths {
-  std::string config_dir;  // empty: nothing is persisted (scripted runs)
+  std::string config_dir;  // empty: nothing is persisted (scripted runs without --config-dir)
+};
+
+/// A recovery file (autosave) newer than the document just opened, offered by a prompt.
+struct RecoveryOffer {
+  std::string path;        // the recovery file; empty: nothing is offered
+  bool requested = false;  // open the prompt on the next frame
+};
+
+/// The resizable panels' sizes this frame (window pixels); imgui.ini keeps them.
+struct PanelSizes {
+  float outliner_width = 0.0f;
+  float right_width = 0.0f;      // the inspector or the evolution panel
+  float timeline_height = 0.0f;
 };
 
 struct EditorState {
@@ -80,7 +93,7 @@ struct EditorState {
 
   // --- application ---
   UserPaths user_paths;
-  bool scripted = false;          // driven by --script/--frames: no ini, no prompts that block
+  bool scripted = false;          // driven by --script/--frames: no ini, fixed time step
   std::vector<std::string> recent_files;  // most recent first
   std::string status_message;
   double status_message_time = 0.0;  // seconds of application time it was set at
@@ -92,6 +105,8 @@ struct EditorState {
   double time_seconds = 0.0;         // application time (fixed step when scripted)
   double last_autosave_time = 0.0;
   double autosave_interval = 120.0;  // seconds between autosaves of a dirty document
+  RecoveryOffer recovery;
+  PanelSizes panel_sizes;
   EvolutionStatusView evolution;
   std::shared_ptr<EvolutionWorkspace> evolution_workspace;  // the run and its playback (editor/evolution/)
   std::shared_ptr<StructureDebugSession> debug;  // structure debug running (thesis appendix B)

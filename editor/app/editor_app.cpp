@@ -12,13 +12,16 @@
 #include <sstream>
 
 #include "editor/app/frame_stats.hpp"
+#include "editor/app/ini_settings.hpp"
 #include "editor/app/platform.hpp"
 #include "editor/app/state_dump.hpp"
 #include "editor/debug/debug_actions.hpp"
 #include "editor/debug/structure_debug.hpp"
 #include "core/io/atomic_write.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
+#include "editor/files/autosave.hpp"
 #include "editor/files/document_files.hpp"
+#include "editor/files/recent_files.hpp"
 #include "editor/gui/theme.hpp"
 #include "editor/panels/panels.hpp"
 #include "editor/render/scene_renderer.hpp"
@@ -93,16 +96,17 @@ int runEditor(const EditorOptions& options) {
   io.UserData = &registry;
   EditorState state;
   state.scripted = options.automated();
-  state.user_paths.config_dir = state.scripted ? "" : userConfigDirectory();
-  std::string ini_path;
-  if (state.scripted) {
-    io.IniFilename = nullptr;  // tests start from the same layout every time
-  } else if (!state.user_paths.config_dir.empty()) {
-    std::error_code ignored;
-    fs::create_directories(state.user_paths.config_dir, ignored);
-    ini_path = (fs::path(state.user_paths.config_dir) / "imgui.ini").string();
-    io.IniFilename = ini_path.c_str();
-  }
+  // Scripted runs touch no user files unless --config-dir names a (test's) folder for them.
+  state.user_paths.config_dir = !options.config_dir.empty() ? options.config_dir
+                                : state.scripted            ? ""
+                                                            : userConfigDirectory();
+  if (options.autosave_seconds) state.autosave_interval = *options.autosave_seconds;
+  // The layout persists for people only: tests start from the same layout every time.
+  std::string ini_path = state.scripted || state.user_paths.config_dir.empty()
+                             ? ""
+                             : (fs::path(state.user_paths.config_dir) / "imgui.ini").string();
+  io.IniFilename = nullptr;  // ImGui's own writing is not atomic: ini_settings does it
+  loadIniSettings(ini_path);
   applyEditorTheme(kFontPixels);
 
   std::unique_ptr<Platform> platform = options.headless
@@ -116,6 +120,8 @@ int runEditor(const EditorOptions& options) {
   // GL objects must go before the context that owns them: the renderer before the platform.
   auto renderer = std::make_unique<SceneRenderer>();
   auto shut_down = [&] {
+    if (std::string problem = saveIniSettingsIfWanted(ini_path, true); !problem.empty())
+      std::cerr << "gac-editor: the window layout was not kept: " << problem;
     renderer.reset();
     io.UserData = nullptr;
     platform.reset();
@@ -138,6 +144,7 @@ int runEditor(const EditorOptions& options) {
   }
   state.setStatus(state.document_path.empty() && options.project_path.empty() ? "Welcome: Add box / Add sphere to start a character"
                                                                               : state.status_message);
+  if (options.project_path.empty()) offerRecoveryIfNewer(state);  // an untitled document's autosave
 
   std::vector<double> frame_ms;
   long frame = 0;
@@ -149,8 +156,7 @@ int runEditor(const EditorOptions& options) {
                 !io.WantTextInput && !evolutionAnimating(state);
     if (idle && frame > kWarmUpFrames) platform->waitEvents(kIdleWaitSeconds);
     else platform->pollEvents();
-    for (const std::string& dropped : platform->takeDroppedFiles())
-      requestDocumentAction(state, {PendingDocumentAction::Kind::Open, dropped});
+    openDroppedPaths(state, platform->takeDroppedFiles());
     if (platform->closeRequested()) {
       platform->cancelClose();
       requestDocumentAction(state, {PendingDocumentAction::Kind::Quit, ""});
@@ -168,6 +174,9 @@ int runEditor(const EditorOptions& options) {
     if (actions.save_path && !saveDocument(state, *actions.save_path)) {
       script->fail("save " + *actions.save_path + " failed: " + state.error_message);
     }
+    // A script's drop and close go where GLFW's drop callback and close button go.
+    if (actions.dropped_path) platform->dropFiles({*actions.dropped_path});
+    if (actions.close_window) platform->requestClose();
     bool last_frame = (options.frames && frame + 1 >= *options.frames) ||
                       (script && (script->finished() || script->failure()));
 
@@ -200,7 +209,9 @@ int runEditor(const EditorOptions& options) {
 
     updateStructureDebug(state, delta);
     state.commitPendingEdit(state.viewport_drag.kind != ViewportDragKind::None || ImGui::IsAnyItemActive());
-    if (!state.scripted) autosaveIfDue(state);
+    autosaveIfDue(state);
+    if (std::string problem = saveIniSettingsIfWanted(ini_path, false); !problem.empty())
+      state.setStatus("The window layout was not kept: " + problem);
     if (std::string wanted = windowTitle(state); wanted != title) platform->setTitle(title = wanted);
 
     Clock::time_point end = Clock::now();

@@ -23,6 +23,9 @@ std::string editorUsage() {
          "  --frame-stats OUT.json write frame time statistics at exit\n"
          "  --size WxH            window size in pixels (default 1280x720)\n"
          "  --headless            render without a display (EGL surfaceless)\n"
+         "  --config-dir DIR      where recent files, recovery files and imgui.ini go\n"
+         "                        (default $XDG_CONFIG_HOME/gac or ~/.config/gac; scripted runs: none)\n"
+         "  --autosave-seconds S  autosave a modified document every S seconds (default 120)\n"
          "  --help                this text\n"
          "Exit codes: 0 ok, 1 failure (no display, unreadable file), 2 usage, 3 script failed.\n";
 }
@@ -69,6 +72,17 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
       }
       options.width = static_cast<int>(width);
       options.height = static_cast<int>(height);
+    } else if (argument == "--config-dir") {
+      if (!value(options.config_dir)) return std::nullopt;
+    } else if (argument == "--autosave-seconds") {
+      if (!value(text)) return std::nullopt;
+      double seconds = 0.0;
+      auto [end, problem] = std::from_chars(text.data(), text.data() + text.size(), seconds);
+      if (problem != std::errc() || end != text.data() + text.size() || !(seconds > 0.0)) {
+        error = "--autosave-seconds needs a positive number of seconds, got \"" + text + "\"";
+        return std::nullopt;
+      }
+      options.autosave_seconds = seconds;
     } else if (argument == "--headless") {
       options.headless = true;
     } else if (!argument.empty() && argument[0] == '-') {

@@ -15,11 +15,14 @@ struct EditorOptions {
   std::string dump_state_path;    // --dump-state OUT.json at exit
   std::string frame_stats_path;   // --frame-stats OUT.json at exit
   bool headless = false;          // --headless: EGL surfaceless, no window
+  std::string config_dir;         // --config-dir DIR: recent files and recovery files (default: XDG, not in scripted runs)
+  std::optional<double> autosave_seconds;  // --autosave-seconds S: autosave interval (default 120 s)
   int width = 1280;               // window pixels
   int height = 720;
   bool show_help = false;
 
-  /// Runs without a person: no imgui.ini, no recent-file history, fixed time step.
+  /// Runs without a person: no imgui.ini, fixed time step, and no user files unless
+  /// --config-dir names a folder for them.
   bool automated() const { return frames.has_value() || !script_path.empty() || headless; }
 };
 

@@ -6,6 +6,8 @@
 
 #include "editor/app/platform.hpp"
 
+#include <utility>
+
 namespace gac::editor {
 
 namespace {
@@ -69,15 +71,21 @@ class HeadlessPlatform final : public Platform {
   int framebufferHeight() const override { return height_; }
   double pixelScale() const override { return 1.0; }
   void present() override { glFinish(); }
-  bool closeRequested() const override { return false; }
-  void cancelClose() override {}
+  bool closeRequested() const override { return close_requested_; }
+  void cancelClose() override { close_requested_ = false; }
   void setTitle(const std::string&) override {}
-  std::vector<std::string> takeDroppedFiles() override { return {}; }
+  std::vector<std::string> takeDroppedFiles() override { return std::exchange(dropped_, {}); }
+  void dropFiles(std::vector<std::string> paths) override {
+    dropped_.insert(dropped_.end(), paths.begin(), paths.end());
+  }
+  void requestClose() override { close_requested_ = true; }
 
  private:
   EGLDisplay display_;
   EGLContext context_;
   int width_, height_;
+  std::vector<std::string> dropped_;  // by a script's `drop`
+  bool close_requested_ = false;      // by a script's `close`
   GLuint framebuffer_ = 0, colour_ = 0, depth_ = 0;
 };
 

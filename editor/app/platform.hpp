@@ -31,6 +31,10 @@ class Platform {
   virtual void setTitle(const std::string& title) = 0;
   /// Files dropped onto the window since the last call.
   virtual std::vector<std::string> takeDroppedFiles() = 0;
+  /// Queues `paths` as if dropped onto the window (GLFW's drop callback, a script's `drop`).
+  virtual void dropFiles(std::vector<std::string> paths) = 0;
+  /// Acts as the window's close button (a script's `close`).
+  virtual void requestClose() = 0;
 };
 
 /// A window of `width` x `height`; nothing (and `error` says why) if there is no display.

@@ -55,6 +55,21 @@ void writeHistory(JsonWriter& json, const EditorState& state) {
   json.value("problem_count", state.diagnostics.items().size());
 }
 
+/// The file side: history, messages, the recovery offer, the layout and whether the user quit.
+void writeFiles(JsonWriter& json, const EditorState& state) {
+  json.beginArray("recent_files");
+  for (const std::string& path : state.recent_files) json.value(nullptr, path);
+  json.endArray();
+  json.value("error_message", state.error_message);
+  json.value("recovery_offered", state.recovery.path);
+  json.value("quit_requested", state.quit_confirmed);
+  json.beginObject("layout");
+  json.value("outliner_width", static_cast<double>(state.panel_sizes.outliner_width));
+  json.value("right_panel_width", static_cast<double>(state.panel_sizes.right_width));
+  json.value("timeline_height", static_cast<double>(state.panel_sizes.timeline_height));
+  json.endObject();
+}
+
 /// Where a world point is in the window (pixels), so scripts can click or drag it.
 void writeScreenPosition(JsonWriter& json, const EditorState& state, Vec3 point) {
   double x = 0, y = 0;
@@ -173,6 +188,7 @@ std::string stateDumpJson(const EditorState& state) {
   writeEvolution(json, state);
   writeSelection(json, state);
   writeHistory(json, state);
+  writeFiles(json, state);
   writeStructure(json, state);
   writeGoals(json, state.project.task);
   writeStructureDebug(json, state);

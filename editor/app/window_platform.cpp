@@ -24,8 +24,7 @@ class WindowPlatform final : public Platform {
   explicit WindowPlatform(GLFWwindow* window) : window_(window) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
-      auto* self = static_cast<WindowPlatform*>(glfwGetWindowUserPointer(w));
-      for (int i = 0; i < count; ++i) self->dropped_.emplace_back(paths[i]);
+      static_cast<WindowPlatform*>(glfwGetWindowUserPointer(w))->dropFiles({paths, paths + count});
     });
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
@@ -64,6 +63,10 @@ class WindowPlatform final : public Platform {
   void cancelClose() override { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
   void setTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
   std::vector<std::string> takeDroppedFiles() override { return std::exchange(dropped_, {}); }
+  void dropFiles(std::vector<std::string> paths) override {
+    dropped_.insert(dropped_.end(), paths.begin(), paths.end());
+  }
+  void requestClose() override { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
 
  private:
   GLFWwindow* window_;

@@ -2,32 +2,16 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
 
 #include "core/io/project_files.hpp"
-#include "core/io/atomic_write.hpp"
+#include "editor/files/autosave.hpp"
+#include "editor/files/recent_files.hpp"
 
 namespace gac::editor {
 
 namespace {
 
-constexpr std::size_t kMaxRecentFiles = 10;
 namespace fs = std::filesystem;
-
-std::string recentFilesPath(const EditorState& state) {
-  if (state.user_paths.config_dir.empty()) return {};
-  return (fs::path(state.user_paths.config_dir) / "recent-files.txt").string();
-}
-
-void storeRecentFiles(const EditorState& state) {
-  std::string path = recentFilesPath(state);
-  if (path.empty()) return;
-  std::error_code ignored;
-  fs::create_directories(state.user_paths.config_dir, ignored);
-  std::string content;
-  for (const std::string& file : state.recent_files) content += file + "\n";
-  io::writeFileAtomically(path, content);  // losing the history is not worth a dialog
-}
 
 std::string withProjectSuffix(std::string path) {
   if (!io::isProjectJsonPath(path)) path += std::string(io::kProjectFileSuffix);
@@ -63,8 +47,7 @@ bool openDocument(EditorState& state, const std::string& path) {
   if (!is_folder) document_path = fs::absolute(path, error).string();
   else
     for (const auto& entry : fs::directory_iterator(path, error))
-      if (io::isProjectJsonPath(entry.path()) && entry.path().string().find(".autosave.") == std::string::npos)
-        document_path = fs::absolute(entry.path(), error).string();
+      if (io::isProjectJsonPath(entry.path())) document_path = fs::absolute(entry.path(), error).string();
   Project project = std::move(loaded).value();
   if (project.name.empty()) project.name = fs::path(path).filename().string();
   state.replaceDocument(std::move(project), document_path);
@@ -72,6 +55,7 @@ bool openDocument(EditorState& state, const std::string& path) {
   std::string summary = std::to_string(state.project.structure.bodies.size()) + " bodies, " +
                         std::to_string(state.project.structure.hinges.size()) + " hinges";
   state.setStatus("Opened " + path + " (" + summary + ")");
+  offerRecoveryIfNewer(state);
   return true;
 }
 
@@ -88,56 +72,16 @@ bool saveDocument(EditorState& state, const std::string& requested_path) {
     return false;
   }
   std::error_code error;
-  std::string autosave = autosavePath(state);
+  removeRecoveryFile(state);  // the one of the old name (or of the untitled document)
   state.markSaved(fs::absolute(path, error).string());
-  if (!autosave.empty()) fs::remove(autosave, error);
+  removeRecoveryFile(state);
   rememberRecentFile(state, state.document_path);
   state.setStatus("Saved " + path);
   return true;
 }
 
-std::string autosavePath(const EditorState& state) {
-  if (!state.document_path.empty()) {
-    std::string path = state.document_path;
-    if (io::isProjectJsonPath(path)) path.resize(path.size() - io::kProjectFileSuffix.size());
-    return path + ".autosave" + std::string(io::kProjectFileSuffix);
-  }
-  if (state.user_paths.config_dir.empty()) return {};
-  return (fs::path(state.user_paths.config_dir) / ("untitled.autosave" + std::string(io::kProjectFileSuffix))).string();
-}
-
-void autosaveIfDue(EditorState& state) {
-  if (!state.dirty() || state.time_seconds - state.last_autosave_time < state.autosave_interval) return;
-  state.last_autosave_time = state.time_seconds;
-  std::string path = autosavePath(state);
-  if (path.empty()) return;
-  Project snapshot = state.project;
-  snapshot.view = state.camera.toView();
-  Diagnostics problems = io::saveProjectJson(snapshot, path);
-  state.setStatus(problems.hasErrors() ? "Autosave failed: " + problems.toString() : "Autosaved to " + path);
-}
-
-void rememberRecentFile(EditorState& state, const std::string& path) {
-  if (path.empty()) return;
-  auto& recent = state.recent_files;
-  std::erase(recent, path);
-  recent.insert(recent.begin(), path);
-  if (recent.size() > kMaxRecentFiles) recent.resize(kMaxRecentFiles);
-  storeRecentFiles(state);
-}
-
-void loadRecentFiles(EditorState& state) {
-  std::string path = recentFilesPath(state);
-  if (path.empty()) return;
-  std::ifstream in(path);
-  std::string line;
-  state.recent_files.clear();
-  while (std::getline(in, line) && state.recent_files.size() < kMaxRecentFiles)
-    if (!line.empty()) state.recent_files.push_back(line);
-}
-
 void requestDocumentAction(EditorState& state, PendingDocumentAction action) {
-  if (state.dirty() && !state.scripted) {
+  if (state.dirty()) {
     state.pending_action = std::move(action);
     state.unsaved_prompt_requested = true;
     return;
@@ -146,12 +90,21 @@ void requestDocumentAction(EditorState& state, PendingDocumentAction action) {
 }
 
 void performDocumentAction(EditorState& state, const PendingDocumentAction& action) {
+  // Closing a document normally: its changes were saved or discarded, so no recovery.
+  if (action.kind != PendingDocumentAction::Kind::None) removeRecoveryFile(state);
   switch (action.kind) {
     case PendingDocumentAction::Kind::Quit: state.quit_confirmed = true; break;
     case PendingDocumentAction::Kind::New: newDocument(state); break;
     case PendingDocumentAction::Kind::Open: openDocument(state, action.path); break;
     case PendingDocumentAction::Kind::None: break;
   }
+}
+
+void openDroppedPaths(EditorState& state, const std::vector<std::string>& paths) {
+  if (paths.empty()) return;
+  requestDocumentAction(state, {PendingDocumentAction::Kind::Open, paths.front()});
+  if (paths.size() > 1 && state.error_message.empty())
+    state.setStatus("Dropped " + std::to_string(paths.size()) + " items: one document opens at a time, took " + paths.front());
 }
 
 void saveOrAskForPath(EditorState& state) {

@@ -58,6 +58,8 @@ void applyEditorTheme(float pixel_size) {
   c[ImGuiCol_FrameBg] = rgb(48, 51, 57);
   c[ImGuiCol_FrameBgHovered] = rgb(58, 62, 70);
   c[ImGuiCol_FrameBgActive] = rgb(64, 70, 82);
+  // Panels resize along their inner edge; the corner grip shows only under the mouse.
+  c[ImGuiCol_ResizeGrip] = rgb(0, 0, 0, 0.0f);
   c[ImGuiCol_TitleBg] = rgb(26, 27, 30);
   c[ImGuiCol_TitleBgActive] = rgb(26, 27, 30);
   c[ImGuiCol_MenuBarBg] = rgb(28, 29, 33);

@@ -1,13 +1,15 @@
 // Modal dialogs: a file browser (Open / Save As / Import thesis folder), the unsaved
-// changes prompt, error messages and the shortcut reference.
+// changes prompt, the crash recovery offer, error messages and the shortcut reference.
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
 #include <algorithm>
 #include <filesystem>
+#include <utility>
 
 #include "core/io/project_files.hpp"
+#include "editor/files/autosave.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/gui/widgets.hpp"
 #include "editor/panels/panels.hpp"
@@ -40,7 +42,11 @@ void acceptFileDialog(EditorState& state, const fs::path& chosen) {
     case FileDialogState::Purpose::ImportFolder:
       requestDocumentAction(state, {PendingDocumentAction::Kind::Open, chosen.string()});
       break;
-    case FileDialogState::Purpose::SaveAs: saveDocument(state, chosen.string()); break;
+    case FileDialogState::Purpose::SaveAs:
+      // Save As from the unsaved-changes prompt: the quit, new or open goes on once saved.
+      if (saveDocument(state, chosen.string())) performDocumentAction(state, std::exchange(state.pending_action, {}));
+      else state.pending_action = {};
+      break;
   }
   ImGui::CloseCurrentPopup();
 }
@@ -78,7 +84,9 @@ void drawFileDialog(EditorState& state) {
     bool folder = entry.is_directory(error);
     if (!folder && !io::isProjectJsonPath(entry.path())) continue;
     std::string label = (folder ? "[dir] " : "      ") + name + (folder && isThesisFolder(entry.path()) ? "   (thesis)" : "");
-    if (ImGui::Selectable(label.c_str(), dialog.file_name == name, ImGuiSelectableFlags_AllowDoubleClick)) {
+    bool picked = ImGui::Selectable(label.c_str(), dialog.file_name == name, ImGuiSelectableFlags_AllowDoubleClick);
+    gui::recordLastItem(name.c_str());  // scripts pick an entry by its file name
+    if (picked) {
       dialog.file_name = name;
       if (ImGui::IsMouseDoubleClicked(0)) {
         if (folder && !(import && isThesisFolder(entry.path()))) {
@@ -92,7 +100,10 @@ void drawFileDialog(EditorState& state) {
   }
   ImGui::EndChild();
   ImGui::SetNextItemWidth(-220);
-  ImGui::InputText("##file", &dialog.file_name);
+  // The dialog starts in the name field, selected: typing a name or a path replaces it.
+  if (ImGui::IsWindowAppearing()) ImGui::SetKeyboardFocusHere();
+  ImGui::InputText("##file", &dialog.file_name, ImGuiInputTextFlags_AutoSelectAll);
+  gui::recordLastItem("File name");
   ImGui::SameLine();
   const char* accept = dialog.purpose == FileDialogState::Purpose::SaveAs ? "Save" : (import ? "Import" : "Open");
   if (gui::button(accept, ImVec2(100, 0)) && !dialog.file_name.empty()) {
@@ -100,8 +111,26 @@ void drawFileDialog(EditorState& state) {
     acceptFileDialog(state, chosen);
   }
   ImGui::SameLine();
-  if (gui::button("Cancel", ImVec2(100, 0))) ImGui::CloseCurrentPopup();
+  if (gui::button("Cancel", ImVec2(100, 0))) {
+    state.pending_action = {};  // a quit waiting for Save As does not happen either
+    ImGui::CloseCurrentPopup();
+  }
   ImGui::EndPopup();
+}
+
+/// "quitting", "opening 3dof.gac.json": what the prompt holds up.
+std::string pendingActionDescription(const PendingDocumentAction& action) {
+  switch (action.kind) {
+    case PendingDocumentAction::Kind::Quit: return "quitting";
+    case PendingDocumentAction::Kind::New: return "starting a new document";
+    case PendingDocumentAction::Kind::Open: return "opening " + fs::path(action.path).filename().string();
+    case PendingDocumentAction::Kind::None: break;
+  }
+  return "going on";
+}
+
+std::string documentName(const EditorState& state) {
+  return state.document_path.empty() ? state.project.name : fs::path(state.document_path).filename().string();
 }
 
 void drawUnsavedPrompt(EditorState& state) {
@@ -110,15 +139,18 @@ void drawUnsavedPrompt(EditorState& state) {
     state.unsaved_prompt_requested = false;
   }
   if (!ImGui::BeginPopupModal("Unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
-  ImGui::Text("\"%s\" has changes that are not saved.", windowTitle(state).c_str());
-  ImGui::Text("Save them first?");
+  ImGui::Text("\"%s\" has changes that are not saved.", documentName(state).c_str());
+  ImGui::Text("Save them before %s?", pendingActionDescription(state.pending_action).c_str());
   ImGui::Spacing();
   PendingDocumentAction action = state.pending_action;
   if (gui::button("Save", ImVec2(110, 0))) {
     ImGui::CloseCurrentPopup();
-    if (state.document_path.empty()) openFileDialog(state, FileDialogState::Purpose::SaveAs);
-    else if (saveDocument(state, state.document_path)) performDocumentAction(state, action);
-    state.pending_action = {};
+    if (state.document_path.empty()) {
+      openFileDialog(state, FileDialogState::Purpose::SaveAs);  // keeps pending_action for after the save
+    } else {
+      state.pending_action = {};
+      if (saveDocument(state, state.document_path)) performDocumentAction(state, action);
+    }
   }
   ImGui::SameLine();
   if (gui::button("Discard", ImVec2(110, 0))) {
@@ -130,6 +162,28 @@ void drawUnsavedPrompt(EditorState& state) {
   if (gui::button("Cancel", ImVec2(110, 0))) {
     ImGui::CloseCurrentPopup();
     state.pending_action = {};
+  }
+  ImGui::EndPopup();
+}
+
+void drawRecoveryOffer(EditorState& state) {
+  if (state.recovery.requested) {
+    ImGui::OpenPopup("Recover unsaved changes");
+    state.recovery.requested = false;
+  }
+  if (!ImGui::BeginPopupModal("Recover unsaved changes", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("\"%s\" has autosaved changes that were never saved", documentName(state).c_str());
+  ImGui::Text("(the editor did not close normally). The autosave is newer than the file.");
+  ImGui::TextDisabled("%s", state.recovery.path.c_str());
+  ImGui::Spacing();
+  if (gui::button("Recover", ImVec2(150, 0))) {
+    ImGui::CloseCurrentPopup();
+    recoverOfferedAutosave(state);
+  }
+  ImGui::SameLine();
+  if (gui::button("Discard autosave", ImVec2(150, 0))) {
+    ImGui::CloseCurrentPopup();
+    discardOfferedAutosave(state);
   }
   ImGui::EndPopup();
 }
@@ -187,6 +241,7 @@ void drawAbout(EditorState& state) {
 void drawDialogs(EditorState& state) {
   drawFileDialog(state);
   drawUnsavedPrompt(state);
+  drawRecoveryOffer(state);
   drawErrorMessage(state);
   drawAbout(state);
 }

@@ -2,10 +2,13 @@
 
 #include <imgui.h>
 
+#include <filesystem>
+
 #include "editor/debug/debug_actions.hpp"
 #include "editor/debug/structure_debug.hpp"
 #include "editor/editor_actions.hpp"
 #include "editor/files/document_files.hpp"
+#include "editor/files/recent_files.hpp"
 #include "editor/gui/widgets.hpp"
 #include "editor/panels/panels.hpp"
 
@@ -13,13 +16,30 @@ namespace gac::editor {
 
 namespace {
 
+/// One item per recent file: its name, its folder on the right. Scripts can click it by
+/// the name or by the full path.
+void drawRecentFilesMenu(EditorState& state) {
+  std::string chosen;
+  for (std::size_t i = 0; i < state.recent_files.size(); ++i) {
+    const std::string& path = state.recent_files[i];
+    std::error_code error;
+    std::filesystem::path file(path);
+    std::string folder = file.parent_path().string() + (std::filesystem::exists(file, error) ? "" : "  (missing)");
+    std::string label = file.filename().string() + "##recent" + std::to_string(i);
+    if (gui::menuItem(label.c_str(), folder.c_str())) chosen = path;
+    gui::recordLastItem(path.c_str());
+  }
+  ImGui::Separator();
+  if (gui::menuItem("Clear recent files")) clearRecentFiles(state);
+  if (!chosen.empty()) openRecentFile(state, chosen);  // after the loop: it may change the list
+}
+
 void drawFileMenu(EditorState& state) {
   if (!gui::beginMenu("File")) return;
   if (gui::menuItem("New", "Ctrl+N")) requestDocumentAction(state, {PendingDocumentAction::Kind::New, ""});
   if (gui::menuItem("Open...", "Ctrl+O")) openFileDialog(state, FileDialogState::Purpose::Open);
   if (gui::beginMenu("Open Recent", !state.recent_files.empty())) {
-    for (const std::string& path : state.recent_files)
-      if (gui::menuItem(path.c_str())) requestDocumentAction(state, {PendingDocumentAction::Kind::Open, path});
+    drawRecentFilesMenu(state);
     ImGui::EndMenu();
   }
   if (gui::menuItem("Import thesis folder...")) openFileDialog(state, FileDialogState::Purpose::ImportFolder);

@@ -2,6 +2,8 @@
 
 #include <imgui.h>
 
+#include <algorithm>
+
 #include "editor/panels/panels.hpp"
 
 namespace gac::editor {
@@ -29,11 +31,18 @@ void drawStatusBar(EditorState& state) {
   ImGui::SameLine();
   ImGui::TextDisabled("|");
   ImGui::SameLine();
-  if (state.time_seconds - state.status_message_time < kStatusSeconds) ImGui::TextUnformatted(state.status_message.c_str());
   std::string file = state.document_path.empty() ? "untitled" : state.document_path;
   if (state.dirty()) file += " (modified)";
-  float width = ImGui::CalcTextSize(file.c_str()).x;
-  ImGui::SameLine(std::max(ImGui::GetCursorPosX() + 20.0f, ImGui::GetWindowWidth() - width - 12.0f));
+  float file_x = std::max(ImGui::GetCursorPosX() + 20.0f, ImGui::GetWindowWidth() - ImGui::CalcTextSize(file.c_str()).x - 12.0f);
+  if (state.time_seconds - state.status_message_time < kStatusSeconds) {
+    // A long message is cut off short of the file name instead of running over it.
+    ImVec2 start = ImGui::GetCursorScreenPos();
+    float window_x = ImGui::GetWindowPos().x;
+    ImGui::PushClipRect(start, ImVec2(window_x + file_x - 16.0f, start.y + ImGui::GetTextLineHeight()), true);
+    ImGui::TextUnformatted(state.status_message.c_str());
+    ImGui::PopClipRect();
+  }
+  ImGui::SameLine(file_x);
   ImGui::TextDisabled("%s", file.c_str());
 }
 

@@ -146,10 +146,15 @@ Result<std::vector<ScriptCommand>> parseScript(std::string_view text, const std:
       if (argument.empty()) { fail("`type` needs the text to type"); continue; }
       command.kind = ScriptCommandKind::Type;
       command.text = unquote(argument);
-    } else if (verb == "screenshot" || verb == "save") {
+    } else if (verb == "screenshot" || verb == "save" || verb == "drop") {
       if (argument.empty()) { fail("`" + verb + "` needs a file path"); continue; }
-      command.kind = verb == "save" ? ScriptCommandKind::Save : ScriptCommandKind::Screenshot;
+      command.kind = verb == "save"   ? ScriptCommandKind::Save
+                     : verb == "drop" ? ScriptCommandKind::Drop
+                                      : ScriptCommandKind::Screenshot;
       command.text = unquote(argument);
+    } else if (verb == "close") {
+      if (!argument.empty()) { fail("`close` takes nothing after it"); continue; }
+      command.kind = ScriptCommandKind::Close;
     } else if (verb == "wait_until") {
       std::istringstream in{std::string(argument)};
       std::string what, timeout_word;

@@ -122,6 +122,14 @@ ScriptFrameActions ScriptPlayer::beginFrame(ImGuiIO& io, const WidgetRegistry& r
       actions.save_path = command.text;
       finishCommand();
       break;
+    case ScriptCommandKind::Drop:
+      actions.dropped_path = command.text;
+      finishCommand();
+      break;
+    case ScriptCommandKind::Close:
+      actions.close_window = true;
+      finishCommand();
+      break;
     case ScriptCommandKind::WaitUntilGeneration: {
       auto now = std::chrono::steady_clock::now();
       if (!wait_started_) wait_started_ = now;

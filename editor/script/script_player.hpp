@@ -21,6 +21,8 @@ struct EvolutionStatusView;
 struct ScriptFrameActions {
   std::optional<std::string> screenshot_path;  // capture this frame once rendered
   std::optional<std::string> save_path;        // save the document before drawing
+  std::optional<std::string> dropped_path;     // a file dropped onto the window
+  bool close_window = false;                   // the window's close button
 };
 
 class ScriptPlayer {

@@ -15,7 +15,8 @@ void WidgetRegistry::record(std::string_view label, double min_x, double min_y, 
 
 std::optional<WidgetRect> WidgetRegistry::find(const std::string& label) const {
   auto found = rects_.find(label);
-  if (found == rects_.end()) return std::nullopt;
+  // A widget not drawn in the latest frame is not on screen (a closed menu or dialog).
+  if (found == rects_.end() || found->second.frame != frame_) return std::nullopt;
   return found->second;
 }
 

@@ -25,7 +25,7 @@ class WidgetRegistry {
   void beginFrame(long frame) { frame_ = frame; }
   /// Records the rectangle of the widget labelled `label` (its id suffix is ignored).
   void record(std::string_view label, double min_x, double min_y, double max_x, double max_y);
-  /// The last rectangle drawn for that visible label.
+  /// The last rectangle drawn for that visible label, if drawn in the latest frame.
   std::optional<WidgetRect> find(const std::string& label) const;
   long frame() const { return frame_; }
 

@@ -93,5 +93,29 @@ TEST(WidgetRegistry, FindsTheLastRectangleByVisibleLabel) {
   EXPECT_EQ(visibleLabel("Undo Add box###Undo"), "Undo Add box");
 }
 
+// A button of a dialog that has closed must not be clicked where it used to be.
+TEST(WidgetRegistry, ForgetsWidgetsNotDrawnInTheLatestFrame) {
+  WidgetRegistry registry;
+  registry.beginFrame(1);
+  registry.record("Save", 0, 0, 10, 10);
+  registry.record("Add box", 0, 20, 10, 30);
+  registry.beginFrame(2);
+  registry.record("Add box", 0, 20, 10, 30);
+  EXPECT_FALSE(registry.find("Save"));
+  EXPECT_TRUE(registry.find("Add box"));
+}
+
+TEST(ScriptParser, ReadsDropAndClose) {
+  auto commands = parseScript("drop /tmp/a b.gac.json\nclose\n", "s");
+  ASSERT_TRUE(commands);
+  auto& c = commands.value();
+  ASSERT_EQ(c.size(), 2u);
+  EXPECT_EQ(c[0].kind, ScriptCommandKind::Drop);
+  EXPECT_EQ(c[0].text, "/tmp/a b.gac.json");
+  EXPECT_EQ(c[1].kind, ScriptCommandKind::Close);
+  EXPECT_FALSE(parseScript("drop", "s"));
+  EXPECT_FALSE(parseScript("close now", "s"));
+}
+
 }  // namespace
 }  // namespace gac::editor

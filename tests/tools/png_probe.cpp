@@ -1,5 +1,6 @@
 // png_probe: checks a region of a PNG for GUI tests.
 //   png_probe FILE X0 Y0 X1 Y1 [--not-blank] [--colour R G B TOLERANCE MIN_FRACTION]
+//                                [--absent R G B TOLERANCE]  (no pixel of that colour)
 // Prints the region's mean colour, spread and the fraction of matching pixels; exits 1
 // (saying why) when a check fails, 2 on bad arguments or an unreadable file.
 
@@ -12,7 +13,7 @@
 
 int main(int argc, char** argv) {
   if (argc < 6) {
-    std::fprintf(stderr, "usage: png_probe FILE X0 Y0 X1 Y1 [--not-blank] [--colour R G B TOL MIN_FRACTION]\n");
+    std::fprintf(stderr, "usage: png_probe FILE X0 Y0 X1 Y1 [--not-blank] [--colour R G B TOL MIN_FRACTION] [--absent R G B TOL]\n");
     return 2;
   }
   int width = 0, height = 0, channels = 0;
@@ -28,7 +29,7 @@ int main(int argc, char** argv) {
     return 2;
   }
   bool not_blank = false;
-  bool check_colour = false;
+  bool check_colour = false, check_absent = false;
   double want[3] = {0, 0, 0}, tolerance = 0, min_fraction = 0;
   for (int i = 6; i < argc; ++i) {
     std::string flag = argv[i];
@@ -40,6 +41,11 @@ int main(int argc, char** argv) {
       tolerance = std::atof(argv[i + 4]);
       min_fraction = std::atof(argv[i + 5]);
       i += 5;
+    } else if (flag == "--absent" && i + 4 < argc) {
+      check_absent = true;
+      for (int c = 0; c < 3; ++c) want[c] = std::atof(argv[i + 1 + c]);
+      tolerance = std::atof(argv[i + 4]);
+      i += 4;
     } else {
       std::fprintf(stderr, "png_probe: unknown argument %s\n", argv[i]);
       stbi_image_free(pixels);
@@ -71,6 +77,11 @@ int main(int argc, char** argv) {
               fraction);
   if (not_blank && spread < 4.0) {
     std::fprintf(stderr, "png_probe: region %d,%d-%d,%d of %s is blank (spread %.1f)\n", x0, y0, x1, y1, argv[1], spread);
+    return 1;
+  }
+  if (check_absent && matching > 0) {
+    std::fprintf(stderr, "png_probe: %ld pixels of region %d,%d-%d,%d of %s are within %.0f of (%.0f, %.0f, %.0f)\n",
+                 matching, x0, y0, x1, y1, argv[1], tolerance, want[0], want[1], want[2]);
     return 1;
   }
   if (check_colour && fraction < min_fraction) {

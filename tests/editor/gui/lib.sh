@@ -25,7 +25,10 @@ run_editor() {
     # A random first display number: other test runs on this machine start Xvfb too.
     xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x720x24" "$EDITOR" "$@" 2>"$WORK/stderr.txt" ||
       EXIT_CODE=$?
-    grep -q -e "Xvfb failed to start" -e "no display" -e "cannot open a window" "$WORK/stderr.txt" || break
+    # xvfb-run sometimes fails to remove its temporary folder and then exits 5 instead of
+    # the editor's code: run again, the editor's code is what the test is about.
+    grep -q -e "Xvfb failed to start" -e "no display" -e "cannot open a window" \
+      -e "xvfb-run: error: problem while cleaning up" "$WORK/stderr.txt" || break
   done
   cat "$WORK/stderr.txt" >&2
   if grep -q "ERROR: ImGui_ImplOpenGL3" "$WORK/stderr.txt"; then fail "the ImGui OpenGL3 backend reported an error"; fi
@@ -64,4 +67,19 @@ body_screen() {
 # probe PNG X0 Y0 X1 Y1 CHECKS...: png_probe, failing the test with its message.
 probe() {
   "$PROBE" "$@" || fail "pixel check failed: $*"
+}
+
+# The repository (samples are copied from it; tests never write into it).
+REPO="$(cd "$(dirname "${BASH_SOURCE[0]}")/../../.." && pwd)"
+
+# json_value FILE JQ_FILTER: one value of a JSON file (strings without quotes).
+json_value() {
+  jq -r "$2" "$1"
+}
+
+# expect_json FILE JQ_FILTER VALUE
+expect_json() {
+  local actual
+  actual="$(json_value "$1" "$2")"
+  [ "$actual" = "$3" ] || fail "$2 is '$actual' in $1, expected '$3'"
 }

@@ -1,0 +1,180 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+#include "core/io/project_files.hpp"
+#include "editor/edit/structure_edits.hpp"
+#include "editor/files/autosave.hpp"
+#include "editor/files/document_files.hpp"
+#include "editor/files/recent_files.hpp"
+
+namespace gac::editor {
+namespace {
+
+namespace fs = std::filesystem;
+
+/// A fresh folder under the system temp directory, removed at the end of the test.
+class TempFolder {
+ public:
+  TempFolder() : path_(fs::temp_directory_path() / ("gac-files-test-" + std::to_string(::getpid()) + "-" + name())) {
+    fs::remove_all(path_);
+    fs::create_directories(path_);
+  }
+  ~TempFolder() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+ private:
+  static std::string name() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
+  fs::path path_;
+};
+
+EditorState stateWithConfig(const fs::path& config) {
+  EditorState state;
+  state.user_paths.config_dir = config.string();
+  newDocument(state);
+  return state;
+}
+
+void addBox(EditorState& state) {
+  addBody(state.project, BodyShape::Box, std::nullopt);
+  state.commitPendingEdit(false);
+}
+
+/// Saves `document`, adds a box and lets the autosave fire (as before a crash).
+void saveThenAutosaveAnEdit(EditorState& state, const std::string& document) {
+  ASSERT_TRUE(saveDocument(state, document));
+  addBox(state);
+  state.time_seconds = state.autosave_interval + 1.0;
+  autosaveIfDue(state);
+}
+
+TEST(RecentFiles, MostRecentFirstWithoutDuplicatesAtMostTenAndKeptAcrossSessions) {
+  TempFolder folder;
+  EditorState state = stateWithConfig(folder.path());
+  for (int i = 0; i < 12; ++i) rememberRecentFile(state, "/p/" + std::to_string(i) + ".gac.json");
+  rememberRecentFile(state, "/p/5.gac.json");
+  ASSERT_EQ(state.recent_files.size(), 10u);
+  EXPECT_EQ(state.recent_files[0], "/p/5.gac.json");
+  EXPECT_EQ(state.recent_files[1], "/p/11.gac.json");
+  EXPECT_EQ(std::count(state.recent_files.begin(), state.recent_files.end(), "/p/5.gac.json"), 1);
+
+  EditorState next_session = stateWithConfig(folder.path());
+  loadRecentFiles(next_session);
+  EXPECT_EQ(next_session.recent_files, state.recent_files);
+  clearRecentFiles(next_session);
+  loadRecentFiles(state);
+  EXPECT_TRUE(state.recent_files.empty());
+}
+
+TEST(RecentFiles, AMissingFileIsReportedAndForgotten) {
+  TempFolder folder;
+  EditorState state = stateWithConfig(folder.path());
+  std::string gone = (folder.path() / "gone.gac.json").string();
+  rememberRecentFile(state, gone);
+  openRecentFile(state, gone);
+  EXPECT_NE(state.error_message.find("Cannot open " + gone), std::string::npos);
+  EXPECT_NE(state.error_message.find("no longer exists"), std::string::npos);
+  EXPECT_TRUE(state.recent_files.empty());
+  EXPECT_TRUE(state.document_path.empty());
+}
+
+TEST(RecentFiles, NothingIsStoredWithoutAConfigFolder) {
+  EditorState state;
+  rememberRecentFile(state, "/p/a.gac.json");
+  loadRecentFiles(state);
+  EXPECT_TRUE(state.recent_files.empty());
+}
+
+TEST(Autosave, RecoveryFilesAreInTheConfigFolderOnePerDocument) {
+  TempFolder folder;
+  EditorState state = stateWithConfig(folder.path() / "config");
+  EXPECT_EQ(recoveryPath(state), (folder.path() / "config" / "recovery" / "untitled.gac.json").string());
+  state.document_path = "/a/walker.gac.json";
+  std::string first = recoveryPath(state);
+  state.document_path = "/b/walker.gac.json";
+  EXPECT_NE(recoveryPath(state), first);
+  EXPECT_EQ(fs::path(first).parent_path(), folder.path() / "config" / "recovery");
+  EXPECT_EQ(fs::path(first).filename().string().rfind("walker-", 0), 0u);
+  EXPECT_EQ(recoveryPath(EditorState{}), "");
+}
+
+TEST(Autosave, WritesOnlyAModifiedDocumentOnceTheIntervalPassedAndASaveRemovesIt) {
+  TempFolder folder;
+  EditorState state = stateWithConfig(folder.path() / "config");
+  std::string document = (folder.path() / "doc.gac.json").string();
+  ASSERT_TRUE(saveDocument(state, document));
+  std::string recovery = recoveryPath(state);
+  state.autosave_interval = 10.0;
+  state.time_seconds = 20.0;
+  autosaveIfDue(state);
+  EXPECT_FALSE(fs::exists(recovery)) << "nothing changed, nothing to autosave";
+  addBox(state);
+  state.time_seconds = 25.0;
+  autosaveIfDue(state);
+  EXPECT_TRUE(fs::exists(recovery));
+  auto saved = io::loadProject(recovery);
+  ASSERT_TRUE(saved);
+  EXPECT_EQ(saved.value().structure.bodies.size(), 1u);
+  auto on_disk = io::loadProject(document);
+  ASSERT_TRUE(on_disk);
+  EXPECT_TRUE(on_disk.value().structure.bodies.empty()) << "the autosave went over the document";
+  ASSERT_TRUE(saveDocument(state, document));
+  EXPECT_FALSE(fs::exists(recovery));
+}
+
+TEST(Autosave, ANewerRecoveryFileIsOfferedAndRecoveredAsAnUndoableEdit) {
+  TempFolder folder;
+  EditorState state = stateWithConfig(folder.path() / "config");
+  std::string document = (folder.path() / "doc.gac.json").string();
+  saveThenAutosaveAnEdit(state, document);  // then the editor "crashes"
+
+  EditorState next = stateWithConfig(folder.path() / "config");
+  ASSERT_TRUE(openDocument(next, document));
+  EXPECT_EQ(next.recovery.path, recoveryPath(next));
+  EXPECT_TRUE(next.recovery.requested);
+  ASSERT_TRUE(recoverOfferedAutosave(next));
+  EXPECT_EQ(next.project.structure.bodies.size(), 1u);
+  EXPECT_TRUE(next.dirty());
+  next.undo();
+  EXPECT_TRUE(next.project.structure.bodies.empty());
+  EXPECT_FALSE(next.dirty());
+}
+
+TEST(Autosave, AnOlderRecoveryFileIsNotOfferedAndDiscardDeletesANewerOne) {
+  TempFolder folder;
+  EditorState state = stateWithConfig(folder.path() / "config");
+  std::string document = (folder.path() / "doc.gac.json").string();
+  saveThenAutosaveAnEdit(state, document);
+  std::string recovery = recoveryPath(state);
+  fs::last_write_time(recovery, fs::last_write_time(document) - std::chrono::hours(1));
+  EditorState older = stateWithConfig(folder.path() / "config");
+  ASSERT_TRUE(openDocument(older, document));
+  EXPECT_TRUE(older.recovery.path.empty());
+
+  fs::last_write_time(recovery, fs::last_write_time(document) + std::chrono::hours(1));
+  EditorState newer = stateWithConfig(folder.path() / "config");
+  ASSERT_TRUE(openDocument(newer, document));
+  ASSERT_FALSE(newer.recovery.path.empty());
+  discardOfferedAutosave(newer);
+  EXPECT_FALSE(fs::exists(recovery));
+}
+
+TEST(DocumentActions, QuitAfterDiscardRemovesTheRecoveryFileAndAModifiedDocumentAsks) {
+  TempFolder folder;
+  EditorState state = stateWithConfig(folder.path() / "config");
+  saveThenAutosaveAnEdit(state, (folder.path() / "doc.gac.json").string());
+  ASSERT_TRUE(fs::exists(recoveryPath(state)));
+  requestDocumentAction(state, {PendingDocumentAction::Kind::Quit, ""});
+  EXPECT_TRUE(state.unsaved_prompt_requested);
+  EXPECT_FALSE(state.quit_confirmed);
+  performDocumentAction(state, state.pending_action);  // Discard
+  EXPECT_TRUE(state.quit_confirmed);
+  EXPECT_FALSE(fs::exists(recoveryPath(state)));
+}
+
+}  // namespace
+}  // namespace gac::editor
