@@ -1,6 +1,8 @@
 # Builds a two-body character with a hinge, drags its final pose, sets a tiny population in
-# the Settings tab, starts the evolution and waits for generation 2: the dump follows the
-# runner, the plots have points, the viewport plays the animation.
+# the Settings tab, starts the evolution, waits for generation 2 and pauses: the dump follows
+# the runner, the plots have points, the viewport plays the animation. Pausing keeps the run
+# from reaching the good-solution value (best fitness is near 0.077 here, the default stop is
+# 0.05) while a slow build (ASan) draws the frames that follow.
 source "$(dirname "$0")/evolution_lib.sh"
 cat >"$WORK/build.txt" <<SCRIPT
 click Add box
@@ -27,6 +29,7 @@ click Run
 click Start evolution
 click_at 1050 78
 wait_until generation 2 timeout 60
+click Pause
 screenshot $WORK/first.png
 frames 45
 screenshot $WORK/later.png
@@ -36,7 +39,7 @@ expect_success --script "$WORK/evolve.txt" --dump-state "$WORK/dump.json"
 expect_dump "$WORK/dump.json" position_goal_count 1
 expect_json "$WORK/dump.json" '.generation >= 2'
 expect_json "$WORK/dump.json" '(.best_fitness | type) == "number"'
-expect_json "$WORK/dump.json" '.evolution_running and .evolution_state == "running"'
+expect_json "$WORK/dump.json" '.evolution_running and .evolution_state == "paused"'
 # The Settings tab's edit reached the document and the run.
 expect_json "$WORK/dump.json" '.settings_population == 8 and .population_size == 8'
 expect_json "$WORK/dump.json" '(.best_genome | length) == 3 and .shown_genome == .best_genome'
