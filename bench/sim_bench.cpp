@@ -4,7 +4,11 @@
 //   build/bin/sim_bench --benchmark_filter=Humanoid
 // The bare loop rebuilds the same btMultiBody world with the same motors, limits and
 // collision rules directly and steps it with the same motor targets, with no frames,
-// observers or checks; "same_bits" = 1 says both ended in bit-identical states.
+// observers or checks; "same_bits" = 1 says both ended in bit-identical states. It uses our
+// canonical contact order (core/sim/canonical_order.hpp: the dispatcher and world subclasses
+// and Bullet's deterministic-pairs flag) because that order is part of the physics: with
+// plain Bullet classes the contact rows come in another order and the bits differ. Its cost
+// is measured separately (docs/simulation.md, "Performance").
 
 #include <benchmark/benchmark.h>
 #include <time.h>
@@ -27,6 +31,7 @@
 #include <vector>
 
 #include "core/io/project_files.hpp"
+#include "core/sim/canonical_order.hpp"
 #include "core/sim/compile.hpp"
 #include "core/sim/controller.hpp"
 #include "core/sim/random_genome.hpp"
@@ -126,13 +131,14 @@ struct BareWorld {
 
   void build() {
     clear();
-    dispatcher = std::make_unique<btCollisionDispatcher>(&configuration);
+    dispatcher = std::make_unique<sim::CanonicalDispatcher>(&configuration);
     broadphase = std::make_unique<btDbvtBroadphase>();
     broadphase->getOverlappingPairCache()->setOverlapFilterCallback(&filter);
     solver = std::make_unique<btMultiBodyConstraintSolver>();
-    world = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(), &configuration);
+    world = std::make_unique<sim::CanonicalIslandWorld>(dispatcher.get(), broadphase.get(), solver.get(), &configuration);
     world->setGravity(bt(model.scene.gravity));
     world->getSolverInfo().m_numIterations = model.scene.solver_iterations;
+    world->getDispatchInfo().m_deterministicOverlappingPairs = true;
     const int static_group = btBroadphaseProxy::StaticFilter;
     const int static_mask = btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter;
     auto addStatic = [&](btCollisionShape* shape, const btTransform& where, int index) {

@@ -10,6 +10,65 @@ namespace gac::io {
 namespace {
 
 constexpr const char* kFormat = "gac-environment-state";
+// Version 1 had no contacts; it still loads (its contacts are found afresh).
+constexpr int kOldestReadableVersion = 1;
+
+nlohmann::ordered_json bodyOrGround(const std::string& name) {
+  return name.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(name);
+}
+
+// The file's name of every contact point field.
+template <typename T>
+struct NamedField {
+  const char* key;
+  T sim::ContactPointState::*field;
+};
+using P = sim::ContactPointState;
+const NamedField<std::array<double, 3>> kVectorFields[] = {
+    {"local_point_a", &P::local_point_a}, {"local_point_b", &P::local_point_b}, {"world_point_a", &P::world_point_a},
+    {"world_point_b", &P::world_point_b}, {"normal_on_b", &P::normal_on_b},
+    {"lateral_direction_1", &P::lateral_direction_1}, {"lateral_direction_2", &P::lateral_direction_2}};
+const NamedField<std::array<double, 2>> kPairFields[] = {{"lateral_impulses", &P::lateral_impulses},
+                                                         {"contact_motions", &P::contact_motions}};
+const NamedField<double> kNumberFields[] = {
+    {"distance", &P::distance},         {"friction", &P::friction},
+    {"rolling_friction", &P::rolling_friction}, {"spinning_friction", &P::spinning_friction},
+    {"restitution", &P::restitution},   {"applied_impulse", &P::applied_impulse},
+    {"previous_rhs", &P::previous_rhs}, {"contact_cfm", &P::contact_cfm},
+    {"contact_erp", &P::contact_erp},   {"friction_cfm", &P::friction_cfm}};
+const NamedField<int> kIntegerFields[] = {{"part_a", &P::part_a},   {"part_b", &P::part_b},
+                                          {"index_a", &P::index_a}, {"index_b", &P::index_b},
+                                          {"flags", &P::flags},     {"lifetime_steps", &P::lifetime}};
+
+nlohmann::ordered_json pointJson(const sim::ContactPointState& p) {
+  nlohmann::ordered_json json;
+  for (const auto& f : kVectorFields) json[f.key] = p.*f.field;
+  for (const auto& f : kPairFields) json[f.key] = p.*f.field;
+  for (const auto& f : kNumberFields) json[f.key] = p.*f.field;
+  for (const auto& f : kIntegerFields) json[f.key] = p.*f.field;
+  return json;
+}
+
+/// A contact's body: a name, or null for the ground (stored as the empty name).
+void readBodyOrGround(JsonDocumentReader& reader, const nlohmann::json& entry, const std::string& at, const char* key,
+                      std::string& out) {
+  const nlohmann::json* value = reader.member(entry, at, key);
+  if (!value || value->is_null()) return;
+  if (reader.string(*value, at + "/" + key, out) && out.empty())
+    reader.error(at + "/" + key, "must be a body name, or null for the ground");
+}
+
+sim::ContactPointState readPoint(JsonDocumentReader& reader, const nlohmann::json& entry, const std::string& at) {
+  sim::ContactPointState p;
+  auto listOf = [&](const auto& f) {
+    if (const auto* v = reader.member(entry, at, f.key)) reader.numbers(*v, at + "/" + f.key, p.*f.field);
+  };
+  for (const auto& f : kVectorFields) listOf(f);
+  for (const auto& f : kPairFields) listOf(f);
+  for (const auto& f : kNumberFields) reader.numberMember(entry, at, f.key, p.*f.field);
+  for (const auto& f : kIntegerFields) reader.integerMember(entry, at, f.key, p.*f.field);
+  return p;
+}
 
 }  // namespace
 
@@ -36,13 +95,23 @@ std::string formatEnvironmentState(const sim::EnvironmentState& state) {
     entry["velocity_rad_per_s"] = joint.velocity;
     json["joints"].push_back(std::move(entry));
   }
+  json["contacts"] = nlohmann::ordered_json::array();
+  for (const sim::ContactState& contact : state.contacts) {
+    nlohmann::ordered_json entry;
+    entry["body_a"] = bodyOrGround(contact.body_a);
+    entry["body_b"] = bodyOrGround(contact.body_b);
+    entry["points"] = nlohmann::ordered_json::array();
+    for (const sim::ContactPointState& point : contact.points) entry["points"].push_back(pointJson(point));
+    json["contacts"].push_back(std::move(entry));
+  }
   return json.dump(2) + "\n";
 }
 
 Result<sim::EnvironmentState> parseEnvironmentState(std::string_view text, const std::string& file) {
   JsonDocumentReader reader(text, file);
   using Failure = Result<sim::EnvironmentState>;
-  if (!reader.ok() || !reader.checkFormat(kFormat, kEnvironmentStateFormatVersion))
+  int version = 0;
+  if (!reader.ok() || !reader.checkFormat(kFormat, kOldestReadableVersion, kEnvironmentStateFormatVersion, version))
     return Failure::failure(reader.diagnostics());
   const nlohmann::json& root = reader.root();
   sim::EnvironmentState state;
@@ -79,6 +148,22 @@ Result<sim::EnvironmentState> parseEnvironmentState(std::string_view text, const
       reader.numberMember(entry, at, "velocity_rad_per_s", joint.velocity);
       state.joints.push_back(std::move(joint));
     }
+  if (version >= 2)
+    if (const nlohmann::json* contacts = list("contacts"))
+      for (std::size_t i = 0; i < contacts->size(); ++i) {
+        const std::string at = "/contacts/" + std::to_string(i);
+        const nlohmann::json& entry = (*contacts)[i];
+        sim::ContactState contact;
+        readBodyOrGround(reader, entry, at, "body_a", contact.body_a);
+        readBodyOrGround(reader, entry, at, "body_b", contact.body_b);
+        const nlohmann::json* points = reader.member(entry, at, "points");
+        if (points && (!points->is_array() || points->empty() || points->size() > sim::kMaxContactPoints))
+          reader.error(at + "/points", "must be a list of 1 to " + std::to_string(sim::kMaxContactPoints) + " points");
+        else if (points)
+          for (std::size_t p = 0; p < points->size(); ++p)
+            contact.points.push_back(readPoint(reader, (*points)[p], at + "/points/" + std::to_string(p)));
+        state.contacts.push_back(std::move(contact));
+      }
   if (reader.diagnostics().hasErrors()) return Failure::failure(reader.diagnostics());
   return Result<sim::EnvironmentState>(std::move(state));
 }

@@ -1,6 +1,7 @@
 #pragma once
 // The environment state file (thesis Save_environment_at_last_frame / Load_environment):
-// JSON holding every dynamic body's pose and velocities and every hinge's angle and speed.
+// JSON holding every dynamic body's pose and velocities, every hinge's angle and speed, and
+// every contact manifold's points (Bullet's contact cache).
 // Numbers are written so that they read back to the same bits. See docs/simulation.md.
 
 #include <filesystem>
@@ -12,7 +13,8 @@
 
 namespace gac::io {
 
-inline constexpr int kEnvironmentStateFormatVersion = 1;
+/// Version 2 added the contact manifolds; version 1 files still load.
+inline constexpr int kEnvironmentStateFormatVersion = 2;
 
 /// The file's JSON text.
 std::string formatEnvironmentState(const sim::EnvironmentState& state);

@@ -1,6 +1,8 @@
 #include "core/io/json_reading.hpp"
 
 #include <cmath>
+#include <cstdint>
+#include <limits>
 
 namespace gac::io {
 
@@ -69,20 +71,44 @@ bool JsonDocumentReader::numberMember(const nlohmann::json& object, const std::s
   return value && number(*value, pointer + "/" + key, out);
 }
 
+bool JsonDocumentReader::integer(const nlohmann::json& value, const std::string& pointer, int& out) {
+  if (!value.is_number_integer() || value.get<std::int64_t>() < std::numeric_limits<int>::min() ||
+      value.get<std::int64_t>() > std::numeric_limits<int>::max()) {
+    error(pointer, "must be a whole number");
+    return false;
+  }
+  out = static_cast<int>(value.get<std::int64_t>());
+  return true;
+}
+
+bool JsonDocumentReader::integerMember(const nlohmann::json& object, const std::string& pointer, const char* key,
+                                       int& out) {
+  const nlohmann::json* value = member(object, pointer, key);
+  return value && integer(*value, pointer + "/" + key, out);
+}
+
 bool JsonDocumentReader::checkFormat(const std::string& format, int version) {
+  int found = 0;
+  return checkFormat(format, version, version, found);
+}
+
+bool JsonDocumentReader::checkFormat(const std::string& format, int oldest, int newest, int& found) {
   const nlohmann::json* name = member(root_, "", "format");
   if (!name) return false;
   if (!name->is_string() || name->get<std::string>() != format) {
     error("/format", "must be \"" + format + "\" (is this the right kind of file?)");
     return false;
   }
-  double found = 0;
-  if (!numberMember(root_, "", "format_version", found)) return false;
-  if (found != version) {
-    error("/format_version", "version " + std::to_string(static_cast<int>(found)) + " is not supported (this build reads " +
-                                 std::to_string(version) + ")");
+  double version = 0;
+  if (!numberMember(root_, "", "format_version", version)) return false;
+  if (version != std::floor(version) || version < oldest || version > newest) {
+    const std::string readable =
+        oldest == newest ? std::to_string(newest) : std::to_string(oldest) + " to " + std::to_string(newest);
+    error("/format_version", "version " + std::to_string(static_cast<int>(version)) +
+                                 " is not supported (this build reads " + readable + ")");
     return false;
   }
+  found = static_cast<int>(version);
   return true;
 }
 

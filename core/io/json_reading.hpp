@@ -45,8 +45,14 @@ class JsonDocumentReader {
   }
   /// The number member `key` of `object`.
   bool numberMember(const nlohmann::json& object, const std::string& pointer, const char* key, double& out);
+  /// An integer (a JSON number with no fraction, within int's range) at `pointer`.
+  bool integer(const nlohmann::json& value, const std::string& pointer, int& out);
+  /// The integer member `key` of `object`.
+  bool integerMember(const nlohmann::json& object, const std::string& pointer, const char* key, int& out);
   /// Checks "format" and "format_version" members.
   bool checkFormat(const std::string& format, int version);
+  /// Checks "format" and that "format_version" is one of oldest..newest; stores it in `found`.
+  bool checkFormat(const std::string& format, int oldest, int newest, int& found);
 
  private:
   int lineOf(const std::string& pointer) const;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "core/sim/contact_cache.hpp"
+
 namespace gac::sim {
 
 namespace {
@@ -32,6 +34,13 @@ bool ExcludedPairFilter::needBroadphaseCollision(btBroadphaseProxy* a, btBroadph
 
 btCollisionShape* BulletWorld::colliderShape(int body) const {
   return com_shifted[body] ? static_cast<btCollisionShape*>(com_shifted[body].get()) : shapes[body].get();
+}
+
+btCollisionObject* BulletWorld::collisionObjectOf(int body) const {
+  if (body >= 0 && colliders[body]) return colliders[body].get();
+  for (const auto& object : static_objects)
+    if (object->getUserIndex() == body) return object.get();
+  return nullptr;
 }
 
 btMultiBody& BulletWorld::groupOf(int hinge) const { return *multibodies[model.hinges[hinge].group]; }
@@ -82,17 +91,22 @@ void BulletWorld::tearDown() {
 
 void BulletWorld::build() {
   tearDown();
-  dispatcher = std::make_unique<btCollisionDispatcher>(&configuration);
+  dispatcher = std::make_unique<CanonicalDispatcher>(&configuration);
   broadphase = std::make_unique<btDbvtBroadphase>();
   broadphase->getOverlappingPairCache()->setOverlapFilterCallback(&filter);
   solver = std::make_unique<btMultiBodyConstraintSolver>();
-  dynamics = std::make_unique<btMultiBodyDynamicsWorld>(dispatcher.get(), broadphase.get(), solver.get(), &configuration);
+  dynamics = std::make_unique<CanonicalIslandWorld>(dispatcher.get(), broadphase.get(), solver.get(), &configuration);
   dynamics->setGravity(toBt(model.scene.gravity));
   dynamics->getSolverInfo().m_numIterations = model.scene.solver_iterations;
+  // Bullet then leaves empty manifolds out of the solver and sorts the rest by (island,
+  // body, body), a total order: the contact order no longer depends on how many stale
+  // broadphase pairs the world's history left behind (docs/simulation.md).
+  dynamics->getDispatchInfo().m_deterministicOverlappingPairs = true;
   steps = 0;
   max_limit_violation = 0.0;
   ragdoll = false;
   debug_remainder = 0.0;
+  lost_contacts = 0;
 
   addStaticObjects();
   colliders.resize(model.bodies.size());
@@ -102,6 +116,7 @@ void BulletWorld::build() {
   for (std::size_t b = 0; b < colliders.size(); ++b)
     if (colliders[b]) dynamics->addCollisionObject(colliders[b].get(), kDynamicGroup, kDynamicMask);
   addJointConstraints();
+  if (start_state && !start_state->contacts.empty()) lost_contacts = restoreContacts(*this, start_state->contacts);
 }
 
 void BulletWorld::addStaticObjects() {

@@ -18,6 +18,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/sim/canonical_order.hpp"
 #include "core/sim/environment_state.hpp"
 #include "core/sim/model.hpp"
 
@@ -57,10 +58,10 @@ struct BulletWorld {
   std::vector<std::unique_ptr<btCompoundShape>> com_shifted;  // per body: shape seen from the COM, if offset
   btStaticPlaneShape ground_shape{btVector3(0, 1, 0), 0};
 
-  std::unique_ptr<btCollisionDispatcher> dispatcher;
+  std::unique_ptr<CanonicalDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
   std::unique_ptr<btMultiBodyConstraintSolver> solver;
-  std::unique_ptr<btMultiBodyDynamicsWorld> dynamics;
+  std::unique_ptr<CanonicalIslandWorld> dynamics;
   std::vector<std::unique_ptr<btMultiBody>> multibodies;          // per group
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body (null when static)
   std::vector<std::unique_ptr<btCollisionObject>> static_objects;   // ground and static bodies
@@ -72,6 +73,7 @@ struct BulletWorld {
   double max_limit_violation = 0.0;  // radians
   bool ragdoll = false;
   double debug_remainder = 0.0;      // seconds not yet stepped by stepDebug
+  int lost_contacts = 0;             // saved contacts the last build() found no manifold for
 
   // Scratch for frames, sized once per reset.
   mutable btAlignedObjectArray<btQuaternion> world_to_local;
@@ -81,6 +83,9 @@ struct BulletWorld {
 
   /// The shape a body's collider uses (shifted to the centre of mass when it is offset).
   btCollisionShape* colliderShape(int body) const;
+
+  /// The collision object of a body (static or not), or of the ground for kGroundIndex.
+  btCollisionObject* collisionObjectOf(int body) const;
 
   /// The multibody a hinge belongs to.
   btMultiBody& groupOf(int hinge) const;
@@ -94,7 +99,7 @@ struct BulletWorld {
   /// Destroys the world and everything in it (not the shapes).
   void tearDown();
 
-  /// A new world at the start state (the model's pose, or start_state).
+  /// A new world at the start state (the model's pose, or start_state with its contacts).
   void build();
 
   /// The ground plane and the static bodies.

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "core/sim/bullet_world.hpp"
+#include "core/sim/contact_cache.hpp"
 
 namespace gac::sim {
 
@@ -180,6 +181,7 @@ EnvironmentState SimState::captureState() const {
   });
   for (std::size_t h = 0; h < model_.hinges.size(); ++h)
     state.joints.push_back(JointState{model_.hinges[h].name, jointAngle(static_cast<int>(h)), jointVelocity(static_cast<int>(h))});
+  state.contacts = captureContacts(w);
   return state;
 }
 

@@ -58,6 +58,9 @@ SimResult simulate(const Model& model, std::span<const double> genome, SimState&
   const double h = model.scene.physics_step;
   const double seconds = options.seconds.value_or(model.duration);
   const auto total_steps = static_cast<std::int64_t>(std::llround(std::max(seconds, 0.0) / h));
+  // The controller counts whole physics steps from the animation's start, so a continued
+  // animation evaluates its sines at the very same times as an uninterrupted one.
+  const auto clock_steps = static_cast<std::int64_t>(std::llround(std::max(options.clock_start, 0.0) / h));
   const double rate = options.playback_rate.value_or(model.scene.playback_rate);
 
   SimResult result;
@@ -88,7 +91,9 @@ SimResult simulate(const Model& model, std::span<const double> genome, SimState&
   result.stopped_early = stop;
 
   for (std::int64_t step = 0; step < total_steps && !stop; ++step) {
-    if (step % model.steps_per_control == 0) applyController(model, sinusoids, static_cast<double>(step) * h, state);
+    const std::int64_t animation_step = clock_steps + step;
+    if (animation_step % model.steps_per_control == 0)
+      applyController(model, sinusoids, static_cast<double>(animation_step) * h, state);
     state.step();
     const std::int64_t done = step + 1;
     const bool tick = done % model.steps_per_control == 0;

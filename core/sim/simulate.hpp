@@ -27,6 +27,9 @@ struct SimOptions {
   std::optional<double> seconds;       // how long to simulate; default: the task's duration
   bool record_trajectory = false;
   std::optional<double> playback_rate;  // frames per second; default: the scene's playback rate
+  /// The animation time (seconds, rounded to whole physics steps) at which the controller's
+  /// clock starts: 0 starts the animation anew; a loaded state's time continues its animation.
+  double clock_start = 0.0;
 };
 
 struct SimResult {

@@ -26,6 +26,7 @@ struct SimulateOptions {
   std::string trajectory_file;
   std::string save_state_file;
   std::string load_state_file;
+  bool continue_animation = false;
   bool json = false;
 };
 
@@ -54,13 +55,14 @@ int runSimulate(const SimulateOptions& options) {
 
   const auto start = std::chrono::steady_clock::now();
   sim::SimState state(m);
+  sim::SimOptions sim_options;
   if (!options.load_state_file.empty()) {
     auto loaded = io::loadEnvironmentState(options.load_state_file);
     if (!loaded) return reportFailure(loaded.diagnostics());
     const Diagnostics problems = state.setStartState(loaded.value(), options.load_state_file);
     if (problems.hasErrors()) return reportFailure(problems);
+    if (options.continue_animation) sim_options.clock_start = loaded.value().time;
   }
-  sim::SimOptions sim_options;
   sim_options.seconds = options.seconds;
   sim_options.record_trajectory = !options.trajectory_file.empty();
   const sim::SimResult result = sim::simulate(m, genome, state, sim_options);
@@ -71,7 +73,9 @@ int runSimulate(const SimulateOptions& options) {
     if (written.hasErrors()) return reportFailure(written);
   }
   if (!options.save_state_file.empty()) {
-    const Diagnostics written = io::saveEnvironmentState(options.save_state_file, state.captureState());
+    sim::EnvironmentState end = state.captureState();
+    end.time += sim_options.clock_start;  // a continued animation's file carries the animation's time
+    const Diagnostics written = io::saveEnvironmentState(options.save_state_file, end);
     if (written.hasErrors()) return reportFailure(written);
   }
 
@@ -113,7 +117,11 @@ void registerSimulateCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--seconds", options->seconds, "simulated seconds (default: the task's duration)");
   command->add_option("--trajectory", options->trajectory_file, "write the trajectory (JSON) here");
   command->add_option("--save-state", options->save_state_file, "write the environment state at the last frame here");
-  command->add_option("--load-state", options->load_state_file, "start from this environment state file");
+  auto* load = command->add_option("--load-state", options->load_state_file, "start from this environment state file");
+  command
+      ->add_flag("--continue-animation", options->continue_animation,
+                 "with --load-state: the controller's clock goes on from the state's time (default: starts at 0)")
+      ->needs(load);
   command->add_flag("--json", options->json, "print one JSON object");
   command->callback([options, &context] { context.exit_code = runSimulate(*options); });
 }

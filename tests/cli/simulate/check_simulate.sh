@@ -58,6 +58,16 @@ case $case_name in
       || fail "resave"
     diff <(grep -v '"time"' "$work/end.json") <(grep -v '"time"' "$work/again.json") >/dev/null \
       || fail "state changed on load/save: $(diff "$work/end.json" "$work/again.json" | head)"
+    # With contacts, across processes: 0.5 s, save, load in a new process and go on 0.5 s
+    # (the animation's clock continuing) writes the same file as 1 s in one go.
+    kick="$where/7dof-ball-kick"
+    "$gac" simulate "$kick" --random-genome 14 --seconds 0.5 --save-state "$work/half.json" >/dev/null || fail "half"
+    grep -q '"body_a": "right_foot"' "$work/half.json" || fail "want the foot on the ball in the state file"
+    "$gac" simulate "$kick" --random-genome 14 --seconds 0.5 --load-state "$work/half.json" --continue-animation \
+      --save-state "$work/continued.json" >/dev/null || fail "continue"
+    "$gac" simulate "$kick" --random-genome 14 --seconds 1 --save-state "$work/whole.json" >/dev/null || fail "whole"
+    cmp -s "$work/continued.json" "$work/whole.json" \
+      || fail "continued run differs: $(diff "$work/continued.json" "$work/whole.json" | head)"
     ;;
   trajectory)
     rm -f "$work/t.json"

@@ -98,5 +98,31 @@ TEST(EnvironmentState, StatesOfAnotherStructureAreRejectedWithTheirPlace) {
   EXPECT_FALSE(state.hasStartState());
 }
 
+TEST(EnvironmentState, ContactsBetweenBodiesThatCannotTouchAreRejected) {
+  const Model model = compiled(test::walker());
+  SimState state(model);
+  simulate(model, std::vector<double>(model.genomeLength(), 0.7), state);
+  EnvironmentState bad = state.captureState();
+  ASSERT_FALSE(bad.contacts.empty());
+  const ContactState real = bad.contacts[0];
+  ContactState ghost = real;
+  ghost.body_a = "ghost";
+  ContactState ground_only = real;
+  ground_only.body_a = "";
+  ground_only.body_b = "";
+  ContactState too_many = real;
+  too_many.points.assign(5, real.points[0]);
+  too_many.points[2].applied_impulse = std::nan("");
+  bad.contacts = {real, ghost, ground_only, real, too_many};
+  const std::string text = state.setStartState(bad, "s.json").toString();
+  EXPECT_THAT(text, HasSubstr("s.json:0: /contacts/1: body \"ghost\" is not a body of this structure"));
+  EXPECT_THAT(text, HasSubstr("/contacts/2: a contact between \"(ground)\" and \"(ground)\", which never collide"));
+  EXPECT_THAT(text, HasSubstr("/contacts/3: the contact between"));
+  EXPECT_THAT(text, HasSubstr("appears twice"));
+  EXPECT_THAT(text, HasSubstr("/contacts/4: a contact has 1 to 4 points, this one 5"));
+  EXPECT_THAT(text, HasSubstr("/contacts/4/points/2: has a non-finite number"));
+  EXPECT_FALSE(state.hasStartState());
+}
+
 }  // namespace
 }  // namespace gac::sim
