@@ -12,6 +12,7 @@ bool sameDocumentContent(const Project& a, const Project& b) {
 void EditorState::replaceDocument(Project document, std::string path) {
   project = std::move(document);
   document_path = std::move(path);
+  ++document_serial;
   camera = OrbitCamera::fromView(project.view);
   selection.clear();
   active_pose = {};

@@ -26,11 +26,12 @@ struct EvolutionStatusView {
   bool running = false;
   int generation = 0;
   std::optional<double> best_fitness;
+  int document_serial = 0;  // EditorState::document_serial the evolution last followed
 };
 
 /// The file browser dialog: what it is choosing a path for.
 struct FileDialogState {
-  enum class Purpose { Open, SaveAs, ImportFolder };
+  enum class Purpose { Open, SaveAs, ImportFolder, OpenRun, ExportAnimation };
   Purpose purpose = Purpose::Open;
   bool requested = false;      // open it on the next frame
   std::string directory;       // the folder being listed
@@ -65,6 +66,7 @@ struct EditorState {
   // --- the document ---
   Project project;
   std::string document_path;  // empty while untitled
+  int document_serial = 0;    // counts replaceDocument (New/Open), so that others notice a new document
   Diagnostics diagnostics;    // validation of `project`, refreshed after every edit
 
   // --- what the user works on ---

@@ -107,6 +107,7 @@ RunnerStatus EvolutionRunner::status() const {
   status.error = error_message_;
   status.command_errors = command_errors_;
   status.warnings = warnings_;
+  status.file_errors = file_errors_;
   return status;
 }
 
@@ -150,6 +151,14 @@ void EvolutionRunner::publish(std::shared_ptr<const EvolutionSnapshot> snapshot)
   changed_.notify_all();
 }
 
+void EvolutionRunner::publishGeneration(std::shared_ptr<const EvolutionSnapshot> snapshot, bool finished) {
+  publish(snapshot);
+  if (!options_.after_generation) return;
+  const Diagnostics problems = options_.after_generation(*snapshot, finished);
+  std::lock_guard lock(mutex_);
+  file_errors_ = problems.hasErrors() ? problems.toString() : "";
+}
+
 void EvolutionRunner::noteCommandErrors(const std::string& errors) {
   std::lock_guard lock(mutex_);
   command_errors_ = errors;
@@ -190,7 +199,7 @@ void EvolutionRunner::threadMain() {
       algorithm.initialise();
     }
     Session session(problem_, options_.record_best);
-    publish(session.makeSnapshot(algorithm));
+    publishGeneration(session.makeSnapshot(algorithm), algorithm.isFinished());
     while (true) {
       auto commands = takeCommands();
       if (!commands.empty()) {
@@ -212,7 +221,7 @@ void EvolutionRunner::threadMain() {
       }
       if (algorithm.isFinished()) break;
       algorithm.step();
-      publish(session.makeSnapshot(algorithm));
+      publishGeneration(session.makeSnapshot(algorithm), algorithm.isFinished());
     }
     std::lock_guard lock(mutex_);
     state_ = RunnerState::Finished;

@@ -24,11 +24,16 @@
 #include "core/ga/generation_snapshot.hpp"
 #include "core/ga/problem.hpp"
 #include "core/model/evolution_settings.hpp"
+#include "core/util/diagnostics.hpp"
 
 namespace gac::evolution {
 
 /// Records the best individual's animation for the snapshot (runs on the runner thread).
 using BestRecorder = std::function<std::shared_ptr<const sim::Trajectory>(std::span<const double> genome)>;
+
+/// Told about each generation's snapshot once published (runs on the runner thread);
+/// `finished`: the GA has run its course. Problems it returns show in RunnerStatus::file_errors.
+using SnapshotHook = std::function<Diagnostics(const EvolutionSnapshot& snapshot, bool finished)>;
 
 struct RunnerOptions {
   GaSettings settings;
@@ -38,6 +43,7 @@ struct RunnerOptions {
   std::optional<std::filesystem::path> log_file;         // CSV, one line per generation
   std::vector<ga::GenerationObserver*> observers;  // called on the runner thread; not owned
   BestRecorder record_best;                      // optional
+  SnapshotHook after_generation;                 // optional, e.g. makeRunResultsWriter
   int nice_increment = 0;                        // > 0: the workers run this much nicer than the UI
 };
 
@@ -50,6 +56,7 @@ struct RunnerStatus {
   std::string error;                             // Failed: what the worker threw
   std::string command_errors;                    // problems of rejected commands, latest last
   std::string warnings;                          // e.g. resuming with other settings than the file's
+  std::string file_errors;                       // problems the after_generation hook reported, latest
 };
 
 class EvolutionRunner {
@@ -101,6 +108,8 @@ class EvolutionRunner {
   std::deque<Command> takeCommands();
   void publish(std::shared_ptr<const EvolutionSnapshot> snapshot);
   void noteCommandErrors(const std::string& errors);
+  // Publishes a generation's snapshot and hands it to the after_generation hook.
+  void publishGeneration(std::shared_ptr<const EvolutionSnapshot> snapshot, bool finished);
 
   const ga::Problem& problem_;
   RunnerOptions options_;
@@ -117,6 +126,7 @@ class EvolutionRunner {
   std::string error_message_;
   std::string command_errors_;
   std::string warnings_;
+  std::string file_errors_;
 };
 
 }  // namespace gac::evolution

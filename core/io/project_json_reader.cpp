@@ -109,6 +109,19 @@ class ObjectReader {
   void requiredText(const std::string& key, std::string& out) {
     if (const Json* value = require(key)) readText(*value, path(key), out);
   }
+  void numberList(const std::string& key, std::vector<double>& out) {
+    const Json* value = find(key);
+    if (!value) return;
+    if (!value->is_array()) {
+      context_.error(path(key), "expected a list of numbers, got " + describe(*value));
+      return;
+    }
+    std::vector<double> numbers(value->size());
+    bool ok = true;
+    for (std::size_t i = 0; i < numbers.size(); ++i)
+      ok = readNumber((*value)[i], path(key) + "/" + std::to_string(i), numbers[i]) && ok;
+    if (ok) out = std::move(numbers);
+  }
   void vec3(const std::string& key, Vec3& out) {
     const Json* value = find(key);
     if (!value) return;
@@ -464,6 +477,7 @@ void readEvolution(ObjectReader& fields, EvolutionSettings& evolution) {
   }
   fields.vec3("structure_position", evolution.structure_position);
   fields.text("scene_model_name", evolution.scene_model_name);
+  fields.numberList("animation_genome", evolution.animation_genome);
   if (const Json* ga = fields.object("ga")) {
     ObjectReader ga_fields(fields.context(), *ga, fields.path("ga"));
     readGa(ga_fields, evolution.ga);

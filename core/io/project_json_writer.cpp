@@ -154,7 +154,7 @@ Json toJson(const GaSettings& ga) {
 }
 
 Json toJson(const EvolutionSettings& evolution) {
-  return Json{{"show_rendering", evolution.show_rendering},
+  Json json{{"show_rendering", evolution.show_rendering},
               {"structure_debug", evolution.structure_debug},
               {"load_environment", evolution.load_environment},
               {"load_environment_file", evolution.load_environment_file},
@@ -167,6 +167,9 @@ Json toJson(const EvolutionSettings& evolution) {
               {"structure_position", toJson(evolution.structure_position)},
               {"scene_model_name", evolution.scene_model_name},
               {"ga", toJson(evolution.ga)}};
+  // Optional: only a document that keeps an animation has it.
+  if (!evolution.animation_genome.empty()) json["animation_genome"] = evolution.animation_genome;
+  return json;
 }
 
 Json toJson(const Scene& scene) {

@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "core/model/vec3.hpp"
 
@@ -75,6 +76,9 @@ struct EvolutionSettings {
   Vec3 structure_position;                   // Structure_settings: offset applied to the character
   std::string scene_model_name;
   GaSettings ga;
+  // The animation kept with the document (the editor's "Use shown individual"): every gene
+  // in [0,1], Task::genomeLength() of them; empty when none is kept. Not in the thesis XML.
+  std::vector<double> animation_genome;
   friend bool operator==(const EvolutionSettings&, const EvolutionSettings&) = default;
 };
 

@@ -324,6 +324,26 @@ class ProjectValidator {
     finite(evolution.camera.yaw_deg, "/evolution/camera/yaw_deg", {}, "camera yaw");
     finite(evolution.structure_position, "/evolution/structure_position", {}, "structure position");
     checkGa(evolution.ga);
+    checkAnimationGenome(evolution.animation_genome);
+  }
+
+  void checkAnimationGenome(const std::vector<double>& genome) {
+    if (genome.empty()) return;
+    const std::string path = "/evolution/animation_genome";
+    const std::size_t genome_length = project_.task.genomeLength();
+    // A warning, not an error: after the task changes, the document must still open.
+    if (genome.size() != genome_length) {
+      warning(path, {},
+            "the kept animation has " + std::to_string(genome.size()) + " genes but the task needs " +
+                std::to_string(genome_length) + " (" + std::to_string(project_.task.controlled_joints.size()) +
+                " controlled joints x 3 x " + std::to_string(project_.task.time_steps.size()) +
+                " time steps); it is not played: keep a new one");
+      return;
+    }
+    for (std::size_t i = 0; i < genome.size(); ++i)
+      if (!(genome[i] >= 0.0 && genome[i] <= 1.0))
+        error(path + "/" + std::to_string(i), {}, "gene " + std::to_string(i) + " of the kept animation must be in [0, 1], got " +
+                                                      formatNumber(genome[i]));
   }
 
   void checkGa(const GaSettings& ga) {

@@ -2,6 +2,7 @@
 
 #include "editor/app/json_writer.hpp"
 #include "editor/evolution/evolution_workspace.hpp"
+#include "editor/evolution/run_actions.hpp"
 
 namespace gac::editor {
 
@@ -24,6 +25,7 @@ const char* shownName(ShownIndividual shown) {
     case ShownIndividual::Best: return "best";
     case ShownIndividual::PopulationRow: return "population_row";
     case ShownIndividual::Tweaked: return "tweaked";
+    case ShownIndividual::Loaded: return "loaded";
   }
   return "";
 }
@@ -41,22 +43,11 @@ EvolutionWorkspace& evolutionWorkspace(EditorState& state) {
   return *state.evolution_workspace;
 }
 
-void startEvolutionAction(EditorState& state) {
-  EvolutionWorkspace& workspace = evolutionWorkspace(state);
-  state.commitPendingEdit(false);
-  if (workspace.start(state.project)) {
-    state.show_evolution = true;
-    // The viewport plays the evolving animation: leave pose editing, which shows the start pose.
-    state.active_pose = {};
-    state.active_pose_body.clear();
-    state.setStatus("Evolution started");
-  } else {
-    state.setStatus("Cannot start the evolution: " + workspace.startError());
-  }
-  state.evolution.running = workspace.running();
-}
-
 void updateEvolution(EditorState& state, double real_seconds) {
+  if (state.evolution.document_serial != state.document_serial) {
+    state.evolution.document_serial = state.document_serial;
+    if (state.evolution_workspace || !state.project.evolution.animation_genome.empty()) playKeptAnimation(state);
+  }
   if (!state.evolution_workspace) return;
   EvolutionWorkspace& workspace = *state.evolution_workspace;
   workspace.update(real_seconds);
@@ -83,12 +74,15 @@ std::vector<BodyPlacement> evolutionPlacements(const EditorState& state) {
 }
 
 void writeEvolutionDump(JsonWriter& json, const EditorState& state) {
+  writeNumbers(json, "animation_genome", state.project.evolution.animation_genome);
   if (!state.evolution_workspace) {
     json.value("evolution_state", "not_started");
     return;
   }
   const EvolutionWorkspace& workspace = *state.evolution_workspace;
   json.value("evolution_state", stateName(workspace));
+  json.value("run_directory", workspace.runDirectory().string());
+  json.value("run_file_errors", workspace.status().file_errors);
   json.value("evolution_error", workspace.hasRun() ? workspace.status().error : workspace.startError());
   json.value("evolution_command_errors", workspace.status().command_errors);
   if (const auto* snapshot = workspace.snapshot()) {

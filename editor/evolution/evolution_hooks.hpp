@@ -14,8 +14,6 @@ class JsonWriter;
 
 /// The editor's evolution workspace, made on first use.
 EvolutionWorkspace& evolutionWorkspace(EditorState& state);
-/// Starts evolving the open document; says why not in the status bar and the panel.
-void startEvolutionAction(EditorState& state);
 /// Once per frame, before the script and the panels: takes the runner's newest snapshot
 /// and preview, advances the playback clock by `real_seconds`, fills state.evolution.
 void updateEvolution(EditorState& state, double real_seconds);

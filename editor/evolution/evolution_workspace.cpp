@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "core/evolution/run_session.hpp"
 #include "core/evolution/trajectory_recorder.hpp"
 #include "core/ga/settings_validation.hpp"
 
@@ -20,45 +21,63 @@ bool EvolutionWorkspace::running() const {
   return runner_ && (status_.state == evolution::RunnerState::Running || status_.state == evolution::RunnerState::Paused);
 }
 
-bool EvolutionWorkspace::start(const Project& project) {
+bool EvolutionWorkspace::start(const Project& project, const RunPlan& plan) {
   std::string& error = start_error_;
   error.clear();
   if (!canStart()) {
     error = "an evolution is still running: stop it first";
     return false;
   }
-  Diagnostics problems = ga::validateGaSettings(project.evolution.ga);
-  if (problems.hasErrors()) {
-    error = problems.toString();
+  if (!plan.resume) {
+    Diagnostics problems = ga::validateGaSettings(project.evolution.ga);
+    if (problems.hasErrors()) {
+      error = problems.toString();
+      return false;
+    }
+    if (project.task.genomeLength() == 0) {
+      error = "nothing to evolve: the task controls no joint (tick \"controlled\" on a hinge)";
+      return false;
+    }
+  }
+  // The same set-up as `gac evolve` (--resume): the run directory, its project as run.
+  const evolution::RunDirectory directory{plan.directory};
+  auto prepared = plan.resume ? evolution::prepareResumedRun(directory) : evolution::prepareNewRun(project, directory);
+  if (!prepared) {
+    error = prepared.diagnostics().toString();
     return false;
   }
-  auto problem = fitness::AnimationProblem::create(project);
-  if (!problem) {
-    error = problem.diagnostics().toString();
-    return false;
-  }
-  if (problem.value()->dimension() == 0) {
-    error = "nothing to evolve: the task controls no joint (tick \"controlled\" on a hinge)";
-    return false;
-  }
+  const evolution::PreparedRun& run = prepared.value();
   // The previous run's thread has ended (canStart); its preview may still be simulating.
-  if (preview_) retired_previews_.push_back(std::move(preview_));
   runner_.reset();
-  problem_ = std::move(problem).value();
-  genes_ = describeGenes(problem_->model());
-  term_names_ = problem_->termNames();
+  adoptProblem(run.problem);
+  run_directory_ = plan.directory;
+  loaded_label_.clear();
 
-  evolution::RunnerOptions options;
-  options.settings = project.evolution.ga;
-  options.threads = project.evolution.ga.threads;
+  const int threads = evolution::resolvedThreadCount(run.project.evolution.ga.threads);
+  evolution::RunnerOptions options = evolution::runnerOptionsFor(run, threads);
   options.record_best = evolution::makeTrajectoryRecorder(problem_);
+  options.after_generation = evolution::makeRunResultsWriter(run, threads);
   options.nice_increment = kWorkerNiceIncrement;
   runner_ = std::make_unique<evolution::EvolutionRunner>(*problem_, std::move(options));
-  preview_ = std::make_unique<PreviewSimulator>(problem_, kWorkerNiceIncrement);
 
   status_ = {};
   snapshot_.reset();
   rates_ = {};
+  clearShown();
+  runner_->start();
+  status_ = runner_->status();
+  return true;
+}
+
+void EvolutionWorkspace::adoptProblem(std::shared_ptr<const fitness::AnimationProblem> problem) {
+  if (preview_) retired_previews_.push_back(std::move(preview_));
+  problem_ = std::move(problem);
+  genes_ = describeGenes(problem_->model());
+  term_names_ = problem_->termNames();
+  preview_ = std::make_unique<PreviewSimulator>(problem_, kWorkerNiceIncrement);
+}
+
+void EvolutionWorkspace::clearShown() {
   shown_ = ShownIndividual::Best;
   shown_row_ = 0;
   shown_genome_.clear();
@@ -68,8 +87,51 @@ bool EvolutionWorkspace::start(const Project& project) {
   injected_count_ = 0;
   locked_.clear();
   playback_.time = 0.0;
-  runner_->start();
-  status_ = runner_->status();
+}
+
+bool EvolutionWorkspace::playGenome(const Project& project, std::vector<double> genome, std::string label,
+                                    std::filesystem::path run_directory) {
+  start_error_.clear();
+  if (!canStart()) {
+    start_error_ = "an evolution is running: stop it first";
+    return false;
+  }
+  auto problem = evolution::createRunProblem(project);
+  if (!problem) {
+    start_error_ = problem.diagnostics().toString();
+    return false;
+  }
+  if (genome.size() != problem.value()->dimension()) {
+    start_error_ = label + " has " + std::to_string(genome.size()) + " genes; the document's task needs " +
+                   std::to_string(problem.value()->dimension());
+    return false;
+  }
+  runner_.reset();
+  status_ = {};
+  snapshot_.reset();
+  rates_ = {};
+  adoptProblem(std::move(problem).value());
+  clearShown();
+  run_directory_ = std::move(run_directory);
+  loaded_label_ = std::move(label);
+  showGenome(ShownIndividual::Loaded, std::move(genome));
+  return true;
+}
+
+bool EvolutionWorkspace::reset() {
+  if (!canStart()) return false;
+  runner_.reset();
+  if (preview_) retired_previews_.push_back(std::move(preview_));
+  problem_.reset();
+  genes_.clear();
+  term_names_.clear();
+  status_ = {};
+  snapshot_.reset();
+  rates_ = {};
+  start_error_.clear();
+  run_directory_.clear();
+  loaded_label_.clear();
+  clearShown();
   return true;
 }
 

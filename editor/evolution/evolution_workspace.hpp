@@ -6,6 +6,7 @@
 // newest snapshot and preview result, it never waits for a generation or a simulation.
 
 #include <cstdint>
+#include <filesystem>
 #include <map>
 #include <memory>
 #include <optional>
@@ -27,6 +28,13 @@ enum class ShownIndividual {
   Best,           // the run's best; follows it when a better one appears
   PopulationRow,  // a row of the population table, re-simulated by the preview worker
   Tweaked,        // a genome the user changed with the gene sliders
+  Loaded,         // a genome from the document (its kept animation) or from a run directory
+};
+
+/// Where a run writes its run directory (see core/evolution/run_session.hpp).
+struct RunPlan {
+  std::filesystem::path directory;
+  bool resume = false;  // continue the run in `directory` from its generation file
 };
 
 /// The run's speed as the panel reports it.
@@ -47,9 +55,23 @@ class EvolutionWorkspace {
   EvolutionWorkspace(const EvolutionWorkspace&) = delete;
   EvolutionWorkspace& operator=(const EvolutionWorkspace&) = delete;
 
-  /// Compiles `project` and starts evolving it in the background; false (with every problem
-  /// in startError()) if it cannot be evolved, or if !canStart().
-  bool start(const Project& project);
+  /// Compiles `project` and starts evolving it in the background, writing `plan`'s run
+  /// directory after every generation (or continues the run there, evolving its project);
+  /// false (with every problem in startError()) if it cannot be evolved, or if !canStart().
+  bool start(const Project& project, const RunPlan& plan);
+  /// The run directory of the current or last run, or of the run opened ("" before any).
+  const std::filesystem::path& runDirectory() const { return run_directory_; }
+  /// Plays `genome` of `project` without a run, described as `label` ("the kept animation");
+  /// `run_directory`, if not empty, is what Continue resumes. False (startError()) if it
+  /// cannot be played or a run is going.
+  bool playGenome(const Project& project, std::vector<double> genome, std::string label,
+                  std::filesystem::path run_directory = {});
+  /// What playGenome() plays, in words.
+  const std::string& loadedLabel() const { return loaded_label_; }
+  /// Forgets the run and the shown individual (a new document); false while a run is going.
+  bool reset();
+  /// The Run folder field: where the next Start writes ("" = the default next to the document).
+  std::string next_run_directory;
   /// Why the last start() failed ("" if it did not).
   const std::string& startError() const { return start_error_; }
   /// No run, or the last one has ended (starting again never waits for a thread).
@@ -114,6 +136,10 @@ class EvolutionWorkspace {
 
  private:
   void showGenome(ShownIndividual kind, std::vector<double> genome);
+  // Makes `problem` the one the panel and the preview worker use (no run going).
+  void adoptProblem(std::shared_ptr<const fitness::AnimationProblem> problem);
+  // Forgets what was shown and steered.
+  void clearShown();
   void adoptBest();
   void updateRates();
 
@@ -126,6 +152,8 @@ class EvolutionWorkspace {
   std::vector<GeneInfo> genes_;
   std::vector<std::string> term_names_;
   std::string start_error_;
+  std::filesystem::path run_directory_;
+  std::string loaded_label_;
 
   evolution::RunnerStatus status_;
   std::shared_ptr<const evolution::EvolutionSnapshot> snapshot_;

@@ -9,6 +9,7 @@
 #include <utility>
 
 #include "core/io/project_files.hpp"
+#include "editor/evolution/run_actions.hpp"
 #include "editor/files/autosave.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/gui/widgets.hpp"
@@ -25,6 +26,8 @@ const char* dialogTitle(FileDialogState::Purpose purpose) {
     case FileDialogState::Purpose::Open: return "Open project###FileDialog";
     case FileDialogState::Purpose::SaveAs: return "Save project as###FileDialog";
     case FileDialogState::Purpose::ImportFolder: return "Import thesis folder###FileDialog";
+    case FileDialogState::Purpose::OpenRun: return "Open run directory###FileDialog";
+    case FileDialogState::Purpose::ExportAnimation: return "Export animation (trajectory JSON)###FileDialog";
   }
   return "###FileDialog";
 }
@@ -47,6 +50,8 @@ void acceptFileDialog(EditorState& state, const fs::path& chosen) {
       if (saveDocument(state, chosen.string())) performDocumentAction(state, std::exchange(state.pending_action, {}));
       else state.pending_action = {};
       break;
+    case FileDialogState::Purpose::OpenRun: openRunAction(state, chosen.string()); break;
+    case FileDialogState::Purpose::ExportAnimation: exportAnimationAction(state, chosen.string()); break;
   }
   ImGui::CloseCurrentPopup();
 }
@@ -67,7 +72,12 @@ void drawFileDialog(EditorState& state) {
   if (gui::button("Up") && directory.has_parent_path()) dialog.directory = directory.parent_path().string();
   ImGui::SameLine();
   bool import = dialog.purpose == FileDialogState::Purpose::ImportFolder;
-  ImGui::TextDisabled(import ? "Folders with Structure.xml are thesis folders" : "Project files end in .gac.json");
+  bool run = dialog.purpose == FileDialogState::Purpose::OpenRun;
+  bool export_animation = dialog.purpose == FileDialogState::Purpose::ExportAnimation;
+  ImGui::TextDisabled(import ? "Folders with Structure.xml are thesis folders"
+                      : run  ? "Run directories hold best.genome.json"
+                      : export_animation ? "Trajectory files end in .json"
+                                         : "Project files end in .gac.json");
 
   ImGui::BeginChild("##entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2.2f), true);
   std::vector<fs::directory_entry> entries;
@@ -82,14 +92,17 @@ void drawFileDialog(EditorState& state) {
     std::string name = entry.path().filename().string();
     if (name.empty() || name[0] == '.') continue;
     bool folder = entry.is_directory(error);
-    if (!folder && !io::isProjectJsonPath(entry.path())) continue;
-    std::string label = (folder ? "[dir] " : "      ") + name + (folder && isThesisFolder(entry.path()) ? "   (thesis)" : "");
+    if (!folder && (run || !(export_animation ? entry.path().extension() == ".json" : io::isProjectJsonPath(entry.path()))))
+      continue;
+    bool run_folder = folder && fs::is_regular_file(entry.path() / "best.genome.json", error);
+    std::string label = (folder ? "[dir] " : "      ") + name + (folder && isThesisFolder(entry.path()) ? "   (thesis)" : "") +
+                        (run_folder ? "   (run)" : "");
     bool picked = ImGui::Selectable(label.c_str(), dialog.file_name == name, ImGuiSelectableFlags_AllowDoubleClick);
     gui::recordLastItem(name.c_str());  // scripts pick an entry by its file name
     if (picked) {
       dialog.file_name = name;
       if (ImGui::IsMouseDoubleClicked(0)) {
-        if (folder && !(import && isThesisFolder(entry.path()))) {
+        if (folder && !(import && isThesisFolder(entry.path())) && !(run && run_folder)) {
           dialog.directory = entry.path().string();
           dialog.file_name.clear();
         } else {
@@ -105,7 +118,11 @@ void drawFileDialog(EditorState& state) {
   ImGui::InputText("##file", &dialog.file_name, ImGuiInputTextFlags_AutoSelectAll);
   gui::recordLastItem("File name");
   ImGui::SameLine();
-  const char* accept = dialog.purpose == FileDialogState::Purpose::SaveAs ? "Save" : (import ? "Import" : "Open");
+  const char* accept = dialog.purpose == FileDialogState::Purpose::SaveAs ? "Save"
+                       : import                                             ? "Import"
+                       : run                                                ? "Open run"
+                       : export_animation                                   ? "Export"
+                                                                            : "Open";
   if (gui::button(accept, ImVec2(100, 0)) && !dialog.file_name.empty()) {
     fs::path chosen = fs::path(dialog.file_name).is_absolute() ? fs::path(dialog.file_name) : directory / dialog.file_name;
     acceptFileDialog(state, chosen);

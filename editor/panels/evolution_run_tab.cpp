@@ -2,11 +2,14 @@
 // plays (with its scrubber and speed), and the progress plots.
 
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include <cmath>
 #include <string>
 
 #include "editor/evolution/evolution_hooks.hpp"
+#include "editor/evolution/run_actions.hpp"
+#include "editor/files/document_files.hpp"
 #include "editor/gui/widgets.hpp"
 #include "editor/panels/evolution_tabs.hpp"
 
@@ -60,6 +63,47 @@ void drawRunButtons(EditorState& state, EvolutionWorkspace& workspace) {
   if (buttonIf("Resume", active)) workspace.resume();
   ImGui::SameLine();
   if (buttonIf("Stop", active)) workspace.stop();
+  ImGui::SameLine();
+  if (buttonIf("Continue run", canContinueRun(state))) continueRunAction(state);
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Resume the run directory below from its generation file (like gac evolve --resume)");
+}
+
+/// Where the run writes (gac evolve's run directory) and where the next Start will.
+void drawRunDirectory(EditorState& state, EvolutionWorkspace& workspace) {
+  const std::string current = workspace.runDirectory().string();
+  // One line whatever the state, so that the widgets below never move under the mouse.
+  if (current.empty()) ImGui::TextDisabled("Run directory: none yet (Start writes one)");
+  else ImGui::TextDisabled("Run directory: %s", current.c_str());
+  if (!current.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", current.c_str());
+  const std::string hint = defaultRunDirectory(state);
+  ImGui::SetNextItemWidth(-95.0f);
+  ImGui::InputTextWithHint("Run folder", hint.c_str(), &workspace.next_run_directory);
+  gui::recordLastItem("Run folder");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Where the next Start writes its run directory (empty: %s)", hint.c_str());
+  if (!workspace.status().file_errors.empty()) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::TextColored(kErrorColour, "%s", workspace.status().file_errors.c_str());
+    ImGui::PopTextWrapPos();
+  }
+}
+
+/// Keeping, exporting and opening animations.
+void drawResultButtons(EditorState& state, EvolutionWorkspace& workspace) {
+  if (buttonIf("Use shown individual", !workspace.shownGenome().empty())) keepShownAnimationAction(state);
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Keep the shown animation in the document: saved with it and played when it is opened");
+  ImGui::SameLine();
+  if (buttonIf("Export animation...", workspace.shownTrajectory() != nullptr)) {
+    openFileDialog(state, FileDialogState::Purpose::ExportAnimation);
+    state.file_dialog.file_name = "animation.trajectory.json";
+  }
+  ImGui::SameLine();
+  if (buttonIf("Open run...", workspace.canStart())) openFileDialog(state, FileDialogState::Purpose::OpenRun);
+  const auto& kept = state.project.evolution.animation_genome;
+  if (kept.empty()) ImGui::TextDisabled("The document keeps no animation");
+  else if (kept == workspace.shownGenome()) ImGui::TextDisabled("The document keeps this animation");
+  else ImGui::TextDisabled("The document keeps another animation (%zu genes)", kept.size());
 }
 
 void drawLiveNumbers(const EvolutionWorkspace& workspace) {
@@ -109,15 +153,17 @@ void drawLiveNumbers(const EvolutionWorkspace& workspace) {
   }
 }
 
-void drawPlayback(EvolutionWorkspace& workspace) {
+void drawPlayback(EditorState& state, EvolutionWorkspace& workspace) {
   gui::sectionTitle("Playback");
   std::string what;
   switch (workspace.shown()) {
     case ShownIndividual::Best: what = "the best (follows new bests)"; break;
     case ShownIndividual::PopulationRow: what = "population row " + std::to_string(workspace.shownRow() + 1); break;
     case ShownIndividual::Tweaked: what = "the tweaked genome"; break;
+    case ShownIndividual::Loaded: what = workspace.loadedLabel(); break;
   }
-  if (!workspace.shownTrajectory()) what = workspace.hasRun() ? "nothing until the first generation" : "nothing yet";
+  if (!workspace.shownTrajectory() && !workspace.previewPending())
+    what = workspace.hasRun() ? "nothing until the first generation" : "nothing yet";
   // One line whatever the state, so that the widgets below never move under the mouse.
   ImGui::Text("Playing %s", what.c_str());
   if (workspace.previewPending()) {
@@ -143,14 +189,16 @@ void drawPlayback(EvolutionWorkspace& workspace) {
   ImGui::SetNextItemWidth(-70.0f);
   if (ImGui::SliderFloat("Speed", &speed, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) clock.speed = speed;
   gui::recordLastItem("Speed");
+  drawResultButtons(state, workspace);
 }
 
 }  // namespace
 
 void drawEvolutionRunTab(EditorState& state, EvolutionWorkspace& workspace) {
   drawRunButtons(state, workspace);
+  drawRunDirectory(state, workspace);
   drawLiveNumbers(workspace);
-  drawPlayback(workspace);
+  drawPlayback(state, workspace);
   drawEvolutionPlots(workspace);
 }
 

@@ -10,7 +10,11 @@
 #include <functional>
 #include <thread>
 
+#include <unistd.h>
+
+#include "core/evolution/run_results.hpp"
 #include "core/io/project_files.hpp"
+#include "core/io/run_files.hpp"
 
 namespace gac::editor {
 namespace {
@@ -31,6 +35,23 @@ Project tinyRun() {
   return tiny;
 }
 
+/// Where this test program's run directories go (removed when the tests end).
+std::filesystem::path scratchRuns() {
+  return std::filesystem::temp_directory_path() / ("gac_workspace_test_" + std::to_string(::getpid()));
+}
+
+class RemoveScratchRuns : public ::testing::Environment {
+ public:
+  void TearDown() override { std::filesystem::remove_all(scratchRuns()); }
+};
+const auto* const kRemoveScratchRuns = ::testing::AddGlobalTestEnvironment(new RemoveScratchRuns);
+
+/// A run directory of its own for each start.
+RunPlan freshRun() {
+  static int count = 0;
+  return {scratchRuns() / std::to_string(++count), false};
+}
+
 /// Calls update() like the UI does, frame after frame, until `done` or 60 s pass.
 bool updateUntil(EvolutionWorkspace& workspace, const std::function<bool()>& done) {
   auto deadline = std::chrono::steady_clock::now() + 60s;
@@ -48,7 +69,7 @@ int generation(const EvolutionWorkspace& workspace) {
 
 TEST(EvolutionWorkspace, RunsInTheBackgroundAndPlaysTheBest) {
   EvolutionWorkspace workspace;
-  ASSERT_TRUE(workspace.start(tinyRun())) << workspace.startError();
+  ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
   EXPECT_FALSE(workspace.canStart());
   ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 3; }));
   EXPECT_TRUE(workspace.running());
@@ -70,7 +91,7 @@ TEST(EvolutionWorkspace, RunsInTheBackgroundAndPlaysTheBest) {
 
 TEST(EvolutionWorkspace, PausesAndResumes) {
   EvolutionWorkspace workspace;
-  ASSERT_TRUE(workspace.start(tinyRun())) << workspace.startError();
+  ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
   ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
   workspace.pause();
   ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.paused(); }));
@@ -87,7 +108,7 @@ TEST(EvolutionWorkspace, PausesAndResumes) {
 
 TEST(EvolutionWorkspace, AClickedRowIsResimulatedToTheFitnessTheRunGaveIt) {
   EvolutionWorkspace workspace;
-  ASSERT_TRUE(workspace.start(tinyRun())) << workspace.startError();
+  ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
   ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
   workspace.pause();
   ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.paused(); }));
@@ -107,7 +128,7 @@ TEST(EvolutionWorkspace, AClickedRowIsResimulatedToTheFitnessTheRunGaveIt) {
 
 TEST(EvolutionWorkspace, ATweakedGeneIsSimulatedAndCanBeInjected) {
   EvolutionWorkspace workspace;
-  ASSERT_TRUE(workspace.start(tinyRun())) << workspace.startError();
+  ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
   ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
   workspace.pause();
   ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.paused(); }));
@@ -133,7 +154,7 @@ TEST(EvolutionWorkspace, ATweakedGeneIsSimulatedAndCanBeInjected) {
 
 TEST(EvolutionWorkspace, ALockedGeneStaysAtItsValueInLaterGenerations) {
   EvolutionWorkspace workspace;
-  ASSERT_TRUE(workspace.start(tinyRun())) << workspace.startError();
+  ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
   ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
   workspace.setGene(1, 0.25);
   workspace.setGeneLocked(1, true);
@@ -156,7 +177,7 @@ TEST(EvolutionWorkspace, ALockedGeneStaysAtItsValueInLaterGenerations) {
 TEST(EvolutionWorkspace, SettingsChangesReachTheRun) {
   EvolutionWorkspace workspace;
   Project project = tinyRun();
-  ASSERT_TRUE(workspace.start(project)) << workspace.startError();
+  ASSERT_TRUE(workspace.start(project, freshRun())) << workspace.startError();
   ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
   project.evolution.ga.number_of_generations = 5000;
   workspace.updateSettings(project.evolution.ga);
@@ -168,14 +189,67 @@ TEST(EvolutionWorkspace, SaysWhyAProjectCannotBeEvolved) {
   Project project = tinyRun();
   project.task.controlled_joints.clear();
   project.evolution.ga.genotype_dimension = 0;
-  EXPECT_FALSE(workspace.start(project));
+  EXPECT_FALSE(workspace.start(project, freshRun()));
   EXPECT_NE(workspace.startError().find("controls no joint"), std::string::npos) << workspace.startError();
   project = tinyRun();
   project.evolution.ga.number_of_individuals = 1;
-  EXPECT_FALSE(workspace.start(project));
+  EXPECT_FALSE(workspace.start(project, freshRun()));
   EXPECT_NE(workspace.startError().find("number_of_individuals"), std::string::npos) << workspace.startError();
   EXPECT_TRUE(workspace.canStart());
   EXPECT_FALSE(workspace.hasRun());
+}
+
+TEST(EvolutionWorkspace, WritesTheRunDirectoryAfterEveryGenerationAndContinuesIt) {
+  EvolutionWorkspace workspace;
+  const RunPlan plan = freshRun();
+  ASSERT_TRUE(workspace.start(tinyRun(), plan)) << workspace.startError();
+  EXPECT_EQ(workspace.runDirectory(), plan.directory);
+  const evolution::RunDirectory files{plan.directory};
+  ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 2; }));
+  workspace.stop();
+  ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.canStart(); }));
+  const int stopped_at = generation(workspace);
+  // Every file `gac evolve` writes, for the last generation, and the replay matches it.
+  auto summary = io::readRunSummary(files.summary());
+  ASSERT_TRUE(summary.ok()) << summary.diagnostics().toString();
+  EXPECT_EQ(summary->generations, stopped_at);
+  EXPECT_TRUE(summary->interrupted);
+  EXPECT_EQ(summary->best_genome, workspace.snapshot()->best_genome);
+  EXPECT_TRUE(std::filesystem::exists(files.generationFile()));
+  EXPECT_TRUE(std::filesystem::exists(files.log()));
+  EXPECT_TRUE(std::filesystem::exists(files.project()));
+  auto replay = evolution::replayRun(files);
+  ASSERT_TRUE(replay.ok()) << replay.diagnostics().toString();
+  EXPECT_TRUE(replay->matches_summary) << replay->mismatch;
+
+  // Continue: the run goes on from its generation file.
+  ASSERT_TRUE(workspace.start(tinyRun(), {plan.directory, true})) << workspace.startError();
+  ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) > stopped_at; }));
+  workspace.stop();
+  ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.canStart(); }));
+  summary = io::readRunSummary(files.summary());
+  ASSERT_TRUE(summary.ok());
+  EXPECT_GT(summary->generations, stopped_at);
+  // A new run refuses a directory that holds one.
+  EXPECT_FALSE(workspace.start(tinyRun(), plan));
+  EXPECT_NE(workspace.startError().find("already holds a run"), std::string::npos) << workspace.startError();
+}
+
+TEST(EvolutionWorkspace, PlaysAKeptGenomeWithoutARun) {
+  EvolutionWorkspace workspace;
+  const std::vector<double> genome{0.6, 0.25, 0.3};
+  ASSERT_TRUE(workspace.playGenome(tinyRun(), genome, "the kept animation")) << workspace.startError();
+  EXPECT_FALSE(workspace.hasRun());
+  EXPECT_EQ(workspace.shown(), ShownIndividual::Loaded);
+  ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.shownTrajectory() != nullptr; }));
+  EXPECT_EQ(workspace.shownGenome(), genome);
+  EXPECT_GT(workspace.playbackDuration(), 4.9);
+  ASSERT_TRUE(workspace.shownResult());
+  EXPECT_FALSE(workspace.playGenome(tinyRun(), {0.5}, "a short genome"));
+  EXPECT_NE(workspace.startError().find("has 1 genes; the document's task needs 3"), std::string::npos)
+      << workspace.startError();
+  EXPECT_TRUE(workspace.reset());
+  EXPECT_FALSE(workspace.shownTrajectory());
 }
 
 }  // namespace

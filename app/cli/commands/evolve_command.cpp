@@ -21,9 +21,8 @@
 #include "core/evolution/evolution_runner.hpp"
 #include "core/evolution/run_directory.hpp"
 #include "core/evolution/run_results.hpp"
+#include "core/evolution/run_session.hpp"
 #include "core/fitness/animation_problem.hpp"
-#include "core/io/environment_state_file.hpp"
-#include "core/io/generation_file.hpp"
 #include "core/io/project_files.hpp"
 
 namespace gac::cli {
@@ -67,15 +66,9 @@ std::optional<Project> loadNewProject(const EvolveOptions& options) {
   if (!loaded) return std::nullopt;
   Project project = std::move(loaded).value();
   applyOverrides(options, project);
-  if (project.evolution.load_environment) {
-    fs::path file = project.evolution.load_environment_file;
-    if (file.is_relative()) {
-      const fs::path base = fs::is_directory(options.project_path) ? fs::path(options.project_path)
-                                                                   : fs::path(options.project_path).parent_path();
-      file = base / file;
-    }
-    project.evolution.load_environment_file = fs::absolute(file).lexically_normal().string();
-  }
+  const fs::path base = fs::is_directory(options.project_path) ? fs::path(options.project_path)
+                                                               : fs::path(options.project_path).parent_path();
+  evolution::makeEnvironmentFileAbsolute(project, base);
   return project;
 }
 
@@ -90,87 +83,44 @@ sigset_t blockStopSignals() {
   return signals;
 }
 
-int resolvedThreadCount(int threads) {
-  if (threads > 0) return threads;
-  return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-}
-
 int runEvolve(const EvolveOptions& options) {
   const evolution::RunDirectory directory{options.run_dir};
-  std::optional<Project> project;
-  std::optional<ga::GenerationSnapshot> resume_from;
-  std::error_code error;
-
+  Result<evolution::PreparedRun> prepared = Result<evolution::PreparedRun>::failure({});
   if (options.resume) {
-    auto loaded = io::loadProject(directory.project());
-    printDiagnostics(loaded.diagnostics());
-    if (!loaded) {
-      std::cerr << directory.project().string() << ": cannot resume: no project of a run here\n";
-      return 1;
-    }
-    project = std::move(loaded).value();
-    if (options.seed && *options.seed != project->evolution.ga.seed) {
-      std::cerr << "gac evolve: --resume continues the run's seed " << project->evolution.ga.seed
-                << "; --seed " << *options.seed << " is ignored\n";
-    }
-    EvolveOptions overrides = options;
-    overrides.seed.reset();
-    applyOverrides(overrides, *project);
-    if (fs::exists(directory.generationFile())) {
-      auto snapshot = io::readGenerationFile(directory.generationFile());
-      printDiagnostics(snapshot.diagnostics());
-      if (!snapshot) return 1;
-      resume_from = std::move(snapshot).value();
-      printDiagnostics(evolution::trimLogAfterGeneration(directory.log(), resume_from->population.generation));
-    }
+    prepared = evolution::prepareResumedRun(directory, [&](Project& project) {
+      if (options.seed && *options.seed != project.evolution.ga.seed) {
+        std::cerr << "gac evolve: --resume continues the run's seed " << project.evolution.ga.seed
+                  << "; --seed " << *options.seed << " is ignored\n";
+      }
+      EvolveOptions overrides = options;
+      overrides.seed.reset();
+      applyOverrides(overrides, project);
+    });
   } else {
-    if (fs::exists(directory.generationFile()) || fs::exists(directory.summary())) {
-      std::cerr << directory.root.string() << ": already holds a run; use --resume to continue it, or another --out\n";
-      return 1;
-    }
-    project = loadNewProject(options);
+    std::optional<Project> project = loadNewProject(options);
     if (!project) return 1;
-    fs::create_directories(directory.root, error);
-    if (error) {
-      std::cerr << directory.root.string() << ": cannot create the run directory: " << error.message() << "\n";
-      return 1;
-    }
+    prepared = evolution::prepareNewRun(std::move(*project), directory);
   }
-  // The project as run: what --resume and `gac replay` read back.
-  const Diagnostics saved = io::saveProjectJson(*project, directory.project());
-  printDiagnostics(saved);
-  if (saved.hasErrors()) return 1;
+  printDiagnostics(prepared.diagnostics());
+  if (!prepared) return 1;
+  const evolution::PreparedRun& run = prepared.value();
+  const Project* project = &run.project;
+  const fitness::AnimationProblem* problem = run.problem.get();
 
-  std::optional<fitness::StartState> start;
-  if (project->evolution.load_environment) {
-    auto state = io::loadEnvironmentState(project->evolution.load_environment_file);
-    printDiagnostics(state.diagnostics());
-    if (!state) return 1;
-    start = fitness::StartState{std::move(state).value(), project->evolution.load_environment_file};
-  }
-  auto problem = fitness::AnimationProblem::create(*project, std::move(start));
-  printDiagnostics(problem.diagnostics());
-  if (!problem) return 1;
-
-  const int threads = resolvedThreadCount(project->evolution.ga.threads);
+  const int threads = evolution::resolvedThreadCount(project->evolution.ga.threads);
   ga::GenerationStats session_start;
-  if (resume_from) {
-    session_start.generation = resume_from->population.generation;
-    session_start.evaluations = resume_from->evaluations;
-    session_start.seconds = resume_from->seconds;
+  if (run.resume_from) {
+    session_start.generation = run.resume_from->population.generation;
+    session_start.evaluations = run.resume_from->evaluations;
+    session_start.seconds = run.resume_from->seconds;
   }
   const ProgressStyle style = chooseProgressStyle(stderr, options.quiet);
   EvolveProgress progress(style, project->evolution.ga.number_of_generations, stderr, session_start);
-  evolution::RunnerOptions runner_options;
-  runner_options.settings = project->evolution.ga;
-  runner_options.threads = threads;
-  runner_options.resume_from = std::move(resume_from);
-  runner_options.generation_file = directory.generationFile();
-  runner_options.log_file = directory.log();
+  evolution::RunnerOptions runner_options = evolution::runnerOptionsFor(run, threads);
   runner_options.observers = {&progress};
 
   const sigset_t stop_signals = blockStopSignals();
-  evolution::EvolutionRunner runner(*problem.value(), std::move(runner_options));
+  evolution::EvolutionRunner runner(*problem, std::move(runner_options));
   runner.start();
   bool interrupted = false;
   while (true) {
@@ -207,7 +157,7 @@ int runEvolve(const EvolveOptions& options) {
     std::cerr << "gac evolve: stopped before the first generation was evaluated\n";
     return 1;
   }
-  auto summary = evolution::writeRunResults(*problem.value(), *project, *snapshot, directory, threads,
+  auto summary = evolution::writeRunResults(*problem, *project, *snapshot, directory, threads,
                                             interrupted && snapshot->stats.generation < snapshot->settings.number_of_generations);
   printDiagnostics(summary.diagnostics());
   if (!summary) return 1;

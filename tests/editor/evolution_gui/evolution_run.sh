@@ -47,8 +47,8 @@ expect_json "$WORK/dump.json" '(.best_fitness_history | length) == .generation'
 # The viewport plays the best individual's 5-s animation: both bodies have a place in it.
 expect_json "$WORK/dump.json" '(.shown_bodies | length) == 2 and .playback_duration > 4.9'
 # The plots have points: the best fitness line is green, the mean line blue.
-probe "$WORK/later.png" 840 412 1258 476 --colour 102 209 128 40 0.002
-probe "$WORK/later.png" 840 482 1258 545 --colour 92 153 242 40 0.002
+probe "$WORK/later.png" 840 512 1258 576 --colour 102 209 128 40 0.002
+probe "$WORK/later.png" 840 582 1258 645 --colour 92 153 242 40 0.002
 # The animation moves: 45 frames apart the viewport shows the bodies elsewhere.
 changed="$(differing_pixels "$WORK/first.png" "$WORK/later.png" 250 100 830 540)"
 [ "$changed" -gt 200 ] || fail "the viewport did not change while the animation played ($changed pixels)"

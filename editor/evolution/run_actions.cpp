@@ -1,0 +1,164 @@
+#include "editor/evolution/run_actions.hpp"
+
+#include <ctime>
+#include <filesystem>
+
+#include "core/evolution/run_directory.hpp"
+#include "core/evolution/run_session.hpp"
+#include "core/io/project_files.hpp"
+#include "core/io/run_files.hpp"
+#include "core/io/trajectory_file.hpp"
+#include "editor/evolution/evolution_hooks.hpp"
+#include "editor/evolution/evolution_workspace.hpp"
+
+namespace gac::editor {
+
+namespace {
+
+namespace fs = std::filesystem;
+
+/// The folder the document's relative paths start from.
+fs::path documentFolder(const EditorState& state) {
+  if (state.document_path.empty()) return fs::current_path();
+  return fs::absolute(state.document_path).parent_path();
+}
+
+/// Where an untitled document's runs go: the user directory, or the system's temporary one.
+fs::path untitledRunsFolder(const EditorState& state) {
+  if (!state.user_paths.config_dir.empty()) return fs::path(state.user_paths.config_dir) / "runs";
+  return fs::temp_directory_path() / "gac-runs";
+}
+
+/// The document as a run stores it: its environment file absolute.
+Project projectToRun(const EditorState& state) {
+  Project project = state.project;
+  evolution::makeEnvironmentFileAbsolute(project, documentFolder(state));
+  return project;
+}
+
+void afterStart(EditorState& state, EvolutionWorkspace& workspace, const std::string& what, const std::string& done) {
+  state.evolution.running = workspace.running();
+  if (!workspace.running()) {
+    state.setStatus("Cannot " + what + ": " + workspace.startError());
+    return;
+  }
+  state.show_evolution = true;
+  // The viewport plays the evolving animation: leave pose editing, which shows the start pose.
+  state.active_pose = {};
+  state.active_pose_body.clear();
+  state.setStatus(done + ": writing " + workspace.runDirectory().string());
+}
+
+}  // namespace
+
+std::string defaultRunDirectory(const EditorState& state) {
+  std::string name = state.document_path.empty() ? "untitled" : fs::path(state.document_path).filename().string();
+  for (const char* suffix : {".gac.json", ".json"})
+    if (name.size() > std::string(suffix).size() && name.ends_with(suffix)) {
+      name.resize(name.size() - std::string(suffix).size());
+      break;
+    }
+  const std::time_t now = std::time(nullptr);
+  std::tm local{};
+  localtime_r(&now, &local);
+  char stamp[32];
+  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+  const fs::path runs = state.document_path.empty() ? untitledRunsFolder(state) / name : documentFolder(state) / (name + ".runs");
+  const std::string leaf = std::string(stamp) + "-seed" + std::to_string(state.project.evolution.ga.seed);
+  // Two starts within a second get their own folders.
+  fs::path directory = runs / leaf;
+  for (int extra = 2; fs::exists(directory); ++extra) directory = runs / (leaf + "-" + std::to_string(extra));
+  return directory.lexically_normal().string();
+}
+
+void startEvolutionAction(EditorState& state) {
+  EvolutionWorkspace& workspace = evolutionWorkspace(state);
+  state.commitPendingEdit(false);
+  const std::string directory =
+      workspace.next_run_directory.empty() ? defaultRunDirectory(state) : workspace.next_run_directory;
+  workspace.start(projectToRun(state), {directory, false});
+  // The field names one run; the next Start picks a new folder unless the user types one.
+  if (workspace.running()) workspace.next_run_directory.clear();
+  afterStart(state, workspace, "start the evolution", "Evolution started");
+}
+
+bool canContinueRun(EditorState& state) {
+  EvolutionWorkspace& workspace = evolutionWorkspace(state);
+  return workspace.canStart() && !workspace.runDirectory().empty() &&
+         fs::exists(evolution::RunDirectory{workspace.runDirectory()}.generationFile());
+}
+
+void continueRunAction(EditorState& state) {
+  EvolutionWorkspace& workspace = evolutionWorkspace(state);
+  if (!canContinueRun(state)) return;
+  workspace.start(state.project, {workspace.runDirectory(), true});
+  afterStart(state, workspace, "continue the run", "Run continued");
+}
+
+void keepShownAnimationAction(EditorState& state) {
+  EvolutionWorkspace& workspace = evolutionWorkspace(state);
+  const std::vector<double>& genome = workspace.shownGenome();
+  if (genome.empty()) {
+    state.setStatus("No animation is shown to keep");
+    return;
+  }
+  if (genome.size() != state.project.task.genomeLength()) {
+    state.setStatus("The shown animation has " + std::to_string(genome.size()) + " genes; the document's task needs " +
+                    std::to_string(state.project.task.genomeLength()) + " (the task changed since it was evolved)");
+    return;
+  }
+  state.project.evolution.animation_genome = genome;
+  state.noteEdit("Keep the shown animation");
+  state.setStatus("The shown animation is kept in the document (saved with it)");
+}
+
+bool exportAnimationAction(EditorState& state, const std::string& path) {
+  const auto& trajectory = evolutionWorkspace(state).shownTrajectory();
+  if (!trajectory) {
+    state.error_message = "No animation is shown to export: start an evolution or open a run first.";
+    return false;
+  }
+  const Diagnostics written = io::saveTrajectory(path, *trajectory);
+  if (written.hasErrors()) {
+    state.error_message = "Cannot export the animation:\n" + written.toString();
+    return false;
+  }
+  state.setStatus("Exported the shown animation to " + path);
+  return true;
+}
+
+bool openRunAction(EditorState& state, const std::string& path) {
+  const evolution::RunDirectory run{path};
+  auto project = io::loadProject(run.project());
+  auto genome = io::readGenomeFile(run.bestGenome());
+  if (!project || !genome) {
+    state.error_message = path + " is not a run directory that can be opened:\n" + project.diagnostics().toString() +
+                          genome.diagnostics().toString();
+    return false;
+  }
+  // The run's genome only means this animation for the character and task it was evolved on.
+  if (!(project->structure == state.project.structure) || !(project->task == state.project.task)) {
+    state.error_message = path + " was evolved from another character or task than the open document.\nOpen " +
+                          run.project().string() + " to see it.";
+    return false;
+  }
+  EvolutionWorkspace& workspace = evolutionWorkspace(state);
+  if (!workspace.playGenome(project.value(), std::move(genome).value(), "the best of " + path, path)) {
+    state.error_message = "Cannot play " + run.bestGenome().string() + ":\n" + workspace.startError();
+    return false;
+  }
+  state.show_evolution = true;
+  state.active_pose = {};
+  state.setStatus("Playing the best of " + path + " (Continue run resumes it)");
+  return true;
+}
+
+void playKeptAnimation(EditorState& state) {
+  EvolutionWorkspace& workspace = evolutionWorkspace(state);
+  if (!workspace.reset()) return;  // a run is going: it keeps the viewport
+  const std::vector<double>& genome = state.project.evolution.animation_genome;
+  if (genome.empty() || genome.size() != state.project.task.genomeLength()) return;
+  if (workspace.playGenome(projectToRun(state), genome, "the kept animation")) state.show_evolution = true;
+}
+
+}  // namespace gac::editor

@@ -1,0 +1,32 @@
+#pragma once
+// What the user does with evolution results: where a run's directory goes (next to the
+// document by default), continuing a run, keeping the shown animation in the document,
+// opening a run directory and exporting the shown animation as a trajectory file.
+
+#include <string>
+
+#include "editor/editor_state.hpp"
+
+namespace gac::editor {
+
+/// Where the next Start writes when the Run folder field is empty:
+/// `<folder of the document>/<name>.runs/<YYYYmmdd-HHMMSS>-seed<seed>` (untitled:
+/// `<user directory or the temporary directory>/gac-runs|runs/untitled/...`).
+std::string defaultRunDirectory(const EditorState& state);
+/// Starts evolving the open document into a new run directory; says why not in the status bar.
+void startEvolutionAction(EditorState& state);
+/// Continues the workspace's run directory (after Stop, or once a run was opened).
+void continueRunAction(EditorState& state);
+/// Whether continueRunAction can go: a run directory with a generation file, no run going.
+bool canContinueRun(EditorState& state);
+/// Stores the shown individual's genome in the document (undoable, saved with it).
+void keepShownAnimationAction(EditorState& state);
+/// Writes the shown animation as a trajectory file (`gac simulate --trajectory` format).
+bool exportAnimationAction(EditorState& state, const std::string& path);
+/// Plays the best genome of a run directory made from the open document's character and
+/// task; Continue then resumes that run. False (with state.error_message) otherwise.
+bool openRunAction(EditorState& state, const std::string& directory);
+/// Called when a document was opened: plays its kept animation, if it has a usable one.
+void playKeptAnimation(EditorState& state);
+
+}  // namespace gac::editor
