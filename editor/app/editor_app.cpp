@@ -28,6 +28,7 @@
 #include "editor/render/screenshot.hpp"
 #include "editor/script/script_player.hpp"
 #include "editor/viewport/render_list_builder.hpp"
+#include "editor/viewport/shown_pose.hpp"
 
 namespace gac::editor {
 
@@ -191,8 +192,7 @@ int runEditor(const EditorOptions& options) {
     glDisable(GL_SCISSOR_TEST);
     glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    std::vector<BodyPlacement> placements = evolutionPlacements(state);
-    if (placements.empty() && state.debug) placements = state.debug->placements();
+    std::vector<BodyPlacement> placements = shownPlacements(state);
     renderer->render(buildRenderList(state, placements.empty() ? nullptr : &placements), state.camera, state.viewport_rect, fb_height, platform->pixelScale());
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 

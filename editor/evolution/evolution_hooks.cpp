@@ -127,6 +127,10 @@ void writeEvolutionDump(JsonWriter& json, const EditorState& state) {
     json.beginObject();
     json.value("name", state.project.structure.bodies[i].name);
     json.value("position", placements[i].position);
+    // Where the viewport draws it (window pixels), to check overlays against.
+    double x = 0, y = 0;
+    if (state.camera.project(state.viewport_rect, placements[i].position, x, y)) json.value("screen", Vec3{x, y, 0.0});
+    else json.null("screen");
     json.endObject();
   }
   json.endArray();

@@ -13,6 +13,7 @@
 #include "editor/editor_actions.hpp"
 #include "editor/panels/panels.hpp"
 #include "editor/viewport/picking.hpp"
+#include "editor/viewport/shown_pose.hpp"
 
 namespace gac::editor {
 
@@ -43,6 +44,9 @@ struct ViewContext {
   PixelRect rect;
   ImDrawList* draw = nullptr;
   double mouse_x = 0, mouse_y = 0;
+  // The structure at the pose the viewport shows (the document's, or an animation's frame).
+  const Structure* shown = nullptr;
+  bool posed = false;  // an animation or a debug simulation is shown, not the document pose
 
   bool toScreen(Vec3 p, ImVec2& out) const {
     double x = 0, y = 0;
@@ -55,7 +59,8 @@ struct ViewContext {
   double handleLength(Vec3 at) const { return length(at - state.camera.eye()) * 0.16; }
 };
 
-GizmoTarget currentGizmoTarget(EditorState& state) {
+/// The gizmo of the selection, drawn on `shown` (the structure at the pose the viewport shows).
+GizmoTarget currentGizmoTarget(EditorState& state, const Structure& shown) {
   GizmoTarget gizmo;
   Project& project = state.project;
   if (state.active_pose.active()) {
@@ -68,7 +73,7 @@ GizmoTarget currentGizmoTarget(EditorState& state) {
     return gizmo;
   }
   if (const std::size_t* primary = state.selection.primaryBody()) {
-    const Body& body = project.structure.bodies[*primary];
+    const Body& body = shown.bodies[*primary];
     gizmo.kind = GizmoTarget::Kind::Body;
     gizmo.origin = body.position;
     gizmo.index = *primary;
@@ -80,7 +85,7 @@ GizmoTarget currentGizmoTarget(EditorState& state) {
   } else if (state.selection.kind == SelectionKind::Hinge) {
     gizmo.kind = GizmoTarget::Kind::HingeAnchor;
     gizmo.index = state.selection.joint;
-    gizmo.origin = project.structure.hinges[gizmo.index].anchor;
+    gizmo.origin = shown.hinges[gizmo.index].anchor;
     gizmo.mode = GizmoMode::Move;
   }
   return gizmo;
@@ -156,7 +161,7 @@ void drawArrowLine(const ViewContext& view, Vec3 a, Vec3 b, ImU32 colour, float 
 
 /// Hinge axes with their limit arcs, fixed joints as links between the bodies.
 void drawJoints(const ViewContext& view) {
-  const Structure& structure = view.state.project.structure;
+  const Structure& structure = *view.shown;
   for (std::size_t i = 0; i < structure.hinges.size(); ++i) {
     const HingeJoint& hinge = structure.hinges[i];
     bool selected = view.state.selection.kind == SelectionKind::Hinge && view.state.selection.joint == i;
@@ -209,8 +214,8 @@ void drawJoints(const ViewContext& view) {
 }
 
 void drawCentreOfMass(const ViewContext& view) {
-  if (view.state.project.structure.bodies.empty()) return;
-  Vec3 com = centreOfMass(view.state.project.structure);
+  if (view.shown->bodies.empty()) return;
+  Vec3 com = centreOfMass(*view.shown);
   ImVec2 p, ground;
   if (!view.toScreen(com, p)) return;
   if (view.toScreen({com.x, 0.0, com.z}, ground))
@@ -308,7 +313,7 @@ std::optional<std::string> pickInPose(EditorState& state, const Ray& ray) {
 
 /// The hinge whose anchor is under the mouse, if any.
 std::optional<std::size_t> pickHingeAnchor(const ViewContext& view) {
-  const auto& hinges = view.state.project.structure.hinges;
+  const auto& hinges = view.shown->hinges;
   for (std::size_t i = 0; i < hinges.size(); ++i) {
     ImVec2 p;
     if (view.toScreen(hinges[i].anchor, p) && std::hypot(p.x - view.mouse_x, p.y - view.mouse_y) < 7.0) return i;
@@ -446,7 +451,7 @@ void clickAt(ViewContext& view) {
     state.selection.selectHinge(*hinge);
     return;
   }
-  if (auto hit = pickBody(ray, state.project.structure)) selectBodyAction(state, hit->body, add);
+  if (auto hit = pickBody(ray, *view.shown)) selectBodyAction(state, hit->body, add);
   else if (!add) state.selection.clear();
 }
 
@@ -528,11 +533,19 @@ void drawViewportPanel(EditorState& state) {
                              ImGuiButtonFlags_MouseButtonMiddle);
   bool hovered = ImGui::IsItemHovered();
 
-  ViewContext view{state, rect, ImGui::GetWindowDrawList(), ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y};
-  GizmoTarget gizmo = currentGizmoTarget(state);
-  int hovered_axis = hovered && state.viewport_drag.kind == ViewportDragKind::None ? hoveredHandle(view, gizmo) : -1;
+  const std::vector<BodyPlacement> placements = shownPlacements(state);
+  Structure shown = posedStructure(state.project.structure, placements);
+  ViewContext view{state, rect, ImGui::GetWindowDrawList(), ImGui::GetIO().MousePos.x, ImGui::GetIO().MousePos.y,
+                   &shown, placements.size() == state.project.structure.bodies.size() && !placements.empty()};
+  GizmoTarget gizmo = currentGizmoTarget(state, shown);
+  // While an animation plays the gizmo follows the body but does not drag: a drag edits the
+  // document pose, which is not the one shown.
+  bool gizmo_usable = hovered && !view.posed && state.viewport_drag.kind == ViewportDragKind::None;
+  int hovered_axis = gizmo_usable ? hoveredHandle(view, gizmo) : -1;
   handleMouse(view, gizmo, hovered, hovered_axis);
-  gizmo = currentGizmoTarget(state);  // the drag may have moved it
+  // The drag may have moved it (or changed the structure).
+  shown = posedStructure(state.project.structure, placements);
+  gizmo = currentGizmoTarget(state, shown);
 
   if (state.show_joints) drawJoints(view);
   if (state.show_com) drawCentreOfMass(view);

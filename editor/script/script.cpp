@@ -160,15 +160,18 @@ Result<std::vector<ScriptCommand>> parseScript(std::string_view text, const std:
       std::string what, timeout_word;
       int generation = -1;
       double timeout = command.timeout_seconds;
-      in >> what >> generation;
+      in >> what;
+      // `stopped` has no number: the run must have ended (after Stop, or on its own).
+      if (what == "stopped") generation = 0;
+      else in >> generation;
       bool has_timeout = static_cast<bool>(in >> timeout_word);
       if (has_timeout && (timeout_word != "timeout" || !(in >> timeout) || timeout <= 0)) generation = -1;
       std::string trailing;
-      if (what != "generation" || generation < 0 || (in >> trailing)) {
-        fail("`wait_until` needs `generation N` and optionally `timeout SECONDS`");
+      if ((what != "generation" && what != "stopped") || generation < 0 || (in >> trailing)) {
+        fail("`wait_until` needs `generation N` or `stopped`, and optionally `timeout SECONDS`");
         continue;
       }
-      command.kind = ScriptCommandKind::WaitUntilGeneration;
+      command.kind = what == "stopped" ? ScriptCommandKind::WaitUntilStopped : ScriptCommandKind::WaitUntilGeneration;
       command.count = generation;
       command.timeout_seconds = timeout;
     } else {

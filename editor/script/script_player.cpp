@@ -130,6 +130,20 @@ ScriptFrameActions ScriptPlayer::beginFrame(ImGuiIO& io, const WidgetRegistry& r
       actions.close_window = true;
       finishCommand();
       break;
+    case ScriptCommandKind::WaitUntilStopped: {
+      auto now = std::chrono::steady_clock::now();
+      if (!wait_started_) wait_started_ = now;
+      if (!evolution.running) {
+        finishCommand();
+        return beginFrame(io, registry, evolution);
+      }
+      if (std::chrono::duration<double>(now - *wait_started_).count() > command.timeout_seconds) {
+        fail("wait_until stopped: the evolution still runs after " +
+             std::to_string(static_cast<int>(command.timeout_seconds)) + " s");
+        return actions;
+      }
+      break;
+    }
     case ScriptCommandKind::WaitUntilGeneration: {
       auto now = std::chrono::steady_clock::now();
       if (!wait_started_) wait_started_ = now;

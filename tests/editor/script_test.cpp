@@ -71,10 +71,19 @@ TEST(Script, NamesTheLineOfAnUnknownCommand) {
   EXPECT_NE(message.find("unknown command `fly`"), std::string::npos) << message;
 }
 
+TEST(Script, WaitsUntilTheEvolutionStopped) {
+  auto script = parseScript("wait_until stopped\nwait_until stopped timeout 5\n", "s.txt");
+  ASSERT_TRUE(script) << script.diagnostics().toString();
+  ASSERT_EQ(script.value().size(), 2u);
+  EXPECT_EQ(script.value()[0].kind, ScriptCommandKind::WaitUntilStopped);
+  EXPECT_EQ(script.value()[1].kind, ScriptCommandKind::WaitUntilStopped);
+  EXPECT_EQ(script.value()[1].timeout_seconds, 5.0);
+}
+
 TEST(Script, RejectsMalformedArguments) {
   for (const char* line : {"frames x", "frames -1", "click_at 1", "drag 1 2 3", "key ctrl+nothing", "click",
                            "wait_until generation", "wait_until fitness 2", "wait_until generation 2 timeout -1",
-                           "screenshot"})
+                           "wait_until stopped 3", "wait_until stopped timeout", "screenshot"})
     EXPECT_FALSE(parseScript(line, "s")) << line;
 }
 

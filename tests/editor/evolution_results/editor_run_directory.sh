@@ -3,21 +3,12 @@
 source "$(dirname "$0")/results_lib.sh"
 tiny_sample "$WORK/tiny.gac.json"
 RUN="$WORK/run"
-cat >"$WORK/evolve.txt" <<SCRIPT
-click Evolution
-frames 2
-click Run
-frames 2
-click Run folder
-type $RUN
-key enter
-frames 1
-click Start evolution
-wait_until generation 2 timeout 60
+{ start_run_lines "$RUN"; cat <<SCRIPT
 click Stop
 frames 2
 screenshot $WORK/stopped.png
 SCRIPT
+} >"$WORK/evolve.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/evolve.txt" --dump-state "$WORK/dump.json"
 expect_json "$WORK/dump.json" '.generation >= 2'
 for file in project.gac.json generation log.csv best.genome.json summary.json; do

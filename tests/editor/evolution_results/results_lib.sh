@@ -7,3 +7,28 @@ GAC="$6"
 expect_gac() {
   "$GAC" "$@" >"$WORK/gac.out" 2>"$WORK/gac.err" || fail "gac $* exited with $?: $(cat "$WORK/gac.err")"
 }
+
+# same_numbers FILE_A FILTER_A FILE_B FILTER_B: two lists of numbers equal to 1e-9 (the dump
+# writes 12 significant digits).
+same_numbers() {
+  jq -e -n --slurpfile a "$1" --slurpfile b "$3" \
+    "(\$a[0] | $2) as \$x | (\$b[0] | $4) as \$y | (\$x | length) == (\$y | length) and (\$x | length) > 0
+     and ([range(\$x | length) | (\$x[.] - \$y[.]) | fabs < 1e-9] | all)" >/dev/null
+}
+
+# start_run_lines RUN: script lines that open the Run tab, set the Run folder to RUN, start
+# the evolution and wait for generation 2.
+start_run_lines() {
+  cat <<SCRIPT
+click Evolution
+frames 2
+click Run
+frames 2
+click Run folder
+type $1
+key enter
+frames 1
+click Start evolution
+wait_until generation 2 timeout 60
+SCRIPT
+}

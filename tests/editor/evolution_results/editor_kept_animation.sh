@@ -1,0 +1,69 @@
+# The shown animation kept in the document: Use shown individual stores its genome, Save
+# writes it in the .gac.json, Export animation... writes its trajectory (which `gac
+# simulate --genome` of the kept genome reproduces), reopening the document plays it, and
+# Open run... plays a run's best and Continue run resumes that run.
+source "$(dirname "$0")/results_lib.sh"
+tiny_sample "$WORK/tiny.gac.json"
+RUN="$WORK/run"
+{ start_run_lines "$RUN"; cat <<SCRIPT
+click Stop
+wait_until stopped timeout 60
+frames 2
+click Use shown individual
+frames 2
+save $WORK/kept.gac.json
+click Export animation...
+frames 2
+type $WORK/animation.json
+frames 1
+click Export
+frames 2
+screenshot $WORK/kept.png
+SCRIPT
+} >"$WORK/keep.txt"
+expect_success "$WORK/tiny.gac.json" --script "$WORK/keep.txt" --dump-state "$WORK/kept_dump.json"
+expect_json "$WORK/kept_dump.json" '(.animation_genome | length) == 3 and .animation_genome == .shown_genome'
+expect_json "$WORK/kept_dump.json" '.dirty == false'
+same_numbers "$WORK/kept.gac.json" .evolution.animation_genome "$WORK/kept_dump.json" .shown_genome ||
+  fail "the saved document does not keep the shown genome"
+# The exported trajectory is what `gac simulate --genome` of the kept genome writes, bit for bit.
+[ -s "$WORK/animation.json" ] || fail "Export animation... wrote nothing"
+jq '{genome: .evolution.animation_genome}' "$WORK/kept.gac.json" >"$WORK/kept.genome.json"
+expect_gac simulate "$WORK/kept.gac.json" --genome "$WORK/kept.genome.json" --trajectory "$WORK/simulated.json"
+cmp -s "$WORK/animation.json" "$WORK/simulated.json" || fail "the exported animation differs from gac simulate's"
+[ "$(jq '.frames | length' "$WORK/animation.json")" -gt 100 ] || fail "the exported animation has too few frames"
+
+# Reopened, the document plays its kept animation.
+expect_success "$WORK/kept.gac.json" --frames 40 --dump-state "$WORK/reopened.json" --screenshot "$WORK/reopened.png"
+expect_json "$WORK/reopened.json" '.shown_individual == "loaded" and .shown_genome == .animation_genome'
+expect_json "$WORK/reopened.json" '.playback_duration > 4.9 and .playback_time > 0 and (.shown_bodies | length) == 2'
+expect_json "$WORK/reopened.json" '.evolution_state == "not_started"'
+
+# Open run... plays the run's best; Continue run resumes the run for more generations.
+stopped="$(jq -r .generations "$RUN/summary.json")"
+cat >"$WORK/open.txt" <<SCRIPT
+click Evolution
+frames 2
+click Run
+frames 2
+click Open run...
+frames 2
+type $RUN
+frames 1
+click Open run
+frames 20
+SCRIPT
+{ cat "$WORK/open.txt"; cat <<SCRIPT
+click Continue run
+wait_until generation $((stopped + 1)) timeout 60
+SCRIPT
+} >"$WORK/continue.txt"
+expect_success "$WORK/tiny.gac.json" --script "$WORK/open.txt" --dump-state "$WORK/opened.json"
+expect_json "$WORK/opened.json" '.shown_individual == "loaded" and .playback_duration > 4.9'
+same_numbers "$WORK/opened.json" .shown_genome "$RUN/best.genome.json" .genome ||
+  fail "Open run... does not play the run's best genome"
+expect_json "$WORK/opened.json" ".run_directory == \"$RUN\""
+expect_success "$WORK/tiny.gac.json" --script "$WORK/continue.txt" --dump-state "$WORK/continued.json"
+expect_json "$WORK/continued.json" ".generation > $stopped and .run_directory == \"$RUN\""
+expect_gac replay "$RUN"
+echo "ok"
