@@ -18,7 +18,12 @@ if [ ! -x "$EDITOR" ] || ! command -v xvfb-run >/dev/null; then
   exit 0
 fi
 mkdir -p "$OUT"
-sample() { echo "$SOURCE/samples/$1/$1.gac.json"; }
+# A copy in OUT: an evolution writes its run directory next to the document (NAME.runs/).
+sample() {
+  cp "$SOURCE/samples/$1/$1.gac.json" "$OUT/$1.gac.json"
+  echo "$OUT/$1.gac.json"
+}
+rm -rf "$OUT"/*.runs
 
 run() {  # run CASE SCRIPT_TEXT [DOCUMENT]
   printf '%b' "$2" >"$OUT/$1.txt"
