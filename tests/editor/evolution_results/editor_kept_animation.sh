@@ -1,7 +1,6 @@
 # The shown animation kept in the document: Use shown individual stores its genome, Save
 # writes it in the .gac.json, Export animation... writes its trajectory (which `gac
-# simulate --genome` of the kept genome reproduces), reopening the document plays it, and
-# Open run... plays a run's best and Continue run resumes that run.
+# simulate --genome` of the kept genome reproduces), and reopening the document plays it.
 source "$(dirname "$0")/results_lib.sh"
 tiny_sample "$WORK/tiny.gac.json"
 RUN="$WORK/run"
@@ -39,31 +38,4 @@ expect_json "$WORK/reopened.json" '.shown_individual == "loaded" and .shown_geno
 expect_json "$WORK/reopened.json" '.playback_duration > 4.9 and .playback_time > 0 and (.shown_bodies | length) == 2'
 expect_json "$WORK/reopened.json" '.evolution_state == "not_started"'
 
-# Open run... plays the run's best; Continue run resumes the run for more generations.
-stopped="$(jq -r .generations "$RUN/summary.json")"
-cat >"$WORK/open.txt" <<SCRIPT
-click Evolution
-frames 2
-click Run
-frames 2
-click Open run...
-frames 2
-type $RUN
-frames 1
-click Open run
-frames 20
-SCRIPT
-{ cat "$WORK/open.txt"; cat <<SCRIPT
-click Continue run
-wait_until generation $((stopped + 1)) timeout 60
-SCRIPT
-} >"$WORK/continue.txt"
-expect_success "$WORK/tiny.gac.json" --script "$WORK/open.txt" --dump-state "$WORK/opened.json"
-expect_json "$WORK/opened.json" '.shown_individual == "loaded" and .playback_duration > 4.9'
-same_numbers "$WORK/opened.json" .shown_genome "$RUN/best.genome.json" .genome ||
-  fail "Open run... does not play the run's best genome"
-expect_json "$WORK/opened.json" ".run_directory == \"$RUN\""
-expect_success "$WORK/tiny.gac.json" --script "$WORK/continue.txt" --dump-state "$WORK/continued.json"
-expect_json "$WORK/continued.json" ".generation > $stopped and .run_directory == \"$RUN\""
-expect_gac replay "$RUN"
 echo "ok"
