@@ -14,7 +14,6 @@
 #include <memory>
 #include <optional>
 #include <string>
-#include <thread>
 
 #include "app/cli/command.hpp"
 #include "app/cli/commands/evolve_progress.hpp"
