@@ -53,7 +53,7 @@ void autosaveIfDue(EditorState& state) {
   Project snapshot = state.project;
   snapshot.view = state.camera.toView();
   Diagnostics problems = io::saveProjectJson(snapshot, path);  // temp file + rename: a crash leaves the old one
-  state.setStatus(problems.hasErrors() ? "Autosave failed: " + problems.toString() : "Autosaved (recovery file " + path + ")");
+  state.setStatus(problems.hasErrors() ? "Autosave failed: " + problems.toString() : "Autosaved (recovery/" + fs::path(path).filename().string() + " in the config folder)");
 }
 
 void offerRecoveryIfNewer(EditorState& state) {

@@ -13,6 +13,15 @@ namespace {
 
 namespace fs = std::filesystem;
 
+/// The absolute, "."- and ".."-free spelling of `path`, so that one file has one entry
+/// in the recent files and one recovery file however it was named.
+std::string absolutePath(const fs::path& path) {
+  std::error_code error;
+  fs::path normal = fs::absolute(path, error).lexically_normal();
+  if (normal.filename().empty() && normal.has_parent_path()) normal = normal.parent_path();  // "walker/"
+  return normal.string();
+}
+
 std::string withProjectSuffix(std::string path) {
   if (!io::isProjectJsonPath(path)) path += std::string(io::kProjectFileSuffix);
   return path;
@@ -44,14 +53,14 @@ bool openDocument(EditorState& state, const std::string& path) {
   // A thesis folder becomes an untitled document (Save asks where the JSON goes); a
   // folder with one project file opens that file.
   std::string document_path;
-  if (!is_folder) document_path = fs::absolute(path, error).string();
+  if (!is_folder) document_path = absolutePath(path);
   else
     for (const auto& entry : fs::directory_iterator(path, error))
-      if (io::isProjectJsonPath(entry.path())) document_path = fs::absolute(entry.path(), error).string();
+      if (io::isProjectJsonPath(entry.path())) document_path = absolutePath(entry.path());
   Project project = std::move(loaded).value();
-  if (project.name.empty()) project.name = fs::path(path).filename().string();
+  if (project.name.empty()) project.name = fs::path(absolutePath(path)).filename().string();
   state.replaceDocument(std::move(project), document_path);
-  rememberRecentFile(state, document_path.empty() ? fs::absolute(path, error).string() : document_path);
+  rememberRecentFile(state, document_path.empty() ? absolutePath(path) : document_path);
   std::string summary = std::to_string(state.project.structure.bodies.size()) + " bodies, " +
                         std::to_string(state.project.structure.hinges.size()) + " hinges";
   state.setStatus("Opened " + path + " (" + summary + ")");
@@ -71,9 +80,8 @@ bool saveDocument(EditorState& state, const std::string& requested_path) {
     state.error_message = "Cannot save " + path + ":\n" + problems.toString();
     return false;
   }
-  std::error_code error;
   removeRecoveryFile(state);  // the one of the old name (or of the untitled document)
-  state.markSaved(fs::absolute(path, error).string());
+  state.markSaved(absolutePath(path));
   removeRecoveryFile(state);
   rememberRecentFile(state, state.document_path);
   state.setStatus("Saved " + path);

@@ -82,6 +82,17 @@ TEST(RecentFiles, AMissingFileIsReportedAndForgotten) {
   EXPECT_TRUE(state.document_path.empty());
 }
 
+TEST(RecentFiles, OneEntryPerFileHoweverItsPathIsSpelt) {
+  TempFolder folder;
+  EditorState state = stateWithConfig(folder.path() / "config");
+  fs::create_directories(folder.path() / "sub");
+  std::string document = (folder.path() / "doc.gac.json").string();
+  ASSERT_TRUE(saveDocument(state, document));
+  ASSERT_TRUE(openDocument(state, (folder.path() / "sub" / ".." / "." / "doc.gac.json").string()));
+  EXPECT_EQ(state.document_path, document);
+  EXPECT_EQ(state.recent_files, std::vector<std::string>{document});
+}
+
 TEST(RecentFiles, NothingIsStoredWithoutAConfigFolder) {
   EditorState state;
   rememberRecentFile(state, "/p/a.gac.json");

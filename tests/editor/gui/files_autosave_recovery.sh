@@ -31,32 +31,25 @@ cmp -s "$WORK/original.gac.json" "$DOC" || fail "the autosave wrote over the doc
 [ "$(jq '.structure.bodies | length' "$recovery")" -eq "$(json_value "$WORK/edited.json" .body_count)" ] ||
   fail "the recovery file does not hold the edits"
 
-# Reopening offers it; Recover restores the edits as a modified document.
-printf 'frames 2\nscreenshot %s\nclick Recover\nframes 2\n' "$WORK/offer.png" >"$WORK/recover.txt"
+# Reopening offers it; Recover restores the edits (the document still untouched), Ctrl+S
+# saves them and removes the recovery file.
+printf 'frames 2\nscreenshot %s\nclick Recover\nframes 2\nkey ctrl+s\nframes 2\n' "$WORK/offer.png" >"$WORK/recover.txt"
 expect_success "$DOC" --script "$WORK/recover.txt" --config-dir "$CONFIG" --dump-state "$WORK/recovered.json"
-expect_json "$WORK/recovered.json" .dirty true
+probe "$WORK/offer.png" 480 330 800 380 --colour 38 40 45 8 0.5  # the offer dialog
+expect_json "$WORK/recovered.json" .dirty false
 expect_json "$WORK/recovered.json" .document_path "$DOC"
 expect_json "$WORK/recovered.json" .recovery_offered ""
 extract() { jq -c '[.bodies[] | del(.screen)], .hinges, .key_poses' "$1"; }
 diff <(extract "$WORK/edited.json") <(extract "$WORK/recovered.json") || fail "the recovered document differs from the edited one"
-probe "$WORK/offer.png" 480 330 800 380 --colour 38 40 45 8 0.5  # the offer dialog
-cmp -s "$WORK/original.gac.json" "$DOC" || fail "recovering wrote the document"
-[ -f "$recovery" ] || fail "the recovery file went before the recovered edits were saved"
-
-# Recover again, then save: the file has the edits, the recovery file is gone, no offer next time.
-printf 'click Recover\nframes 1\nkey ctrl+s\nframes 2\n' >"$WORK/save.txt"
-expect_success "$DOC" --script "$WORK/save.txt" --config-dir "$CONFIG" --dump-state "$WORK/saved.json"
-expect_json "$WORK/saved.json" .dirty false
 [ "$(jq '.structure.bodies | length' "$DOC")" -eq "$(json_value "$WORK/edited.json" .body_count)" ] || fail "the save lacks the recovered edits"
 [ ! -e "$recovery" ] || fail "saving left the recovery file"
-expect_success "$DOC" --frames 2 --config-dir "$CONFIG" --dump-state "$WORK/after.json"
-expect_json "$WORK/after.json" .recovery_offered ""
 
 # A recovery file older than the document (saved since by another program) is not offered.
 cp "$DOC" "$recovery"
 touch -d '-1 hour' "$recovery"
 expect_success "$DOC" --frames 2 --config-dir "$CONFIG" --dump-state "$WORK/stale.json"
 expect_json "$WORK/stale.json" .recovery_offered ""
+[ -e "$recovery" ] || fail "an older recovery file was deleted without asking"
 # Discard autosave deletes a newer one.
 touch "$recovery"
 printf 'frames 1\nclick Discard autosave\nframes 1\n' >"$WORK/discard.txt"

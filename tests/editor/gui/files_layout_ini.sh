@@ -56,10 +56,12 @@ grep -A3 '^\[Window\]\[Outliner\]' "$INI" | grep -q '^Size=3[23][0-9],' || fail 
 found="$(find "$CWD" "$FAKE_HOME" -name 'imgui.ini*')"
 [ -z "$found" ] || fail "the layout went to $found instead of the config folder"
 
-# The next session starts with that layout.
-interactive "" --dump-state "$WORK/second.json"
+# The next session starts with that layout; the file it opens goes to the recent files there.
+cp "$REPO/samples/1dof/1dof.gac.json" "$WORK/doc.gac.json"
+interactive "" "$WORK/doc.gac.json" --dump-state "$WORK/second.json"
 width="$(json_value "$WORK/second.json" .layout.outliner_width)"
 near "$width" 330 || fail "the next session's outliner is $width pixels wide, expected about 330"
+[ "$(cat "$XDG/gac/recent-files.txt")" = "$WORK/doc.gac.json" ] || fail "the session's recent files are not in $XDG/gac"
 
 # A scripted run with the same XDG_CONFIG_HOME neither reads nor changes it.
 cp "$INI" "$WORK/ini_before"
