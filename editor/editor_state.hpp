@@ -36,6 +36,7 @@ struct FileDialogState {
   bool requested = false;      // open it on the next frame
   std::string directory;       // the folder being listed
   std::string file_name;       // typed or picked name
+  std::string replace_path;    // Save As onto this existing file waits for "Replace?"
 };
 
 /// What to do once the unsaved-changes prompt is answered with Save or Discard.

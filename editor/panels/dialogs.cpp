@@ -38,6 +38,12 @@ bool isThesisFolder(const fs::path& path) {
   return fs::is_regular_file(path / "Structure.xml", error);
 }
 
+/// Save As, then the quit, new or open that the unsaved-changes prompt held up, if any.
+void saveAsAndCarryOn(EditorState& state, const std::string& path) {
+  if (saveDocument(state, path)) performDocumentAction(state, std::exchange(state.pending_action, {}));
+  else state.pending_action = {};
+}
+
 void acceptFileDialog(EditorState& state, const fs::path& chosen) {
   FileDialogState& dialog = state.file_dialog;
   switch (dialog.purpose) {
@@ -45,15 +51,45 @@ void acceptFileDialog(EditorState& state, const fs::path& chosen) {
     case FileDialogState::Purpose::ImportFolder:
       requestDocumentAction(state, {PendingDocumentAction::Kind::Open, chosen.string()});
       break;
-    case FileDialogState::Purpose::SaveAs:
-      // Save As from the unsaved-changes prompt: the quit, new or open goes on once saved.
-      if (saveDocument(state, chosen.string())) performDocumentAction(state, std::exchange(state.pending_action, {}));
-      else state.pending_action = {};
+    case FileDialogState::Purpose::SaveAs: {
+      std::string path = chosen.string();
+      if (!io::isProjectJsonPath(path)) path += std::string(io::kProjectFileSuffix);
+      std::error_code error;
+      if (fs::exists(path, error) && fs::path(path).lexically_normal() != fs::path(state.document_path)) {
+        dialog.replace_path = path;  // asks first; the dialog stays open behind the question
+        return;
+      }
+      saveAsAndCarryOn(state, path);
       break;
+    }
     case FileDialogState::Purpose::OpenRun: openRunAction(state, chosen.string()); break;
     case FileDialogState::Purpose::ExportAnimation: exportAnimationAction(state, chosen.string()); break;
   }
   ImGui::CloseCurrentPopup();
+}
+
+/// "X already exists. Replace it?", nested in the Save As dialog (drawn inside it):
+/// Replace saves and closes both, Cancel goes back to the dialog for another name.
+void drawReplacePrompt(EditorState& state) {
+  FileDialogState& dialog = state.file_dialog;
+  if (!dialog.replace_path.empty() && !ImGui::IsPopupOpen("Replace file?")) ImGui::OpenPopup("Replace file?");
+  if (!ImGui::BeginPopupModal("Replace file?", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  ImGui::Text("\"%s\" already exists.", fs::path(dialog.replace_path).filename().string().c_str());
+  ImGui::Text("Replace it with this document?");
+  ImGui::Spacing();
+  bool replace = gui::button("Replace", ImVec2(110, 0));
+  ImGui::SameLine();
+  bool cancel = gui::button("Cancel", ImVec2(110, 0));
+  std::string path;
+  if (replace || cancel) {
+    path = std::exchange(dialog.replace_path, {});
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+  if (replace) {
+    saveAsAndCarryOn(state, path);
+    ImGui::CloseCurrentPopup();  // now the Save As dialog's
+  }
 }
 
 void drawFileDialog(EditorState& state) {
@@ -132,6 +168,7 @@ void drawFileDialog(EditorState& state) {
     state.pending_action = {};  // a quit waiting for Save As does not happen either
     ImGui::CloseCurrentPopup();
   }
+  drawReplacePrompt(state);
   ImGui::EndPopup();
 }
 

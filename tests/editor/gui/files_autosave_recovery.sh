@@ -35,7 +35,7 @@ cmp -s "$WORK/original.gac.json" "$DOC" || fail "the autosave wrote over the doc
 # saves them and removes the recovery file.
 printf 'frames 2\nscreenshot %s\nclick Recover\nframes 2\nkey ctrl+s\nframes 2\n' "$WORK/offer.png" >"$WORK/recover.txt"
 expect_success "$DOC" --script "$WORK/recover.txt" --config-dir "$CONFIG" --dump-state "$WORK/recovered.json"
-probe "$WORK/offer.png" 480 330 800 380 --colour 38 40 45 8 0.5  # the offer dialog
+probe "$WORK/offer.png" 480 330 800 380 --colour 38 40 45 3 0.5  # the offer dialog
 expect_json "$WORK/recovered.json" .dirty false
 expect_json "$WORK/recovered.json" .document_path "$DOC"
 expect_json "$WORK/recovered.json" .recovery_offered ""

@@ -33,5 +33,5 @@ json_value "$WORK/broken.json" .error_message | grep -q "$WORK/broken.gac.json:3
   fail "the message does not name broken.gac.json:3: $(json_value "$WORK/broken.json" .error_message)"
 expect_json "$WORK/broken.json" .document_path "$DOC"
 expect_json "$WORK/broken.json" .body_count $(($(bodies "$DOC") + 1))
-probe "$WORK/broken.png" 480 330 800 380 --colour 38 40 45 8 0.5  # the Problem dialog
+probe "$WORK/broken.png" 480 330 800 380 --colour 38 40 45 3 0.5  # the Problem dialog
 echo "ok"

@@ -15,7 +15,7 @@ expect_json "$WORK/save.json" .quit_requested true
 expect_json "$WORK/save.json" .dirty false
 [ "$(bodies_on_disk)" -eq $((BODIES + 1)) ] || fail "Save did not write the new box ($(bodies_on_disk) bodies on disk)"
 # The prompt (popup background colour) is drawn in the middle of the window.
-probe "$WORK/prompt.png" 470 335 810 380 --colour 38 40 45 8 0.5
+probe "$WORK/prompt.png" 470 335 810 380 --colour 38 40 45 3 0.5
 
 # Discard: the file is untouched, the editor quits.
 cp "$ORIGINAL" "$DOC"

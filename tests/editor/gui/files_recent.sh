@@ -32,7 +32,7 @@ expect_json "$WORK/missing.json" '.recent_files | join(",")' "$B"
 expect_json "$WORK/missing.json" .document_path "$B"
 [ "$(cat "$CONFIG/recent-files.txt")" = "$B" ] || fail "the missing file is still stored"
 # The "Problem" dialog is drawn in the middle of the window.
-probe "$WORK/missing.png" 480 330 800 380 --colour 38 40 45 8 0.5
+probe "$WORK/missing.png" 480 330 800 380 --colour 38 40 45 3 0.5
 
 # A long status message ("Opened PATH ...") stops short of the file name on the right:
 # the last 160 pixels of the status bar hold only the (grey) file name, no bright text.
