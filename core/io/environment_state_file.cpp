@@ -93,6 +93,7 @@ std::string formatEnvironmentState(const sim::EnvironmentState& state) {
     entry["name"] = joint.name;
     entry["angle_rad"] = joint.angle;
     entry["velocity_rad_per_s"] = joint.velocity;
+    entry["hold_angle_rad"] = joint.hold_angle;
     json["joints"].push_back(std::move(entry));
   }
   json["contacts"] = nlohmann::ordered_json::array();
@@ -146,6 +147,8 @@ Result<sim::EnvironmentState> parseEnvironmentState(std::string_view text, const
       if (const auto* name = reader.member(entry, at, "name")) reader.string(*name, at + "/name", joint.name);
       reader.numberMember(entry, at, "angle_rad", joint.angle);
       reader.numberMember(entry, at, "velocity_rad_per_s", joint.velocity);
+      joint.hold_angle = joint.angle;  // files that predate it held the angle they start at
+      if (entry.is_object() && entry.contains("hold_angle_rad")) reader.numberMember(entry, at, "hold_angle_rad", joint.hold_angle);
       state.joints.push_back(std::move(joint));
     }
   if (version >= 2)

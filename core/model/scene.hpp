@@ -6,7 +6,7 @@
 namespace gac {
 
 enum class UncontrolledJointMode {
-  Hold,     // motor drives the joint to zero velocity
+  Hold,     // motor keeps the angle the joint started with (position target and velocity 0)
   Passive,  // no motor: the joint swings freely
 };
 

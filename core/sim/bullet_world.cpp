@@ -12,6 +12,14 @@ namespace {
 // A limit is a hard stop: its impulse bound is far above anything a motor or contact needs.
 constexpr btScalar kLimitMaxImpulse = btScalar(1e12);
 
+// A holding motor asks for the velocity kp x (angle error) / step: it closes this fraction of
+// the error per physics step (Bullet's kp with erp 1), within its max force; about 40 ms of
+// time constant at 1/240 s. Measured holding the 11dof / humanoid still for 5 s (every joint
+// uncontrolled): COM drift 0.006 / 0.003 units (0.90 / 0.17 with a velocity-only motor), and
+// joint speed in the last 2 s 1e-4 rad/s; kp 0.3 and 1 drift a little less but jitter
+// 3e-3 and 3e-2 rad/s, kp 0.03 drifts 0.016 (tests/core/sim/holding_test.cpp).
+constexpr btScalar kHoldPositionGain = btScalar(0.1);
+
 btVector3 fromArray(const std::array<double, 3>& a) {
   return btVector3(btScalar(a[0]), btScalar(a[1]), btScalar(a[2]));
 }
@@ -77,6 +85,17 @@ btScalar BulletWorld::motorImpulse(int hinge) const {
   return btScalar(joint.max_force * model.scene.physics_step);
 }
 
+bool BulletWorld::holds(int hinge) const {
+  return !ragdoll && model.hinges[hinge].controlled < 0 && model.scene.uncontrolled_joints == UncontrolledJointMode::Hold;
+}
+
+void BulletWorld::configureMotor(int hinge) {
+  btMultiBodyJointMotor& motor = *motors[hinge];
+  motor.setMaxAppliedImpulse(motorImpulse(hinge));
+  motor.setPositionTarget(btScalar(hold_angles[hinge]), holds(hinge) ? kHoldPositionGain : btScalar(0));
+  motor.setVelocityTarget(0);
+}
+
 void BulletWorld::tearDown() {
   dynamics.reset();  // unregisters every object while they and the broadphase still exist
   limits.clear();
@@ -108,6 +127,7 @@ void BulletWorld::build() {
   debug_remainder = 0.0;
   lost_contacts = 0;
 
+  hold_angles.assign(model.hinges.size(), 0.0);
   addStaticObjects();
   colliders.resize(model.bodies.size());
   for (const ModelGroup& group : model.groups) addGroup(group);
@@ -199,6 +219,7 @@ void BulletWorld::addJointConstraints() {
     auto motor = std::make_unique<btMultiBodyJointMotor>(multibody, hinge.link, btScalar(0), motorImpulse(static_cast<int>(h)));
     dynamics->addMultiBodyConstraint(motor.get());
     motors.push_back(std::move(motor));
+    configureMotor(static_cast<int>(h));
   }
 }
 
@@ -220,6 +241,7 @@ void BulletWorld::applyState(const EnvironmentState& state) {
     btMultiBody& multibody = groupOf(*hinge);
     multibody.setJointPos(model.hinges[*hinge].link, btScalar(saved.angle));
     multibody.setJointVel(model.hinges[*hinge].link, btScalar(saved.velocity));
+    hold_angles[*hinge] = saved.hold_angle;
   }
 }
 

@@ -69,6 +69,7 @@ struct BulletWorld {
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;  // per hinge (null if unlimited)
 
   std::optional<EnvironmentState> start_state;
+  std::vector<double> hold_angles;   // per hinge, radians: what a holding motor keeps
   std::int64_t steps = 0;
   double max_limit_violation = 0.0;  // radians
   bool ragdoll = false;
@@ -95,6 +96,13 @@ struct BulletWorld {
 
   /// The motor's impulse bound per physics step: Bullet wants impulses, so torque x step.
   btScalar motorImpulse(int hinge) const;
+
+  /// Whether the hinge's motor holds its angle: uncontrolled, scene mode "hold", no ragdoll.
+  bool holds(int hinge) const;
+
+  /// Puts a motor in its evaluation mode: holding (position target hold_angles[hinge] with
+  /// kHoldPositionGain, velocity 0) or a velocity motor at target 0; bound motorImpulse().
+  void configureMotor(int hinge);
 
   /// Destroys the world and everything in it (not the shapes).
   void tearDown();

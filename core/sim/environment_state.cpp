@@ -101,7 +101,7 @@ Diagnostics checkEnvironmentState(const Model& model, const EnvironmentState& st
       continue;
     }
     if (!joints_seen.insert(joint.name).second) problems.error(at(element), "joint \"" + joint.name + "\" appears twice");
-    if (!std::isfinite(joint.angle) || !std::isfinite(joint.velocity))
+    if (!std::isfinite(joint.angle) || !std::isfinite(joint.velocity) || !std::isfinite(joint.hold_angle))
       problems.error(at(element), "joint \"" + joint.name + "\" has a non-finite number");
   }
   for (const ModelHinge& hinge : model.hinges)

@@ -26,6 +26,9 @@ struct JointState {
   std::string name;
   double angle = 0.0;     // radians, body1 relative to body0, 0 = the structure's pose
   double velocity = 0.0;  // radians per second
+  /// Radians: the angle a holding (uncontrolled, "hold") joint keeps, the angle it had when
+  /// its animation started; files without it hold `angle`.
+  double hold_angle = 0.0;
   friend bool operator==(const JointState&, const JointState&) = default;
 };
 

@@ -64,16 +64,15 @@ double SimState::jointVelocity(int hinge) const {
 double SimState::maxJointLimitViolation() const { return world_->max_limit_violation; }
 
 void SimState::setMotorVelocity(int hinge, double velocity) {
-  world_->motors[hinge]->setMaxAppliedImpulse(btScalar(model_.hinges[hinge].max_force * model_.scene.physics_step));
-  world_->motors[hinge]->setVelocityTarget(btScalar(velocity));
+  btMultiBodyJointMotor& motor = *world_->motors[hinge];
+  motor.setMaxAppliedImpulse(btScalar(model_.hinges[hinge].max_force * model_.scene.physics_step));
+  motor.setPositionTarget(btScalar(world_->hold_angles[hinge]), 0);  // a pure velocity motor
+  motor.setVelocityTarget(btScalar(velocity));
 }
 
 void SimState::setRagdoll(bool ragdoll) {
   world_->ragdoll = ragdoll;
-  for (std::size_t h = 0; h < model_.hinges.size(); ++h) {
-    world_->motors[h]->setMaxAppliedImpulse(world_->motorImpulse(static_cast<int>(h)));
-    world_->motors[h]->setVelocityTarget(0);
-  }
+  for (std::size_t h = 0; h < model_.hinges.size(); ++h) world_->configureMotor(static_cast<int>(h));
 }
 
 bool SimState::ragdoll() const { return world_->ragdoll; }
@@ -180,7 +179,8 @@ EnvironmentState SimState::captureState() const {
     return *model_.findBody(a.name) < *model_.findBody(b.name);
   });
   for (std::size_t h = 0; h < model_.hinges.size(); ++h)
-    state.joints.push_back(JointState{model_.hinges[h].name, jointAngle(static_cast<int>(h)), jointVelocity(static_cast<int>(h))});
+    state.joints.push_back(JointState{model_.hinges[h].name, jointAngle(static_cast<int>(h)),
+                                      jointVelocity(static_cast<int>(h)), w.hold_angles[h]});
   state.contacts = captureContacts(w);
   return state;
 }

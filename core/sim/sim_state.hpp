@@ -51,7 +51,7 @@ class SimState {
   // Structure debugging (thesis appendix B).
   /// Switches the hinge's motor on at its max force with this target velocity (rad/s).
   void setMotorVelocity(int hinge, double velocity);
-  /// true: every motor off (the character goes limp); false: motors back on, holding still.
+  /// true: every motor off (the character goes limp); false: motors back on (velocity 0, or holding their hold angle).
   void setRagdoll(bool ragdoll);
   bool ragdoll() const;
   /// Advances by `seconds` of real time in whole physics steps (the remainder carries over,
