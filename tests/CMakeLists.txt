@@ -20,6 +20,22 @@ if(TARGET gac_editor)
   endif()
 endif()
 
+# gac_add_editor_gui_tests(DIRECTORY HELPER_SCRIPT): every .sh in DIRECTORY but its helper
+# library is a GUI test, run as `bash TEST.sh EDITOR PNG_PROBE WORKDIR SOURCE_DIR PNG_DIFF GAC`.
+function(gac_add_editor_gui_tests directory helper_script)
+  file(GLOB test_scripts CONFIGURE_DEPENDS ${directory}/*.sh)
+  list(FILTER test_scripts EXCLUDE REGEX "/${helper_script}$")
+  foreach(test_script ${test_scripts})
+    get_filename_component(test_name ${test_script} NAME_WE)
+    add_test(NAME editor_gui_${test_name}
+             COMMAND bash ${test_script} $<TARGET_FILE:gac-editor> $<TARGET_FILE:png_probe>
+                     ${CMAKE_BINARY_DIR}/gui-tests/${test_name} ${PROJECT_SOURCE_DIR}
+                     $<TARGET_FILE:png_diff> $<TARGET_FILE:gac>)
+    # One Xvfb at a time: xvfb-run -a can race for a display number.
+    set_tests_properties(editor_gui_${test_name} PROPERTIES LABELS "gui" RESOURCE_LOCK xvfb TIMEOUT 120)
+  endforeach()
+endfunction()
+
 file(GLOB_RECURSE GAC_TEST_REGISTRATIONS CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tests.cmake)
 foreach(registration ${GAC_TEST_REGISTRATIONS})
   include(${registration})

@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Shared helpers of the editor's GUI tests. Each test is `bash TEST.sh EDITOR PROBE WORKDIR`.
+# Shared helpers of the editor's GUI tests. Each test is `bash TEST.sh EDITOR PROBE WORKDIR ...`
+# (tests/CMakeLists.txt, gac_add_editor_gui_tests, passes SOURCE_DIR PNG_DIFF GAC as well).
 set -euo pipefail
 EDITOR="$1"
 PROBE="$2"
