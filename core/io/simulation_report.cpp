@@ -1,8 +1,8 @@
 #include "core/io/simulation_report.hpp"
 
-#include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include "core/ga/hashing.hpp"
 #include "core/io/atomic_write.hpp"
 #include "core/io/run_files.hpp"
 
@@ -10,9 +10,7 @@ namespace gac::io {
 
 std::string formatSimulationReport(const SimulationReport& report) {
   nlohmann::ordered_json json;
-  char hash[17];
-  std::snprintf(hash, sizeof hash, "%016llx", static_cast<unsigned long long>(report.state_hash));
-  json["state_hash"] = hash;
+  json["state_hash"] = ga::toHex(report.state_hash);
   json["final_positions"] = nlohmann::ordered_json::object();
   for (const auto& [name, p] : report.final_positions) json["final_positions"][name] = {p.x, p.y, p.z};
   json["max_joint_limit_violation_deg"] = report.max_joint_limit_violation_deg;

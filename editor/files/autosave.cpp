@@ -1,8 +1,8 @@
 #include "editor/files/autosave.hpp"
 
-#include <cstdint>
 #include <filesystem>
 
+#include "core/ga/hashing.hpp"
 #include "core/io/project_files.hpp"
 
 namespace gac::editor {
@@ -11,18 +11,11 @@ namespace {
 
 namespace fs = std::filesystem;
 
-/// FNV-1a, 64 bits: a stable name for a path (std::hash may differ between builds).
-std::uint64_t pathHash(const std::string& text) {
-  std::uint64_t hash = 14695981039346656037ull;
-  for (unsigned char c : text) hash = (hash ^ c) * 1099511628211ull;
-  return hash;
-}
-
-std::string hex(std::uint64_t value) {
-  const char* digits = "0123456789abcdef";
-  std::string text(16, '0');
-  for (int i = 15; i >= 0; --i, value >>= 4) text[static_cast<std::size_t>(i)] = digits[value & 0xF];
-  return text;
+/// A stable name for a path (std::hash may differ between builds).
+std::string pathHash(const std::string& text) {
+  ga::Fnv1a64 hash;
+  hash.add(text);
+  return ga::toHex(hash.value());
 }
 
 /// "3dof" for ".../3dof.gac.json".
@@ -39,7 +32,7 @@ std::string recoveryPath(const EditorState& state) {
   fs::path folder = fs::path(state.user_paths.config_dir) / "recovery";
   std::string name = state.document_path.empty()
                          ? "untitled"
-                         : documentStem(state.document_path) + "-" + hex(pathHash(state.document_path));
+                         : documentStem(state.document_path) + "-" + pathHash(state.document_path);
   return (folder / (name + std::string(io::kProjectFileSuffix))).string();
 }
 
