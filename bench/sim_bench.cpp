@@ -274,7 +274,7 @@ void BM_HumanoidOverhead(benchmark::State& bench) {
     sim::SimResult result;
     auto runBare = [&] {
       const double start = threadCpuSeconds();
-      bare_x = bare.run(sim::decodeGenome(model, genome));
+      bare_x = bare.run(sim::decodeGenome(model, genome).sinusoids);
       plain += threadCpuSeconds() - start;
     };
     auto runOurs = [&] {

@@ -3,6 +3,7 @@
 // a sim::SimFrame by the animation problem; tests build trajectories by hand.
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "core/model/vec3.hpp"
@@ -17,6 +18,8 @@ struct PoseSample {
   Vec3 com_position;                      // centre of mass of the dynamic bodies (units)
   Vec3 com_velocity;                      // its velocity (units/s)
   std::vector<double> kinetic_energy;     // per body (J); summed with Task::energy_weights
+  std::vector<Vec3> body_up_axes;         // world direction of each body's local +Y (fall check)
+  std::vector<std::uint8_t> ground_contact;  // per body: touches the ground (fall check)
 };
 
 }  // namespace gac::fitness

@@ -52,6 +52,9 @@ ValuationRun::ValuationRun(const ValuationPlan& plan) : plan_(plan), reached_(pl
 void ValuationRun::start(const PoseSample& sample) {
   if (sample.body_positions.size() < plan_.body_count || sample.body_velocities.size() < plan_.body_count)
     throw std::invalid_argument("PoseSample has fewer bodies than the valuation plan");
+  if ((!plan_.upright.empty() && sample.body_up_axes.size() < plan_.body_count) ||
+      (!plan_.may_touch_ground.empty() && sample.ground_contact.size() < plan_.body_count))
+    throw std::invalid_argument("PoseSample lacks the up axes or ground contacts the fall check needs");
   start_ = sample;
   paths_.assign(plan_.path_limits.size(), DesiredPath{});
   for (std::size_t i = 0; i < plan_.path_limits.size(); ++i) {
@@ -70,7 +73,7 @@ void ValuationRun::start(const PoseSample& sample) {
 }
 
 bool ValuationRun::observe(const PoseSample& sample) {
-  if (result_.aborted || non_finite_) return false;
+  if (result_.aborted || non_finite_ || ended_) return false;
   if (!previous_) {
     start(sample);
     return !non_finite_;
@@ -124,7 +127,44 @@ bool ValuationRun::checkLimits(const PoseSample& sample, bool at_end) {
     }
     ++result_.velocity_violations;
   }
+  if (plan_.fall_penalty_term && fallen(sample)) {
+    if (!result_.fell_at) result_.fell_at = sample.time;
+    if (plan_.penalty_mode == PenaltyMode::Abort) {
+      abort(sample.time, *plan_.fall_penalty_term);
+      return false;
+    }
+    ++result_.fall_violations;
+    if (plan_.end_when_fallen && !at_end) {
+      result_.fall_violations += checksAfter(sample.time);
+      ended_ = true;
+      return false;
+    }
+  }
   return true;
+}
+
+bool ValuationRun::fallen(const PoseSample& sample) const {
+  for (const UprightCheck& check : plan_.upright) {
+    if (sample.body_up_axes[check.body].y < check.min_up_y) return true;
+    if (check.min_height > 0.0 && sample.body_positions[check.body].y < check.min_height) return true;
+  }
+  for (std::size_t body = 0; body < plan_.may_touch_ground.size(); ++body)
+    if (sample.ground_contact[body] && !plan_.may_touch_ground[body]) return true;
+  return false;
+}
+
+// The checks a full animation would still make after a regular check at `time`: the regular
+// ones up to the end, and the end's own unless a regular check falls on the end.
+int ValuationRun::checksAfter(double time) const {
+  const double end = start_.time + plan_.duration;
+  int checks = 0;
+  double last = time;
+  for (double t = next_check_time_; t <= end + kTimeEpsilon; t += plan_.penalty_check_interval) {
+    ++checks;
+    last = t;
+  }
+  if (std::abs(last - end) > kTimeEpsilon) ++checks;
+  return checks;
 }
 
 bool ValuationRun::positionLimitsExceeded(const PoseSample& sample, bool regular_axes, bool end_axes) const {
@@ -163,8 +203,8 @@ void ValuationRun::abort(double time, std::size_t term) {
 
 Valuation ValuationRun::finish(const PoseSample& last, bool blew_up) {
   if (!previous_) observe(last);
-  if (!result_.aborted && !non_finite_ && last.time > previous_->time + kTimeEpsilon) observe(last);
-  if (!result_.aborted && !non_finite_) checkLimits(*previous_, true);
+  if (!result_.aborted && !non_finite_ && !ended_ && last.time > previous_->time + kTimeEpsilon) observe(last);
+  if (!result_.aborted && !non_finite_ && !ended_) checkLimits(*previous_, true);
   const PoseSample& end = *previous_;
   result_.end_time = end.time;
 
@@ -183,6 +223,8 @@ Valuation ValuationRun::finish(const PoseSample& last, bool blew_up) {
     result_.terms[plan_.path_penalty_term] = result_.path_violations * plan_.penalty_per_violation;
     if (plan_.velocity_penalty_term)
       result_.terms[*plan_.velocity_penalty_term] = result_.velocity_violations * plan_.penalty_per_violation;
+    if (plan_.fall_penalty_term)
+      result_.terms[*plan_.fall_penalty_term] = result_.fall_violations * plan_.penalty_per_violation;
   }
   if (plan_.energy_term) result_.terms[*plan_.energy_term] = energy_ / plan_.standard_energy;
 

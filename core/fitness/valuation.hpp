@@ -10,6 +10,12 @@
 //    check (every penalty_check_interval, and once at the end) at which some limit is
 //    exceeded; Abort mode stops at the first violation and scores
 //    kAbortPenalty + (1 - survived fraction) * kAbortPenalty;
+//  - fall_penalty (tasks with a fall check): Additive mode adds penalty_per_violation for
+//    every check at which the character has fallen (an upright requirement fails, or a body
+//    that is not a foot touches the ground); with end_when_fallen the first fall ends the
+//    animation and every check left counts as fallen too (a fallen character stays down), so
+//    the ranking is the one a full run would give, for a fraction of the physics; the goal
+//    terms are then measured where it fell. Abort mode aborts at the first fall;
 //  - energy: integral over time of the weighted kinetic energy (J s) / standard_energy;
 //  - blow_up: kBlowUpFitness when the physics blew up or a value went non-finite (all
 //    other terms are then 0), so the fitness is always finite.
@@ -39,6 +45,8 @@ struct Valuation {
   double end_time = 0.0;                      // seconds reached
   int path_violations = 0;                    // checks with a position limit exceeded
   int velocity_violations = 0;                // checks with a velocity limit exceeded
+  int fall_violations = 0;                    // checks at which the character had fallen (or would have)
+  std::optional<double> fell_at;              // seconds: the first check that found it fallen
 };
 
 /// Values one animation, sample by sample; one object per evaluation (cheap to make).
@@ -59,6 +67,8 @@ class ValuationRun {
   bool checkLimits(const PoseSample& sample, bool at_end);
   bool positionLimitsExceeded(const PoseSample& sample, bool regular_axes, bool end_axes) const;
   bool velocityLimitsExceeded(const PoseSample& sample, bool regular_axes) const;
+  bool fallen(const PoseSample& sample) const;
+  int checksAfter(double time) const;
   void abort(double time, std::size_t term);
 
   const ValuationPlan& plan_;
@@ -70,6 +80,7 @@ class ValuationRun {
   double last_check_time_ = -1.0;
   double energy_ = 0.0;                       // J s
   bool non_finite_ = false;
+  bool ended_ = false;                        // end_when_fallen stopped the animation
   Valuation result_;
 };
 

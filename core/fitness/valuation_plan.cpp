@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 #include "core/fitness/vec3_math.hpp"
 
@@ -36,6 +37,7 @@ class PlanBuilder {
     if (task_.com_velocity_controlled) addVelocityGoal(task_.com_velocity_goal, true);
     for (const auto& goal : task_.body_velocity_goals) addVelocityGoal(goal, false);
     addEnergyWeights();
+    addFallCheck();
     addFixedTerms();
     if (diagnostics_.hasErrors()) return Result<ValuationPlan>::failure(diagnostics_);
     return Result<ValuationPlan>(std::move(plan_), diagnostics_);
@@ -176,6 +178,25 @@ class PlanBuilder {
     }
   }
 
+  void addFallCheck() {
+    plan_.end_when_fallen = task_.end_when_fallen;
+    for (const auto& requirement : task_.upright) {
+      auto body = resolve(requirement.body, false, requirement.source);
+      if (!body) continue;
+      if (!(requirement.max_tilt_deg > 0.0 && requirement.max_tilt_deg <= 180.0))
+        diagnostics_.error(requirement.source, "the upright requirement's max tilt must be in (0, 180] degrees, got " +
+                                                   formatTime(requirement.max_tilt_deg));
+      if (!(requirement.min_height >= 0.0) || !std::isfinite(requirement.min_height))
+        diagnostics_.error(requirement.source, "the upright requirement's min height must not be negative");
+      plan_.upright.push_back({*body, std::cos(requirement.max_tilt_deg * std::numbers::pi / 180.0), requirement.min_height});
+    }
+    if (task_.only_feet_touch_ground) {
+      plan_.may_touch_ground.assign(body_names_.size(), 0);
+      for (const auto& name : task_.foot_bodies)
+        if (auto body = resolve(name, false, taskRef("foot_bodies"))) plan_.may_touch_ground[*body] = 1;
+    }
+  }
+
   void addFixedTerms() {
     for (const auto& target : plan_.targets) plan_.term_names.push_back(target.term_name);
     for (const auto& target : plan_.velocity_targets) plan_.term_names.push_back(target.term_name);
@@ -184,6 +205,10 @@ class PlanBuilder {
     if (!plan_.velocity_targets.empty()) {
       plan_.velocity_penalty_term = plan_.term_names.size();
       plan_.term_names.push_back("velocity_penalty");
+    }
+    if (task_.checksFalls()) {
+      plan_.fall_penalty_term = plan_.term_names.size();
+      plan_.term_names.push_back("fall_penalty");
     }
     if (plan_.energy_minimised) {
       plan_.energy_term = plan_.term_names.size();

@@ -3,6 +3,7 @@
 // into targets and desired paths, term names fixed. Immutable, shared by all workers.
 
 #include <cstddef>
+#include <cstdint>
 #include <limits>
 #include <optional>
 #include <string>
@@ -52,6 +53,13 @@ struct VelocityTarget {
   Vec3 max_difference;          // per axis, around the desired velocity path; 0 = unchecked
 };
 
+/// An upright requirement with its body resolved: up_y is the cosine of the largest tilt.
+struct UprightCheck {
+  std::size_t body = 0;
+  double min_up_y = 0.0;        // the body's up axis' world y must stay at or above this
+  double min_height = 0.0;      // units; 0 = unchecked
+};
+
 /// Everything one valuation needs, derived once from a Task.
 struct ValuationPlan {
   /// Compiles `task` against the bodies of the simulated world, in the order a PoseSample
@@ -72,9 +80,13 @@ struct ValuationPlan {
   PenaltyMode penalty_mode = PenaltyMode::Additive;
   double penalty_check_interval = 0.1;          // seconds
   double penalty_per_violation = 1.0;
+  std::vector<UprightCheck> upright;            // the fall check (Task::upright)
+  std::vector<std::uint8_t> may_touch_ground;   // per body when only feet may touch; else empty
+  bool end_when_fallen = false;
   // Indices of the fixed terms in term_names (velocity_penalty/energy only when present).
   std::size_t path_penalty_term = 0;
   std::optional<std::size_t> velocity_penalty_term;
+  std::optional<std::size_t> fall_penalty_term;  // when the task checks falls
   std::optional<std::size_t> energy_term;
   std::size_t blow_up_term = 0;
 };

@@ -350,6 +350,38 @@ KeyPose readKeyPose(JsonContext& context, const Json& json, const std::string& p
   return pose;
 }
 
+void readController(ObjectReader& fields, ControllerSettings& controller) {
+  JsonContext& context = fields.context();
+  fields.enumeration("kind", controller.kind, parseControllerKind, controllerKindNames(), "controller kind");
+  fields.number("tracking_gain", controller.tracking_gain);
+  fields.number("ramp_seconds", controller.ramp_seconds);
+  forEachObject(fields, "mirrored", [&](const Json& json, const std::string& pointer) {
+    MirroredJoints pair;
+    ObjectReader pair_fields(context, json, pointer);
+    pair_fields.requiredText("left", pair.left);
+    pair_fields.requiredText("right", pair.right);
+    controller.mirrored.push_back(pair);
+  });
+  if (const Json* balance = fields.object("balance")) {
+    ObjectReader balance_fields(context, *balance, fields.path("balance"));
+    balance_fields.text("body", controller.balance.body);
+    if (const Json* signals = balance_fields.array("signals")) {
+      controller.balance.signals.clear();
+      for (std::size_t i = 0; i < signals->size(); ++i) {
+        const std::string pointer = balance_fields.path("signals") + "/" + std::to_string(i);
+        std::string name;
+        if (!balance_fields.readText((*signals)[i], pointer, name)) continue;
+        if (auto signal = parseBalanceSignal(name)) controller.balance.signals.push_back(*signal);
+        else
+          context.error(pointer, "unknown balance signal \"" + name + "\" (expected one of: " +
+                                     std::string(balanceSignalNames()) + ")");
+      }
+    }
+    balance_fields.number("max_gain", controller.balance.max_gain);
+    balance_fields.number("forward_speed", controller.balance.forward_speed);
+  }
+}
+
 void readTask(ObjectReader& fields, Task& task) {
   JsonContext& context = fields.context();
   if (const Json* steps = fields.array("time_steps")) {
@@ -369,6 +401,10 @@ void readTask(ObjectReader& fields, Task& task) {
       if (fields.readText((*joints)[i], fields.path("controlled_joints") + "/" + std::to_string(i), name))
         task.controlled_joints.push_back(name);
     }
+  }
+  if (const Json* controller = fields.object("controller")) {
+    ObjectReader controller_fields(context, *controller, fields.path("controller"));
+    readController(controller_fields, task.controller);
   }
   if (const Json* feet = fields.array("foot_bodies")) {
     for (std::size_t i = 0; i < feet->size(); ++i) {
@@ -404,6 +440,18 @@ void readTask(ObjectReader& fields, Task& task) {
   fields.enumeration("penalty_mode", task.penalty_mode, parsePenaltyMode, penaltyModeNames(), "penalty mode");
   fields.number("penalty_check_interval", task.penalty_check_interval);
   fields.number("penalty_per_violation", task.penalty_per_violation);
+  forEachObject(fields, "upright", [&](const Json& json, const std::string& pointer) {
+    UprightRequirement requirement;
+    requirement.source = context.at(pointer);
+    ObjectReader requirement_fields(context, json, pointer);
+    if (const Json* body = requirement_fields.require("body"))
+      requirement_fields.readText(*body, requirement_fields.path("body"), requirement.body);
+    requirement_fields.number("max_tilt_deg", requirement.max_tilt_deg);
+    requirement_fields.number("min_height", requirement.min_height);
+    task.upright.push_back(requirement);
+  });
+  fields.boolean("only_feet_touch_ground", task.only_feet_touch_ground);
+  fields.boolean("end_when_fallen", task.end_when_fallen);
 }
 
 // --- evolution settings ---------------------------------------------------------------------

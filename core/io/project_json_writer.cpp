@@ -99,6 +99,21 @@ Json arrayOf(const Items& items) {
   return array;
 }
 
+Json toJson(const ControllerSettings& controller) {
+  Json mirrored = Json::array();
+  for (const auto& pair : controller.mirrored) mirrored.push_back(Json{{"left", pair.left}, {"right", pair.right}});
+  Json signals = Json::array();
+  for (BalanceSignal signal : controller.balance.signals) signals.push_back(text(toString(signal)));
+  return Json{{"kind", text(toString(controller.kind))},
+              {"tracking_gain", controller.tracking_gain},
+              {"ramp_seconds", controller.ramp_seconds},
+              {"mirrored", mirrored},
+              {"balance", Json{{"body", controller.balance.body},
+                               {"signals", signals},
+                               {"max_gain", controller.balance.max_gain},
+                               {"forward_speed", controller.balance.forward_speed}}}};
+}
+
 Json toJson(const Task& task) {
   Json position_goals = Json::array();
   for (const auto& goal : task.body_position_goals) position_goals.push_back(toJson(goal, true));
@@ -106,11 +121,17 @@ Json toJson(const Task& task) {
   for (const auto& goal : task.body_velocity_goals) velocity_goals.push_back(toJson(goal, true));
   Json weights = Json::object();
   for (const auto& [body, weight] : task.energy_weights) weights[body] = weight;
+  Json upright = Json::array();
+  for (const auto& requirement : task.upright)
+    upright.push_back(Json{{"body", requirement.body},
+                           {"max_tilt_deg", requirement.max_tilt_deg},
+                           {"min_height", requirement.min_height}});
   return Json{{"time_steps", task.time_steps},
               {"standard_distance", task.standard_distance},
               {"standard_velocity", task.standard_velocity},
               {"standard_energy", task.standard_energy},
               {"controlled_joints", task.controlled_joints},
+              {"controller", toJson(task.controller)},
               {"com_position_controlled", task.com_position_controlled},
               {"com_position_goal", toJson(task.com_position_goal, false)},
               {"body_position_goals", position_goals},
@@ -123,7 +144,10 @@ Json toJson(const Task& task) {
               {"key_poses", arrayOf(task.key_poses)},
               {"penalty_mode", text(toString(task.penalty_mode))},
               {"penalty_check_interval", task.penalty_check_interval},
-              {"penalty_per_violation", task.penalty_per_violation}};
+              {"penalty_per_violation", task.penalty_per_violation},
+              {"upright", upright},
+              {"only_feet_touch_ground", task.only_feet_touch_ground},
+              {"end_when_fallen", task.end_when_fallen}};
 }
 
 Json toJson(const GaSettings& ga) {

@@ -1,6 +1,9 @@
 // Phenotype.xml (thesis appendix A.2): time steps, standardizing values, controlled joints,
 // position and velocity goals, energy. Extensions: goal details inside the COM sections,
-// <Tolerance x y z/> in a position goal, <Energy_weights>, <Foot_bodies>, <Key_poses>, <Penalties>.
+// <Tolerance x y z/> in a position goal, <Energy_weights>, <Foot_bodies>, <Key_poses>, <Penalties>, <Fall_check> (upright bodies,
+// only feet touch the ground, end when fallen), <Controller> (the gait controller).
+
+#include <sstream>
 
 #include "core/io/json_locations.hpp"
 #include "core/io/thesis_xml.hpp"
@@ -118,6 +121,69 @@ void readKeyPoses(ElementReader& section, Task& task) {
   });
 }
 
+void readController(ElementReader& r, ControllerSettings& controller) {
+  std::string kind;
+  if (r.text("kind", kind, Need::Optional)) {
+    if (auto parsed = parseControllerKind(kind)) controller.kind = *parsed;
+    else
+      r.file().error(r.at("kind"), "unknown controller kind \"" + kind + "\" (expected one of: " +
+                                       std::string(controllerKindNames()) + ")");
+  }
+  r.number("tracking_gain", controller.tracking_gain, Need::Optional);
+  r.number("ramp_seconds", controller.ramp_seconds, Need::Optional);
+  const auto pairs = r.children("Mirrored");
+  for (std::size_t i = 0; i < pairs.size(); ++i) {
+    ElementReader pair(r.file(), *pairs[i]);
+    MirroredJoints joints;
+    pair.text("left", joints.left);
+    pair.text("right", joints.right);
+    r.file().record(indexed("/task/controller/mirrored", i), pair.at());
+    controller.mirrored.push_back(joints);
+  }
+  const auto balances = r.children("Balance");
+  if (balances.empty()) return;
+  ElementReader balance(r.file(), *balances.front());
+  r.file().record("/task/controller/balance", balance.at());
+  if (balances.size() > 1) r.file().error(ElementReader(r.file(), *balances[1]).at(), "a second <Balance> in <Controller>");
+  balance.text("body", controller.balance.body, Need::Optional);
+  std::string signals;
+  if (balance.text("signals", signals, Need::Optional)) {
+    controller.balance.signals.clear();
+    std::istringstream words(signals);
+    for (std::string word; words >> word;) {
+      if (auto signal = parseBalanceSignal(word)) controller.balance.signals.push_back(*signal);
+      else
+        r.file().error(balance.at("signals"), "unknown balance signal \"" + word + "\" (expected one of: " +
+                                                  std::string(balanceSignalNames()) + ")");
+    }
+  }
+  balance.number("max_gain", controller.balance.max_gain, Need::Optional);
+  balance.number("forward_speed", controller.balance.forward_speed, Need::Optional);
+}
+
+void writeController(XMLElement& root, const ControllerSettings& controller) {
+  if (controller == ControllerSettings{}) return;
+  XMLElement* element = addElement(root, "Controller");
+  element->SetAttribute("kind", std::string(toString(controller.kind)).c_str());
+  element->SetAttribute("tracking_gain", xmlNumber(controller.tracking_gain).c_str());
+  element->SetAttribute("ramp_seconds", xmlNumber(controller.ramp_seconds).c_str());
+  for (const MirroredJoints& pair : controller.mirrored) {
+    XMLElement* mirrored = addElement(*element, "Mirrored");
+    mirrored->SetAttribute("left", pair.left.c_str());
+    mirrored->SetAttribute("right", pair.right.c_str());
+  }
+  XMLElement* balance = addElement(*element, "Balance");
+  balance->SetAttribute("body", controller.balance.body.c_str());
+  std::string signals;
+  for (BalanceSignal signal : controller.balance.signals) {
+    if (!signals.empty()) signals += ' ';
+    signals += toString(signal);
+  }
+  balance->SetAttribute("signals", signals.c_str());
+  balance->SetAttribute("max_gain", xmlNumber(controller.balance.max_gain).c_str());
+  balance->SetAttribute("forward_speed", xmlNumber(controller.balance.forward_speed).c_str());
+}
+
 // --- writing --------------------------------------------------------------------------------
 
 void addNamed(XMLElement& parent, const char* name, const char* attribute, const std::string& value) {
@@ -216,6 +282,24 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
     r.file().record("/task/penalty_check_interval", r.at("check_interval"));
     r.file().record("/task/penalty_per_violation", r.at("per_violation"));
   });
+  readChild(root, "Controller", Need::Optional, "/task/controller", [&](ElementReader& r) { readController(r, task.controller); });
+  readChild(root, "Fall_check", Need::Optional, "/task/upright", [&](ElementReader& r) {
+    r.boolean("only_feet_touch_ground", task.only_feet_touch_ground, Need::Optional);
+    r.boolean("end_when_fallen", task.end_when_fallen, Need::Optional);
+    r.file().record("/task/only_feet_touch_ground", r.at("only_feet_touch_ground"));
+    r.file().record("/task/end_when_fallen", r.at("end_when_fallen"));
+    const auto bodies = r.children("Upright");
+    for (std::size_t i = 0; i < bodies.size(); ++i) {
+      ElementReader body(r.file(), *bodies[i]);
+      UprightRequirement requirement;
+      requirement.source = body.at();
+      body.text("body", requirement.body);
+      body.number("max_tilt_deg", requirement.max_tilt_deg, Need::Optional);
+      body.number("min_height", requirement.min_height, Need::Optional);
+      r.file().record(indexed("/task/upright", i), requirement.source);
+      task.upright.push_back(requirement);
+    }
+  });
 }
 
 void writePhenotypeXml(const Task& task, tinyxml2::XMLDocument& document) {
@@ -291,6 +375,18 @@ void writePhenotypeXml(const Task& task, tinyxml2::XMLDocument& document) {
     penalties->SetAttribute("mode", std::string(toString(task.penalty_mode)).c_str());
     penalties->SetAttribute("check_interval", xmlNumber(task.penalty_check_interval).c_str());
     penalties->SetAttribute("per_violation", xmlNumber(task.penalty_per_violation).c_str());
+  }
+  writeController(*root, task.controller);
+  if (task.checksFalls() || task.end_when_fallen) {
+    XMLElement* check = addElement(*root, "Fall_check");
+    check->SetAttribute("only_feet_touch_ground", xmlBool(task.only_feet_touch_ground));
+    check->SetAttribute("end_when_fallen", xmlBool(task.end_when_fallen));
+    for (const UprightRequirement& requirement : task.upright) {
+      XMLElement* upright = addElement(*check, "Upright");
+      upright->SetAttribute("body", requirement.body.c_str());
+      upright->SetAttribute("max_tilt_deg", xmlNumber(requirement.max_tilt_deg).c_str());
+      upright->SetAttribute("min_height", xmlNumber(requirement.min_height).c_str());
+    }
   }
 }
 

@@ -20,6 +20,12 @@ constexpr NameTable<MutationMode, 2> kMutationModes{{{MutationMode::Static, "sta
 constexpr NameTable<PenaltyMode, 2> kPenaltyModes{{{PenaltyMode::Abort, "abort"}, {PenaltyMode::Additive, "additive"}}};
 constexpr NameTable<UncontrolledJointMode, 2> kUncontrolledModes{
     {{UncontrolledJointMode::Hold, "hold"}, {UncontrolledJointMode::Passive, "passive"}}};
+constexpr NameTable<ControllerKind, 2> kControllerKinds{{{ControllerKind::Thesis, "thesis"}, {ControllerKind::Gait, "gait"}}};
+constexpr NameTable<BalanceSignal, 5> kBalanceSignals{{{BalanceSignal::Pitch, "pitch"},
+                                                      {BalanceSignal::PitchRate, "pitch_rate"},
+                                                      {BalanceSignal::SpeedError, "speed_error"},
+                                                      {BalanceSignal::Roll, "roll"},
+                                                      {BalanceSignal::RollRate, "roll_rate"}}};
 
 template <typename Enum, std::size_t N>
 std::string_view nameOf(const NameTable<Enum, N>& table, Enum value) {
@@ -44,6 +50,9 @@ std::string_view toString(MutationMode mode) { return nameOf(kMutationModes, mod
 std::string_view toString(PenaltyMode mode) { return nameOf(kPenaltyModes, mode); }
 std::string_view toString(UncontrolledJointMode mode) { return nameOf(kUncontrolledModes, mode); }
 
+std::string_view toString(ControllerKind kind) { return nameOf(kControllerKinds, kind); }
+std::string_view toString(BalanceSignal signal) { return nameOf(kBalanceSignals, signal); }
+
 std::optional<BodyShape> parseBodyShape(std::string_view name) { return valueOf(kBodyShapes, name); }
 std::optional<SelectionMethod> parseSelectionMethod(std::string_view name) { return valueOf(kSelections, name); }
 std::optional<CrossoverMethod> parseCrossoverMethod(std::string_view name) { return valueOf(kCrossovers, name); }
@@ -53,11 +62,17 @@ std::optional<UncontrolledJointMode> parseUncontrolledJointMode(std::string_view
   return valueOf(kUncontrolledModes, name);
 }
 
+std::optional<ControllerKind> parseControllerKind(std::string_view name) { return valueOf(kControllerKinds, name); }
+std::optional<BalanceSignal> parseBalanceSignal(std::string_view name) { return valueOf(kBalanceSignals, name); }
+
 std::string_view bodyShapeNames() { return "box, sphere"; }
 std::string_view selectionMethodNames() { return "roulette, category"; }
 std::string_view crossoverMethodNames() { return "linear, blend, fitness-proportioned"; }
 std::string_view mutationModeNames() { return "static, dynamic"; }
 std::string_view penaltyModeNames() { return "abort, additive"; }
 std::string_view uncontrolledJointModeNames() { return "hold, passive"; }
+
+std::string_view controllerKindNames() { return "thesis, gait"; }
+std::string_view balanceSignalNames() { return "pitch, pitch_rate, speed_error, roll, roll_rate"; }
 
 }  // namespace gac

@@ -20,6 +20,10 @@ std::string_view toString(MutationMode mode);
 std::string_view toString(PenaltyMode mode);
 /// "hold" or "passive".
 std::string_view toString(UncontrolledJointMode mode);
+/// "thesis" or "gait".
+std::string_view toString(ControllerKind kind);
+/// "pitch", "pitch_rate", "speed_error", "roll" or "roll_rate".
+std::string_view toString(BalanceSignal signal);
 
 /// The enum value a file name stands for; nullopt for an unknown name.
 std::optional<BodyShape> parseBodyShape(std::string_view name);
@@ -28,6 +32,8 @@ std::optional<CrossoverMethod> parseCrossoverMethod(std::string_view name);
 std::optional<MutationMode> parseMutationMode(std::string_view name);
 std::optional<PenaltyMode> parsePenaltyMode(std::string_view name);
 std::optional<UncontrolledJointMode> parseUncontrolledJointMode(std::string_view name);
+std::optional<ControllerKind> parseControllerKind(std::string_view name);
+std::optional<BalanceSignal> parseBalanceSignal(std::string_view name);
 
 /// The accepted names of an enum, for messages: "box, sphere".
 std::string_view bodyShapeNames();
@@ -36,5 +42,7 @@ std::string_view crossoverMethodNames();
 std::string_view mutationModeNames();
 std::string_view penaltyModeNames();
 std::string_view uncontrolledJointModeNames();
+std::string_view controllerKindNames();
+std::string_view balanceSignalNames();
 
 }  // namespace gac

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "core/model/controller_settings.hpp"
 #include "core/model/vec3.hpp"
 #include "core/util/diagnostics.hpp"
 
@@ -59,6 +60,19 @@ struct KeyPose {
   friend bool operator==(const KeyPose& a, const KeyPose& b) { return a.time == b.time && a.targets == b.targets; }
 };
 
+/// A body that must stay upright (GAC extension, the walkers' fall check): its local +Y axis
+/// within max_tilt_deg of world up and, when min_height > 0, its frame above that height.
+/// Checked at every path check, like the path limits.
+struct UprightRequirement {
+  std::string body;
+  double max_tilt_deg = 30.0;
+  double min_height = 0.0;                   // units; 0 = unchecked
+  SourceRef source;
+  friend bool operator==(const UprightRequirement& a, const UprightRequirement& b) {
+    return a.body == b.body && a.max_tilt_deg == b.max_tilt_deg && a.min_height == b.min_height;
+  }
+};
+
 enum class PenaltyMode {
   Abort,     // stop the evaluation; a large value that still ranks by how long it lasted
   Additive,  // add a penalty per violated check and carry on (the thesis' choice)
@@ -70,6 +84,7 @@ struct Task {
   double standard_velocity = 10.0;
   double standard_energy = 100000.0;
   std::vector<std::string> controlled_joints;
+  ControllerSettings controller;             // how the genome drives them (GAC extension)
 
   bool com_position_controlled = false;
   PositionGoal com_position_goal;            // used when com_position_controlled
@@ -88,19 +103,33 @@ struct Task {
   double penalty_check_interval = 0.1;       // seconds between path checks
   double penalty_per_violation = 1.0;        // additive mode: added per violated check
 
+  // The fall check (GAC extension; none in thesis files). A check at which an upright
+  // requirement fails, or (only_feet_touch_ground) a body outside foot_bodies touches the
+  // ground, is a fall: Abort mode aborts; Additive mode counts it in fall_penalty and, with
+  // end_when_fallen, ends the animation there and counts every check left as failed too.
+  std::vector<UprightRequirement> upright;
+  bool only_feet_touch_ground = false;
+  bool end_when_fallen = false;
+
+  /// Whether the task has a fall check at all.
+  bool checksFalls() const { return !upright.empty() || only_feet_touch_ground; }
+
   /// Total animation length: the sum of the time steps (seconds).
   double duration() const;
-  /// Genome length: controlled joints x 3 x time steps.
-  std::size_t genomeLength() const { return controlled_joints.size() * 3 * time_steps.size(); }
+  /// Genome length (core/model/genome_layout.hpp): controlled joints x 3 x time steps for
+  /// the thesis controller.
+  std::size_t genomeLength() const;
   friend bool operator==(const Task& a, const Task& b) {
     return a.time_steps == b.time_steps && a.standard_distance == b.standard_distance &&
            a.standard_velocity == b.standard_velocity && a.standard_energy == b.standard_energy &&
-           a.controlled_joints == b.controlled_joints && a.com_position_controlled == b.com_position_controlled &&
+           a.controlled_joints == b.controlled_joints && a.controller == b.controller && a.com_position_controlled == b.com_position_controlled &&
            a.com_position_goal == b.com_position_goal && a.body_position_goals == b.body_position_goals &&
            a.com_velocity_controlled == b.com_velocity_controlled && a.com_velocity_goal == b.com_velocity_goal &&
            a.body_velocity_goals == b.body_velocity_goals && a.energy_minimised == b.energy_minimised &&
            a.energy_weights == b.energy_weights && a.foot_bodies == b.foot_bodies && a.key_poses == b.key_poses && a.penalty_mode == b.penalty_mode &&
-           a.penalty_check_interval == b.penalty_check_interval && a.penalty_per_violation == b.penalty_per_violation;
+           a.penalty_check_interval == b.penalty_check_interval && a.penalty_per_violation == b.penalty_per_violation &&
+           a.upright == b.upright && a.only_feet_touch_ground == b.only_feet_touch_ground &&
+           a.end_when_fallen == b.end_when_fallen;
   }
 };
 

@@ -244,8 +244,25 @@ class ProjectValidator {
       else if (!feet.insert(body).second) error(path, {}, "body " + quoted(body) + " is listed as a foot twice");
     }
     checkKeyPoses();
+    checkFallCheck();
     positive(task.penalty_check_interval, "/task/penalty_check_interval", {}, "penalty check interval");
     nonNegative(task.penalty_per_violation, "/task/penalty_per_violation", {}, "penalty per violation");
+  }
+
+  void checkFallCheck() {
+    const Task& task = project_.task;
+    for (std::size_t i = 0; i < task.upright.size(); ++i) {
+      const UprightRequirement& requirement = task.upright[i];
+      const std::string path = indexed("/task/upright", i);
+      if (!hasBody(requirement.body)) error(path + "/body", {}, "upright requirement names a missing body " + quoted(requirement.body));
+      if (!(requirement.max_tilt_deg > 0.0 && requirement.max_tilt_deg <= 180.0))
+        error(path + "/max_tilt_deg", {}, "upright requirement's max tilt must be in (0, 180] degrees");
+      nonNegative(requirement.min_height, path + "/min_height", {}, "upright requirement's min height");
+    }
+    if (task.only_feet_touch_ground && task.foot_bodies.empty())
+      error("/task/only_feet_touch_ground", {}, "only feet may touch the ground, but no body is a foot (foot_bodies is empty)");
+    if (task.end_when_fallen && !task.checksFalls())
+      warning("/task/end_when_fallen", {}, "end when fallen has no effect without an upright requirement or only feet touching the ground");
   }
 
   void checkControlledJoints() {

@@ -8,6 +8,8 @@
 #include <set>
 #include <string>
 
+#include "core/model/enum_names.hpp"
+#include "core/model/genome_layout.hpp"
 #include "core/sim/pose_math.hpp"
 #include "core/sim/shape_overlap.hpp"
 
@@ -66,6 +68,7 @@ class Compiler {
     buildTrees();
     compileTask();
     compileGeneRanges();
+    compileController();
     if (diagnostics_.hasErrors()) return Result<Model>::failure(std::move(diagnostics_));
     buildGroups();
     computeComAndCollisions();
@@ -336,12 +339,68 @@ class Compiler {
     }
 
     const int dimension = project_.evolution.ga.genotype_dimension;
-    const auto expected = static_cast<int>(task.controlled_joints.size() * 3 * task.time_steps.size());
-    if (dimension != 0 && dimension != expected)
+    const auto expected = static_cast<int>(task.genomeLength());
+    if (dimension != 0 && dimension != expected) {
+      const std::string layout =
+          task.controller.kind == ControllerKind::Thesis
+              ? std::to_string(task.controlled_joints.size()) + " controlled joints x 3 x " +
+                    std::to_string(task.time_steps.size()) + " time steps = " + std::to_string(expected)
+              : "the gait controller's " + std::to_string(expected) + " genes";
       error(SourceRef{"", 0, "/evolution/ga/genotype_dimension"},
-            "genotype dimension " + std::to_string(dimension) + " does not match " +
-                std::to_string(task.controlled_joints.size()) + " controlled joints x 3 x " +
-                std::to_string(task.time_steps.size()) + " time steps = " + std::to_string(expected));
+            "genotype dimension " + std::to_string(dimension) + " does not match " + layout);
+    }
+  }
+
+  /// The genome layout and the gait controller's ranges, body and signals.
+  void compileController() {
+    const Task& task = project_.task;
+    const ControllerSettings& controller = task.controller;
+    model_.layout = genomeLayout(task);
+    model_.controller = controller;
+    if (controller.kind != ControllerKind::Gait) return;
+    const std::string base = "/task/controller";
+    if (!(controller.tracking_gain >= 0.0) || !finite(controller.tracking_gain))
+      error(SourceRef{"", 0, base + "/tracking_gain"}, "tracking gain must be a non-negative number");
+    if (!(controller.ramp_seconds >= 0.0) || !finite(controller.ramp_seconds))
+      error(SourceRef{"", 0, base + "/ramp_seconds"}, "ramp time must be a non-negative number of seconds");
+    model_.shared_frequency_range = project_.evolution.ga.gene_ranges.frequency_rad_per_s;
+    for (std::size_t j = 0; j < model_.controlled_hinges.size(); ++j) {
+      const ModelHinge& hinge = model_.hinges[model_.controlled_hinges[j]];
+      // The offset spans the joint's range of motion (the start pose is angle 0).
+      model_.offset_ranges.push_back(hinge.limited ? GeneRange{hinge.limit_low, hinge.limit_high}
+                                                   : GeneRange{-model_.gene_ranges[j][0].max, model_.gene_ranges[j][0].max});
+    }
+    for (std::size_t i = 0; i < controller.mirrored.size(); ++i) {
+      const MirroredJoints& pair = controller.mirrored[i];
+      const SourceRef at{"", 0, base + "/mirrored/" + std::to_string(i)};
+      for (const std::string* name : {&pair.left, &pair.right}) {
+        const auto hinge = model_.findHinge(*name);
+        if (!hinge || model_.hinges[*hinge].controlled < 0)
+          error(at, "mirrored joint " + quoted(*name) + " is not a controlled joint");
+      }
+      if (pair.left == pair.right) error(at, "a joint cannot mirror itself (" + quoted(pair.left) + ")");
+    }
+    for (std::size_t j = 0; j < model_.layout.joints; ++j)
+      if (model_.layout.mirrored[j]) {
+        const std::size_t driver = model_.layout.driver_joint[model_.layout.driver_of[j]];
+        if (model_.gene_ranges[j] != model_.gene_ranges[driver])
+          warning(SourceRef{"", 0, base + "/mirrored"},
+                  "mirrored joint " + quoted(model_.hinges[model_.controlled_hinges[j]].name) +
+                      " has gene ranges of its own; it uses those of " +
+                      quoted(model_.hinges[model_.controlled_hinges[driver]].name));
+      }
+    const BalanceFeedback& balance = controller.balance;
+    if (balance.body.empty()) return;
+    const auto body = model_.findBody(balance.body);
+    if (!body || model_.bodies[*body].is_static)
+      error(SourceRef{"", 0, base + "/balance/body"}, "balance body " + quoted(balance.body) + " is not a moving body");
+    else model_.balance_body = *body;
+    if (!(balance.max_gain > 0.0) || !finite(balance.max_gain))
+      error(SourceRef{"", 0, base + "/balance/max_gain"}, "the largest balance gain must be a positive number");
+    if (!finite(balance.forward_speed))
+      error(SourceRef{"", 0, base + "/balance/forward_speed"}, "the forward speed must be a number");
+    model_.balance_signals = balance.signals;
+    model_.max_balance_gain = balance.max_gain;
   }
 
   /// Checks one joint's ranges and converts them to radians.

@@ -2,28 +2,50 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
 namespace gac::sim {
 
-std::vector<Sinusoid> decodeGenome(const Model& model, std::span<const double> genome) {
+namespace {
+
+double mapGene(std::span<const double> genome, std::size_t index, const GeneRange& range) {
+  const double gene = std::clamp(genome[index], 0.0, 1.0);
+  return range.min + gene * (range.max - range.min);
+}
+
+bool isRollSignal(BalanceSignal signal) { return signal == BalanceSignal::Roll || signal == BalanceSignal::RollRate; }
+
+}  // namespace
+
+JointPatterns decodeGenome(const Model& model, std::span<const double> genome) {
   if (genome.size() != model.genomeLength())
     throw std::invalid_argument("genome has " + std::to_string(genome.size()) + " genes, the model needs " +
                                 std::to_string(model.genomeLength()));
+  const GenomeLayout& layout = model.layout;
   const std::size_t joints = model.controlled_hinges.size();
-  std::vector<Sinusoid> sinusoids(joints * model.time_steps.size());
+  JointPatterns patterns;
+  patterns.sinusoids.resize(joints * model.time_steps.size());
+  const bool gait = layout.kind == ControllerKind::Gait;
   for (std::size_t step = 0; step < model.time_steps.size(); ++step)
     for (std::size_t joint = 0; joint < joints; ++joint) {
-      const JointGeneRanges& ranges = model.gene_ranges[joint];
-      double values[3];
-      for (std::size_t k = 0; k < 3; ++k) {
-        const double gene = std::clamp(genome[geneIndex(step, joint, k, joints)], 0.0, 1.0);
-        values[k] = ranges[k].min + gene * (ranges[k].max - ranges[k].min);
-      }
-      sinusoids[step * joints + joint] = Sinusoid{values[0], values[1], values[2]};
+      const std::size_t driver = gait ? layout.driver_joint[layout.driver_of[joint]] : joint;
+      const JointGeneRanges& ranges = model.gene_ranges[driver];
+      Sinusoid& s = patterns.sinusoids[step * joints + joint];
+      s.amplitude = mapGene(genome, layout.amplitude(step, joint), ranges[0]);
+      s.frequency = mapGene(genome, layout.frequency(step, joint), gait ? model.shared_frequency_range : ranges[1]);
+      s.phase = mapGene(genome, layout.phase(step, joint), ranges[2]) + (layout.mirrored[joint] ? std::numbers::pi : 0.0);
+      if (gait) s.offset = mapGene(genome, layout.offset(step, joint), model.offset_ranges[driver]);
     }
-  return sinusoids;
+  const std::vector<BalanceSignal>& signals = model.balance_signals;
+  patterns.gains.resize(joints * layout.signals);
+  for (std::size_t joint = 0; joint < joints && layout.signals > 0; ++joint)
+    for (std::size_t k = 0; k < layout.signals; ++k) {
+      const double gain = mapGene(genome, layout.gain(joint, k), {-model.max_balance_gain, model.max_balance_gain});
+      patterns.gains[joint * layout.signals + k] = layout.mirrored[joint] && isRollSignal(signals[k]) ? -gain : gain;
+    }
+  return patterns;
 }
 
 double motorTargetVelocity(const Sinusoid& s, double t, double dt) {
@@ -32,6 +54,22 @@ double motorTargetVelocity(const Sinusoid& s, double t, double dt) {
 
 double sinusoidDisplacement(const Sinusoid& s, double t) {
   return s.amplitude * (std::sin(s.frequency * t + s.phase) - std::sin(s.phase));
+}
+
+double gaitPatternAngle(const Sinusoid& s, double t, double ramp_seconds) {
+  double ramp = ramp_seconds > 0.0 ? std::clamp(t / ramp_seconds, 0.0, 1.0) : 1.0;
+  ramp = ramp * ramp * (3.0 - 2.0 * ramp);  // smoothstep: no jump in speed at either end
+  return ramp * (s.offset + s.amplitude * std::sin(s.frequency * t + s.phase));
+}
+
+std::array<double, 5> balanceSignals(const SimFrame& frame, int body, double forward_speed) {
+  const Quat& q = frame.orientations[body];
+  const double up_x = 2.0 * (q.x * q.y - q.w * q.z);
+  const double up_y = 1.0 - 2.0 * (q.x * q.x + q.z * q.z);
+  const double up_z = 2.0 * (q.y * q.z + q.w * q.x);
+  const Vec3& omega = frame.angular_velocities[body];
+  // Turning about +X tips the up axis toward +Z; turning about -Z tips it toward +X.
+  return {std::atan2(up_z, up_y), omega.x, frame.com_velocity.z - forward_speed, std::atan2(up_x, up_y), -omega.z};
 }
 
 std::size_t timeStepAt(const Model& model, double t) {

@@ -1,20 +1,24 @@
 #pragma once
-// The thesis' joint controller (chapter 3.2, eq. 3.1-3.3): every controlled joint follows
+// The joint controllers (core/model/controller_settings.hpp says what each does).
+//
+// Thesis (chapter 3.2, eq. 3.1-3.3): every controlled joint follows
 // theta(t) = a sin(w t + p) + theta0, driven by a velocity motor whose target, set every
 // control interval dt, is v = a (sin(w (t + dt) + p) - sin(w t + p)) / dt.
-//
 // Time: t is the time since the start of the animation, also inside later time steps, so a
 // time step's sinusoid is evaluated at the same absolute time as the previous one's end.
 //
-// Genome layout (fixed, other modules rely on it): genes in [0,1], n = controlled joints x 3
-// x time steps, index = (step * controlled_joint_count + joint) * 3 + k with k = 0 amplitude,
-// 1 frequency, 2 phase, each mapped linearly into the joint's gene range.
+// Gait: theta_d(t) = ramp(t) (offset + a sin(w t + p)) + feedback, tracked in closed loop.
+//
+// Genome layout: core/model/genome_layout.hpp (Model::layout); genes in [0,1], each mapped
+// linearly into its range.
 
+#include <array>
 #include <cstddef>
 #include <span>
 #include <vector>
 
 #include "core/sim/model.hpp"
+#include "core/sim/sim_frame.hpp"
 
 namespace gac::sim {
 
@@ -22,24 +26,39 @@ namespace gac::sim {
 struct Sinusoid {
   double amplitude = 0.0;  // radians
   double frequency = 0.0;  // radians per second
-  double phase = 0.0;      // radians
+  double phase = 0.0;      // radians (a mirrored joint's includes its half cycle)
+  double offset = 0.0;     // radians; gait only (the thesis' sine is anchored at the start angle)
   friend bool operator==(const Sinusoid&, const Sinusoid&) = default;
 };
 
-/// Index of gene k (0 amplitude, 1 frequency, 2 phase) of `joint` in `step`.
+/// A genome in real units: what every controlled joint does.
+struct JointPatterns {
+  std::vector<Sinusoid> sinusoids;  // [step * controlled joints + joint]
+  std::vector<double> gains;        // gait: [joint * signals + signal] (mirrored: roll terms negated)
+};
+
+/// Index of gene k (0 amplitude, 1 frequency, 2 phase) of `joint` in `step`, thesis layout.
 inline std::size_t geneIndex(std::size_t step, std::size_t joint, std::size_t k, std::size_t controlled_joint_count) {
   return (step * controlled_joint_count + joint) * 3 + k;
 }
 
-/// Maps a genome onto sinusoids, [step * controlled_joint_count + joint]; genes outside
-/// [0,1] are clamped. Throws std::invalid_argument if the length is not model.genomeLength().
-std::vector<Sinusoid> decodeGenome(const Model& model, std::span<const double> genome);
+/// Maps a genome onto every joint's pattern; genes outside [0,1] are clamped. Throws
+/// std::invalid_argument if the length is not model.genomeLength().
+JointPatterns decodeGenome(const Model& model, std::span<const double> genome);
 
 /// Eq. 3.3: the velocity (rad/s) that moves the joint along the sinusoid from t to t + dt.
 double motorTargetVelocity(const Sinusoid& sinusoid, double t, double dt);
 
-/// The joint angle change the controller aims at by time t: a (sin(w t + p) - sin(p)).
+/// The joint angle change the thesis controller aims at by time t: a (sin(w t + p) - sin(p)).
 double sinusoidDisplacement(const Sinusoid& sinusoid, double t);
+
+/// The gait controller's pattern at time t, before feedback: ramp(t) (offset + a sin(w t + p)).
+double gaitPatternAngle(const Sinusoid& sinusoid, double t, double ramp_seconds);
+
+/// The balance signals (BalanceSignal order) of `body` in `frame`: pitch (rad, forward lean
+/// toward +Z positive), its rate, the COM's speed along +Z minus `forward_speed`, roll (rad,
+/// lean toward +X, the character's left, positive), its rate.
+std::array<double, 5> balanceSignals(const SimFrame& frame, int body, double forward_speed);
 
 /// Index of the time step that contains time t (seconds from the start; past the end: the last).
 std::size_t timeStepAt(const Model& model, double t);

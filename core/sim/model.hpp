@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "core/model/evolution_settings.hpp"
+#include "core/model/genome_layout.hpp"
 #include "core/model/scene.hpp"
 #include "core/model/structure.hpp"
 #include "core/model/vec3.hpp"
@@ -92,6 +93,13 @@ struct Model {
   std::vector<ModelGroup> groups;
   std::vector<int> controlled_hinges;        // hinge index of each controlled joint (Task order)
   std::vector<JointGeneRanges> gene_ranges;  // per controlled joint
+  GenomeLayout layout;                       // where each gene sits
+  ControllerSettings controller;             // as given; the gait controller's settings
+  GeneRange shared_frequency_range;          // gait: rad/s, the project's default frequency range
+  std::vector<GeneRange> offset_ranges;      // gait, per controlled joint: radians (its limits)
+  int balance_body = -1;                     // gait: the body the feedback reads, -1 = none
+  std::vector<BalanceSignal> balance_signals;  // gait: what each gain multiplies
+  double max_balance_gain = 0.0;             // gait: gains map onto [-max, max]
   std::vector<double> time_steps;            // seconds, each with its own sinusoids
   std::vector<double> time_step_starts;      // seconds from the start, one per time step
   double duration = 0.0;                     // seconds: sum of the time steps
@@ -107,8 +115,8 @@ struct Model {
   std::vector<std::uint8_t> is_foot;         // per body: allowed to touch the ground (Task::foot_bodies)
   std::vector<std::uint8_t> collision_excluded;  // bodies x bodies: never collide (joined or overlapping at start)
 
-  /// Genome length: controlled joints x 3 x time steps.
-  std::size_t genomeLength() const { return controlled_hinges.size() * 3 * time_steps.size(); }
+  /// Genome length (core/model/genome_layout.hpp).
+  std::size_t genomeLength() const { return layout.length; }
   /// Index of the body with that name, if any.
   std::optional<int> findBody(const std::string& name) const;
   /// Index of the hinge with that name, if any.

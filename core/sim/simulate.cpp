@@ -1,5 +1,6 @@
 #include "core/sim/simulate.hpp"
 
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <utility>
@@ -13,14 +14,34 @@ namespace {
 
 bool finite(const Vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
-/// Sets every controlled joint's motor target for the control interval starting at `t`.
-void applyController(const Model& model, const std::vector<Sinusoid>& sinusoids, double t, SimState& state) {
+/// Sets every controlled joint's motor target for the control interval starting at `t`;
+/// `frame` is the state at t (the gait controller's feedback reads it).
+void applyController(const Model& model, const JointPatterns& patterns, double t, const SimFrame& frame,
+                     SimState& state) {
   const std::size_t joints = model.controlled_hinges.size();
   if (joints == 0) return;
   const std::size_t step = timeStepAt(model, t);
-  for (std::size_t j = 0; j < joints; ++j)
-    state.setMotorTarget(model.controlled_hinges[j],
-                         motorTargetVelocity(sinusoids[step * joints + j], t, model.control_interval));
+  const double dt = model.control_interval;
+  if (model.layout.kind == ControllerKind::Thesis) {
+    for (std::size_t j = 0; j < joints; ++j)
+      state.setMotorTarget(model.controlled_hinges[j], motorTargetVelocity(patterns.sinusoids[step * joints + j], t, dt));
+    return;
+  }
+  const ControllerSettings& gait = model.controller;
+  std::array<double, 5> signals{};
+  if (model.balance_body >= 0) signals = balanceSignals(frame, model.balance_body, gait.balance.forward_speed);
+  const std::size_t gains = model.layout.signals;
+  for (std::size_t j = 0; j < joints; ++j) {
+    const Sinusoid& sinusoid = patterns.sinusoids[step * joints + j];
+    double feedback = 0.0;
+    for (std::size_t k = 0; k < gains; ++k)
+      feedback += patterns.gains[j * gains + k] * signals[static_cast<std::size_t>(model.balance_signals[k])];
+    const double now = gaitPatternAngle(sinusoid, t, gait.ramp_seconds);
+    const double next = gaitPatternAngle(sinusoid, t + dt, gait.ramp_seconds);
+    const int hinge = model.controlled_hinges[j];
+    const double error = now + feedback - frame.joint_angles[static_cast<std::size_t>(hinge)];
+    state.setMotorTarget(hinge, (next - now) / dt + gait.tracking_gain * error);
+  }
 }
 
 bool touchesWithNonFoot(const Model& model, const SimFrame& frame) {
@@ -53,7 +74,7 @@ std::string findBlowUp(const Model& model, const SimFrame& frame) {
 
 SimResult simulate(const Model& model, std::span<const double> genome, SimState& state, const SimOptions& options,
                    SimObserver* observer) {
-  const std::vector<Sinusoid> sinusoids = decodeGenome(model, genome);
+  const JointPatterns patterns = decodeGenome(model, genome);
   state.reset();
   const double h = model.scene.physics_step;
   const double seconds = options.seconds.value_or(model.duration);
@@ -90,10 +111,20 @@ SimResult simulate(const Model& model, std::span<const double> genome, SimState&
   if (touchesWithNonFoot(model, frames[current])) ++result.non_foot_ground_contacts;
   result.stopped_early = stop;
 
+  // The feedback reads the state at the control instant: the current frame, unless a
+  // continued animation's control instants fall between the frames taken.
+  SimFrame control_frame;
+  const bool reads_state = model.layout.kind == ControllerKind::Gait;
   for (std::int64_t step = 0; step < total_steps && !stop; ++step) {
     const std::int64_t animation_step = clock_steps + step;
-    if (animation_step % model.steps_per_control == 0)
-      applyController(model, sinusoids, static_cast<double>(animation_step) * h, state);
+    if (animation_step % model.steps_per_control == 0) {
+      const SimFrame* now = &frames[current];
+      if (reads_state && now->time != state.time()) {
+        state.fillFrame(control_frame);
+        now = &control_frame;
+      }
+      applyController(model, patterns, static_cast<double>(animation_step) * h, *now, state);
+    }
     state.step();
     const std::int64_t done = step + 1;
     const bool tick = done % model.steps_per_control == 0;

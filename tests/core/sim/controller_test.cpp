@@ -31,7 +31,7 @@ TEST(Controller, GenomeLayoutIsStepMajorThenJointThenParameter) {
   genome[geneIndex(0, 3, 1, 4)] = 0.5;   // frequency of joint 3 in step 0
   genome[geneIndex(1, 0, 2, 4)] = 0.25;  // phase of joint 0 in step 1
   EXPECT_EQ(geneIndex(1, 2, 0, 4), 18u);
-  const auto sinusoids = decodeGenome(model, genome);
+  const auto sinusoids = decodeGenome(model, genome).sinusoids;
   ASSERT_EQ(sinusoids.size(), 8u);
   EXPECT_NEAR(sinusoids[1 * 4 + 2].amplitude, radians(40), 1e-12);
   EXPECT_NEAR(sinusoids[0 * 4 + 3].frequency, 6.0, 1e-12);
@@ -44,7 +44,7 @@ TEST(Controller, GenomeLayoutIsStepMajorThenJointThenParameter) {
 TEST(Controller, GenesOutsideTheUnitIntervalAreClampedAndWrongLengthsRejected) {
   const Model model = walkerModel();
   std::vector<double> genome(model.genomeLength(), 2.0);
-  EXPECT_NEAR(decodeGenome(model, genome)[0].amplitude, radians(40), 1e-12);
+  EXPECT_NEAR(decodeGenome(model, genome).sinusoids[0].amplitude, radians(40), 1e-12);
   genome.pop_back();
   EXPECT_THROW(decodeGenome(model, genome), std::invalid_argument);
 }
@@ -91,7 +91,7 @@ TEST(Controller, UnobstructedJointFollowsTheSine) {
   const auto model = compile(project);
   ASSERT_TRUE(model.ok());
   const std::vector<double> genome{0.5, 0.5, 0.25};  // 30 degrees, 4 rad/s, 90 degrees
-  const Sinusoid sine = decodeGenome(model.value(), genome)[0];
+  const Sinusoid sine = decodeGenome(model.value(), genome).sinusoids[0];
   SimState state(model.value());
   AngleRecorder recorder;
   const SimResult result = simulate(model.value(), genome, state, {}, &recorder);

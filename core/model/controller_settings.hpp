@@ -1,0 +1,52 @@
+#pragma once
+// How a genome drives the joints (GAC extension; thesis files keep the thesis controller).
+//
+// Thesis (chapter 3.2): every controlled joint follows its own sinusoid, anchored at the
+// start pose, through velocity targets only (core/sim/controller.hpp).
+//
+// Gait: a periodic pattern every joint shares, closed-loop:
+//   theta_d(t) = ramp(t) (offset + a sin(w t + p)) + feedback,   one w for every joint;
+//   a mirrored joint (the right of a left/right pair) uses its partner's genes half a cycle
+//   later (p + 180 deg), so the gait is symmetric by construction;
+//   feedback = sum over the balance signals of gain x signal (torso pitch, its rate, forward
+//   speed error, roll, its rate), the gains genes of their own (a mirrored joint uses its
+//   partner's, with the roll terms negated: left and right react oppositely to a sideways lean);
+//   ramp(t) eases the pattern in from the start pose over ramp_seconds;
+//   the motor's velocity target follows theta_d and closes tracking_gain x (theta_d - theta)
+//   per second, so the joint keeps to its pattern under load instead of drifting.
+
+#include <string>
+#include <vector>
+
+namespace gac {
+
+enum class ControllerKind { Thesis, Gait };
+
+/// What a balance gain multiplies (radians, rad/s, units/s), read from the balance body.
+enum class BalanceSignal { Pitch, PitchRate, SpeedError, Roll, RollRate };
+
+/// Two joints that move alike half a cycle apart: `right` uses `left`'s genes.
+struct MirroredJoints {
+  std::string left;
+  std::string right;
+  friend bool operator==(const MirroredJoints&, const MirroredJoints&) = default;
+};
+
+struct BalanceFeedback {
+  std::string body;                      // whose pitch and roll are read; empty = no feedback
+  std::vector<BalanceSignal> signals{BalanceSignal::Pitch, BalanceSignal::PitchRate, BalanceSignal::SpeedError};
+  double max_gain = 2.0;                 // every gain gene maps onto [-max_gain, max_gain]
+  double forward_speed = 0.0;            // units/s along +Z the speed error is measured against
+  friend bool operator==(const BalanceFeedback&, const BalanceFeedback&) = default;
+};
+
+struct ControllerSettings {
+  ControllerKind kind = ControllerKind::Thesis;
+  double tracking_gain = 10.0;           // gait: 1/s
+  double ramp_seconds = 0.5;             // gait: seconds to ease the pattern in
+  std::vector<MirroredJoints> mirrored;  // gait only
+  BalanceFeedback balance;               // gait only
+  friend bool operator==(const ControllerSettings&, const ControllerSettings&) = default;
+};
+
+}  // namespace gac
