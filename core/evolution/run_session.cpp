@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <thread>
+#include <utility>
 
 #include "core/evolution/run_results.hpp"
 #include "core/io/environment_state_file.hpp"
@@ -96,10 +97,12 @@ int resolvedThreadCount(int threads) {
   return static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
 }
 
-SnapshotHook makeRunResultsWriter(const PreparedRun& run, int threads) {
-  return [problem = run.problem, project = run.project, directory = run.directory, threads](
-             const EvolutionSnapshot& snapshot, bool finished) {
-    return writeRunResults(*problem, project, snapshot, directory, threads, !finished).diagnostics();
+SnapshotHook makeRunResultsWriter(const PreparedRun& run, int threads, RunSummaryListener on_written) {
+  return [problem = run.problem, project = run.project, directory = run.directory, threads,
+          on_written = std::move(on_written)](const EvolutionSnapshot& snapshot, bool finished) {
+    auto written = writeRunResults(*problem, project, snapshot, directory, threads, !finished);
+    if (written && on_written) on_written(written.value(), snapshot, finished);
+    return written.diagnostics();
   };
 }
 

@@ -14,6 +14,7 @@
 #include "core/evolution/run_directory.hpp"
 #include "core/fitness/animation_problem.hpp"
 #include "core/ga/generation_snapshot.hpp"
+#include "core/io/run_files.hpp"
 #include "core/model/project.hpp"
 #include "core/util/diagnostics.hpp"
 
@@ -49,9 +50,14 @@ RunnerOptions runnerOptionsFor(const PreparedRun& run, int threads);
 /// Every core when `threads` is 0.
 int resolvedThreadCount(int threads);
 
+/// Told, on the runner thread, about the summary makeRunResultsWriter has just written for a
+/// generation (e.g. to follow the best individual's final error or to end the run on a budget).
+using RunSummaryListener =
+    std::function<void(const io::RunSummary& summary, const EvolutionSnapshot& snapshot, bool finished)>;
+
 /// Runner hook: rewrites best.genome.json and summary.json (writeRunResults) after every
 /// generation, marking the summary interrupted until the GA has finished. `threads` is what
-/// summary.json reports.
-SnapshotHook makeRunResultsWriter(const PreparedRun& run, int threads);
+/// summary.json reports; `on_written`, if given, gets each summary once it is written.
+SnapshotHook makeRunResultsWriter(const PreparedRun& run, int threads, RunSummaryListener on_written = {});
 
 }  // namespace gac::evolution
