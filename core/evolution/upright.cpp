@@ -1,0 +1,33 @@
+#include "core/evolution/upright.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "core/sim/pose_math.hpp"
+
+namespace gac::evolution {
+
+std::optional<int> uprightBodyFor(const sim::Model& model) { return model.findBody("torso"); }
+
+double tiltDegrees(const sim::Quat& orientation) {
+  const double norm = std::sqrt(orientation.x * orientation.x + orientation.y * orientation.y +
+                                orientation.z * orientation.z + orientation.w * orientation.w);
+  if (!std::isfinite(norm) || norm == 0.0) return std::numeric_limits<double>::quiet_NaN();
+  const sim::Quat unit{orientation.x / norm, orientation.y / norm, orientation.z / norm, orientation.w / norm};
+  const Vec3 up = sim::rotate(unit, Vec3{0.0, 1.0, 0.0});
+  // atan2 rather than acos: exact near 0 as well.
+  return sim::degrees(std::atan2(std::sqrt(up.x * up.x + up.z * up.z), up.y));
+}
+
+double worstTiltDegrees(const sim::Trajectory& trajectory, int body) {
+  double worst = 0.0;
+  for (const sim::SimFrame& frame : trajectory.frames) {
+    const double tilt = tiltDegrees(frame.orientations.at(static_cast<std::size_t>(body)));
+    if (std::isnan(tilt)) return tilt;
+    worst = std::max(worst, tilt);
+  }
+  return worst;
+}
+
+}  // namespace gac::evolution
