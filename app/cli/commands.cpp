@@ -11,6 +11,7 @@ void registerSimulateCommand(CLI::App& app, CommandContext& context);
 void registerBenchSimCommand(CLI::App& app, CommandContext& context);
 void registerEvolveCommand(CLI::App& app, CommandContext& context);
 void registerReplayCommand(CLI::App& app, CommandContext& context);
+void registerStudyCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<CommandRegistrar>& allCommands() {
   static const std::vector<CommandRegistrar> commands = {
@@ -22,6 +23,7 @@ const std::vector<CommandRegistrar>& allCommands() {
       registerBenchSimCommand,
       registerEvolveCommand,
       registerReplayCommand,
+      registerStudyCommand,
   };
   return commands;
 }

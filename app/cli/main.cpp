@@ -9,6 +9,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "gac 0.1.0");
   gac::cli::CommandContext context;
+  context.arguments.assign(argv, argv + argc);
   for (auto registrar : gac::cli::allCommands()) registrar(app, context);
   try {
     app.parse(argc, argv);
