@@ -87,11 +87,7 @@ evolution::StudyHeader makeHeader(const std::vector<std::string>& arguments) {
   char host[256] = {};
   if (gethostname(host, sizeof host - 1) == 0) header.host = host;
   header.cores = std::thread::hardware_concurrency();
-  for (std::size_t i = 0; i < arguments.size(); ++i) {
-    // argv[0] as the program's name: the table says which command, not where it was built.
-    const std::string word = i == 0 ? fs::path(arguments[0]).filename().string() : arguments[i];
-    header.command_line += (i ? " " : "") + shellQuoted(word);
-  }
+  for (std::size_t i = 0; i < arguments.size(); ++i) header.command_line += (i ? " " : "") + shellQuoted(arguments[i]);
   return header;
 }
 

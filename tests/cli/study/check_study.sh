@@ -61,11 +61,11 @@ case $case_name in
     [[ $(jq '.projects[0].aggregate.upright' "$results") == null ]] || fail "1dof aggregate upright"
     [[ $(jq '.projects[0].budget.evaluations' "$results") == 150 ]] || fail "budget"
     [[ $(jq '.projects[0].budget.seconds' "$results") == null ]] || fail "budget seconds"
-    [[ $(jq -r '.command_line' "$results") == "gac study $samples/1dof $samples/3dof --seeds 2 --max-evaluations 150 --budget-seconds 0 --out $out" ]] \
+    [[ $(jq -r '.command_line' "$results") == "$gac study $samples/1dof $samples/3dof --seeds 2 --max-evaluations 150 --budget-seconds 0 --out $out" ]] \
       || fail "command line: $(jq -r '.command_line' "$results")"
     # The table: a header with the command and one row per project.
     md="$out/results.md"
-    grep -qF -- "cores: \`gac study $samples/1dof" "$md" || fail "results.md header: $(head -3 "$md")"
+    grep -qF -- "cores: \`$gac study $samples/1dof" "$md" || fail "results.md header: $(head -3 "$md")"
     [[ $(grep -c '^| 1dof | 2 | [0-2]/2 |' "$md") == 1 ]] || fail "no 1dof row: $(cat "$md")"
     [[ $(grep -c '^| 3dof | 2 | [0-2]/2 |' "$md") == 1 ]] || fail "no 3dof row: $(cat "$md")"
     grep -q '^| 1dof |.*| n/a |' "$md" || fail "1dof upright is not n/a: $(grep '^| 1dof' "$md")"
@@ -74,10 +74,6 @@ case $case_name in
     [[ $(grep -c ' seed [12]: final error ' <<<"$stdout") == 4 ]] || fail "progress lines: $stdout"
     "$gac" replay "$out/3dof/seed2" >/dev/null || fail "replay of a study run differs from its summary.json"
     ls "$out"/results.*.* >/dev/null 2>&1 && fail "temporary file left behind"
-    # --quiet prints nothing.
-    quiet=$("$gac" study "$samples/1dof" --seeds 1 --max-evaluations 1 --out "$work/quiet" --quiet) || fail "quiet exit $?"
-    [[ -z $quiet ]] || fail "--quiet printed: $quiet"
-    [[ $(jq '.projects[0].runs[0].generations' "$work/quiet/results.json") == 1 ]] || fail "--max-evaluations 1"
     ;;
   bad-input)
     out="$work/out"
@@ -105,15 +101,21 @@ case $case_name in
     # Refused before anything ran.
     [[ ! -e $out/1dof && ! -e $out/results.json ]] || fail "a run started before the refusal"
     # --first-seed moves the runs past it: seeds 3 and 4 (the 1dof alone, one generation each).
-    "$gac" study "$samples/1dof" --seeds 2 --first-seed 3 --max-evaluations 1 --out "$out" --quiet || fail "exit $?"
+    quiet=$("$gac" study "$samples/1dof" --seeds 2 --first-seed 3 --max-evaluations 1 --out "$out" --quiet) \
+      || fail "exit $?"
+    [[ -z $quiet ]] || fail "--quiet printed: $quiet"
     [[ -s $out/1dof/seed3/summary.json && -s $out/1dof/seed4/summary.json ]] || fail "no seed3/seed4 runs"
+    [[ $(jq -c '[.projects[0].runs[].generations]' "$out/results.json") == "[1,1]" ]] || fail "--max-evaluations 1"
     [[ $(jq -r '[.projects[0].runs[].seed] | join(",")' "$out/results.json") == "3,4" ]] || fail "seeds"
     # A second study into the same directory is refused (naming the run).
     expect_refusal 1 "$out/1dof/seed3 already exists" study "$samples/1dof" --seeds 1 --first-seed 3 --max-evaluations 1 --out "$out"
     ;;
   operators)
     out="$work/out"
-    "$gac" study "$samples/1dof" --seeds 1 --max-evaluations 1 --operators --out "$out" --quiet || fail "exit $?"
+    # The 1dof with 8 individuals: 12 combinations x 2 generations stay short.
+    mkdir -p "$work/small-1dof"
+    jq '.evolution.ga.number_of_individuals = 8' "$samples/1dof/1dof.gac.json" >"$work/small-1dof/small-1dof.gac.json"
+    "$gac" study "$work/small-1dof" --seeds 1 --first-seed 4 --max-evaluations 17 --operators --out "$out" --quiet || fail "exit $?"
     ops="$out/operators.json"
     [[ $(jq '.combinations | length' "$ops") == 12 ]] || fail "want 12 combinations"
     [[ $(jq -r '[.combinations[].name] | unique | length' "$ops") == 12 ]] || fail "combination names repeat"
@@ -121,16 +123,25 @@ case $case_name in
       || fail "combination names"
     jq -e '.combinations[] | select(.name == "roulette-fitness-proportioned-static")' "$ops" >/dev/null \
       || fail "no roulette-fitness-proportioned-static"
+    [[ $(jq -r '.project.name' "$ops") == small-1dof ]] || fail "project name"
     for name in $(jq -r '.combinations[].name' "$ops"); do
-      summary="$out/operators/$name/seed1/summary.json"
+      summary="$out/operators/$name/seed4/summary.json"
       [[ -s $summary ]] || fail "no $summary"
-      a=$(jq ".combinations[] | select(.name == \"$name\") | .runs[0].final_error_percent" "$ops")
-      [[ $a == "$(jq .final_error_percent "$summary")" ]] || fail "$name final error $a"
+      run=".combinations[] | select(.name == \"$name\") | .runs[0]"
+      for key in seed final_error_percent evaluations; do
+        a=$(jq "$run.$key" "$ops")
+        [[ $a == "$(jq ".$key" "$summary")" ]] || fail "$name: $key $a in operators.json"
+      done
+      # 16 in the first generation, then 7 new (one elite kept): the second reaches 17.
+      [[ $(jq .generations "$summary") == 2 ]] || fail "$name: $(jq .generations "$summary") generations"
+      jq -e "$run.end == \"evaluation budget\"" "$ops" >/dev/null || fail "$name end"
     done
     # The combination is the one run: its project says so.
-    grep -q '"selection": "roulette"' "$out/operators/roulette-blend-dynamic/seed1/project.gac.json" || fail "selection"
-    grep -q '"crossover": "blend"' "$out/operators/roulette-blend-dynamic/seed1/project.gac.json" || fail "crossover"
-    [[ $(grep -c '^| \(roulette\|category\) | ' "$out/operators.md") == 12 ]] || fail "operators.md rows: $(cat "$out/operators.md")"
+    grep -q '"selection": "roulette"' "$out/operators/roulette-blend-dynamic/seed4/project.gac.json" || fail "selection"
+    grep -q '"crossover": "blend"' "$out/operators/roulette-blend-dynamic/seed4/project.gac.json" || fail "crossover"
+    grep -q '"mutation_mode": "static"' "$out/operators/category-linear-static/seed4/project.gac.json" || fail "mutation"
+    [[ $(grep -c '^| \(roulette\|category\) | [a-z-]* | \(static\|dynamic\) | 1 | ' "$out/operators.md") == 12 ]] \
+      || fail "operators.md rows: $(cat "$out/operators.md")"
     ;;
   *) fail "unknown case $case_name" ;;
 esac
