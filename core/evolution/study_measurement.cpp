@@ -31,7 +31,7 @@ GenomeMeasurement measureGenome(const fitness::AnimationProblem& problem, std::s
   measurement.non_foot_ground_contacts = evaluation.simulation.non_foot_ground_contacts;
   measurement.max_joint_limit_violation_deg = evaluation.simulation.max_joint_limit_violation_deg;
   measurement.blew_up = evaluation.simulation.blew_up || evaluation.valuation.blew_up;
-  if (const auto body = uprightBodyFor(problem.model())) {
+  if (const auto body = uprightBodyFor(problem.model(), problem.plan())) {
     measurement.upright_body = problem.model().bodies[static_cast<std::size_t>(*body)].name;
     measurement.worst_tilt_deg =
         evaluation.simulation.trajectory ? worstTiltDegrees(*evaluation.simulation.trajectory, *body) : NAN;

@@ -8,7 +8,10 @@
 
 namespace gac::evolution {
 
-std::optional<int> uprightBodyFor(const sim::Model& model) { return model.findBody("torso"); }
+std::optional<int> uprightBodyFor(const sim::Model& model, const fitness::ValuationPlan& plan) {
+  if (!plan.upright.empty()) return static_cast<int>(plan.upright.front().body);
+  return model.findBody("torso");
+}
 
 double tiltDegrees(const sim::Quat& orientation) {
   const double norm = std::sqrt(orientation.x * orientation.x + orientation.y * orientation.y +

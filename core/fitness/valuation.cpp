@@ -127,7 +127,7 @@ bool ValuationRun::checkLimits(const PoseSample& sample, bool at_end) {
     }
     ++result_.velocity_violations;
   }
-  if (plan_.fall_penalty_term && fallen(sample)) {
+  if (plan_.fall_penalty_term && include_regular && fallen(sample)) {
     if (!result_.fell_at) result_.fell_at = sample.time;
     if (plan_.penalty_mode == PenaltyMode::Abort) {
       abort(sample.time, *plan_.fall_penalty_term);

@@ -75,4 +75,13 @@ GenomeLayout genomeLayout(const Task& task) {
   return layout;
 }
 
+std::string describeGenomeLength(const Task& task) {
+  const GenomeLayout layout = genomeLayout(task);
+  if (layout.kind == ControllerKind::Thesis)
+    return std::to_string(layout.joints) + " controlled joints x 3 x " + std::to_string(layout.steps) + " time steps";
+  return std::to_string(layout.steps) + " time steps x (1 frequency + " + std::to_string(layout.drivers) +
+         " joints x 3) + " + std::to_string(layout.drivers) + " joints x " + std::to_string(layout.signals) +
+         " balance gains, gait controller";
+}
+
 }  // namespace gac

@@ -9,6 +9,7 @@
 // offset and phase; after the time steps, every driver's balance gains, one per signal.
 
 #include <cstddef>
+#include <string>
 #include <vector>
 
 #include "core/model/task.hpp"
@@ -57,6 +58,10 @@ struct GenomeLayout {
     return step * stepBlock() + 1 + driver_of[joint] * 3 + k;
   }
 };
+
+/// How the genome length comes about, for messages: "4 controlled joints x 3 x 1 time steps"
+/// (thesis) or "1 frequency + 4 joints x 3 + 4 joints x 3 gains per time step..." (gait).
+std::string describeGenomeLength(const Task& task);
 
 /// The layout of `task`'s genomes. Mirrored pairs that do not name two controlled joints
 /// (validation reports them) leave both joints their own genes.

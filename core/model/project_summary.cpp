@@ -1,5 +1,7 @@
 #include "core/model/project_summary.hpp"
 
+#include "core/model/genome_layout.hpp"
+
 namespace gac {
 
 ProjectSummary summarizeProject(const Project& project) {
@@ -16,6 +18,7 @@ ProjectSummary summarizeProject(const Project& project) {
   summary.time_steps = project.task.time_steps;
   summary.duration = project.task.duration();
   summary.genome_length = project.task.genomeLength();
+  summary.genome_layout = describeGenomeLength(project.task);
   summary.key_poses = project.task.key_poses.size();
   summary.position_goals = project.task.body_position_goals.size() + (project.task.com_position_controlled ? 1 : 0);
   summary.velocity_goals = project.task.body_velocity_goals.size() + (project.task.com_velocity_controlled ? 1 : 0);

@@ -17,7 +17,8 @@ struct ProjectSummary {
   std::vector<std::string> controlled_joints;
   std::vector<double> time_steps;             // seconds
   double duration = 0.0;                      // seconds
-  std::size_t genome_length = 0;              // controlled joints x 3 x time steps
+  std::size_t genome_length = 0;              // core/model/genome_layout.hpp
+  std::string genome_layout;                  // how the length comes about (describeGenomeLength)
   double total_mass = 0.0;                    // kg, bodies that move (static ones excluded)
   std::size_t key_poses = 0;
   std::size_t position_goals = 0;             // body goals, plus one if the COM is controlled

@@ -1,5 +1,7 @@
 #include "core/model/validation.hpp"
 
+#include "core/model/genome_layout.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numeric>
@@ -352,9 +354,8 @@ class ProjectValidator {
     if (genome.size() != genome_length) {
       warning(path, {},
             "the kept animation has " + std::to_string(genome.size()) + " genes but the task needs " +
-                std::to_string(genome_length) + " (" + std::to_string(project_.task.controlled_joints.size()) +
-                " controlled joints x 3 x " + std::to_string(project_.task.time_steps.size()) +
-                " time steps); it is not played: keep a new one");
+                std::to_string(genome_length) + " (" + describeGenomeLength(project_.task) +
+                "); it is not played: keep a new one");
       return;
     }
     for (std::size_t i = 0; i < genome.size(); ++i)
@@ -370,8 +371,7 @@ class ProjectValidator {
     else if (ga.genotype_dimension != 0 && static_cast<std::size_t>(ga.genotype_dimension) != genome_length)
       error(base + "genotype_dimension", {},
             "genotype_dimension is " + std::to_string(ga.genotype_dimension) + " but the task needs " +
-                std::to_string(genome_length) + " (" + std::to_string(project_.task.controlled_joints.size()) +
-                " controlled joints x 3 x " + std::to_string(project_.task.time_steps.size()) + " time steps)");
+                std::to_string(genome_length) + " (" + describeGenomeLength(project_.task) + ")");
     atLeast(ga.number_of_individuals, 2, base + "number_of_individuals", "population size (number_of_individuals)");
     atLeast(ga.number_of_generations, 1, base + "number_of_generations", "number_of_generations");
     probability(ga.selection_rate, base + "selection_rate", "selection_rate");

@@ -340,15 +340,10 @@ class Compiler {
 
     const int dimension = project_.evolution.ga.genotype_dimension;
     const auto expected = static_cast<int>(task.genomeLength());
-    if (dimension != 0 && dimension != expected) {
-      const std::string layout =
-          task.controller.kind == ControllerKind::Thesis
-              ? std::to_string(task.controlled_joints.size()) + " controlled joints x 3 x " +
-                    std::to_string(task.time_steps.size()) + " time steps = " + std::to_string(expected)
-              : "the gait controller's " + std::to_string(expected) + " genes";
+    if (dimension != 0 && dimension != expected)
       error(SourceRef{"", 0, "/evolution/ga/genotype_dimension"},
-            "genotype dimension " + std::to_string(dimension) + " does not match " + layout);
-    }
+            "genotype dimension " + std::to_string(dimension) + " does not match " + describeGenomeLength(task) +
+                " = " + std::to_string(expected));
   }
 
   /// The genome layout and the gait controller's ranges, body and signals.

@@ -9,8 +9,10 @@
 #include <string>
 
 #include "core/ga/settings_validation.hpp"
+#include "core/model/genome_layout.hpp"
 #include "editor/gui/property_widgets.hpp"
 #include "editor/gui/widgets.hpp"
+#include "core/model/genome_layout.hpp"
 #include "editor/panels/evolution_tabs.hpp"
 
 namespace gac::editor {
@@ -46,9 +48,8 @@ bool editPopulation(GaSettings& ga, const Task& task) {
   changed |= gui::editDouble("Good solution value", ga.good_solution_value, 0.001f, 0.0, 0.0, "%.4f");
   gui::helpMarker("The run stops once the best fitness is at most this.");
   changed |= gui::editInt("Genotype dimension", ga.genotype_dimension, 0, 100000);
-  std::string derived = "0 derives it from the task: " + std::to_string(task.controlled_joints.size()) +
-                        " controlled joints x 3 x " + std::to_string(task.time_steps.size()) +
-                        " time steps = " + std::to_string(task.genomeLength()) + " genes.";
+  std::string derived = "0 derives it from the task: " + describeGenomeLength(task) + " = " +
+                        std::to_string(task.genomeLength()) + " genes.";
   gui::helpMarker(derived.c_str());
   return changed;
 }

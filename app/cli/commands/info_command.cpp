@@ -35,8 +35,7 @@ std::string summaryText(const ProjectSummary& s, const std::string& path) {
       << (s.controlled_joints.empty() ? "" : " (" + joined(s.controlled_joints) + ")") << "\n"
       << "time steps:        " << s.time_steps.size() << (steps.empty() ? "" : " (" + steps + ")") << "\n"
       << "duration:          " << formatNumber(s.duration) << " s\n"
-      << "genome length:     " << s.genome_length << " (" << s.controlled_joints.size() << " joints x 3 x "
-      << s.time_steps.size() << " time steps)\n"
+      << "genome length:     " << s.genome_length << " (" << s.genome_layout << ")\n"
       << "total mass:        " << formatNumber(s.total_mass) << " kg (moving bodies)\n"
       << "goals:             " << s.position_goals << " position, " << s.velocity_goals << " velocity, "
       << s.key_poses << " key-poses\n";

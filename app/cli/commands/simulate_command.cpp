@@ -41,7 +41,7 @@ int runSimulate(const SimulateOptions& options) {
     if (!read) return reportFailure(read.diagnostics());
     if (read.value().size() != m.genomeLength()) {
       std::cerr << options.genome_file << ": genome has " << read.value().size() << " genes, the project needs "
-                << m.genomeLength() << " (controlled joints x 3 x time steps)\n";
+                << m.genomeLength() << " (gac info explains the genome length)\n";
       return 1;
     }
     genome = std::move(read).value();

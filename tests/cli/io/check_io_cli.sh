@@ -99,7 +99,7 @@ case $case_name in
     contains "$out" "bodies:            3 (0 static)"
     contains "$out" "revolute joints:   1 (DOF 1)"
     contains "$out" "controlled joints: 1 (Leg_1_pitch)"
-    contains "$out" "genome length:     3 (1 joints x 3 x 1 time steps)"
+    contains "$out" "genome length:     3 (1 controlled joints x 3 x 1 time steps)"
     contains "$out" "total mass:        6.5 kg"
     contains "$out" "duration:          5 s"
     ;;

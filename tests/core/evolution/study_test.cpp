@@ -94,12 +94,28 @@ TEST(StudyUpright, TiltOfKnownOrientations) {
   EXPECT_DOUBLE_EQ(worstTiltDegrees(trajectory, 0), 0.0);
 }
 
-TEST(StudyUpright, TheUprightBodyIsTheTorsoOrNotApplicable) {
-  EXPECT_FALSE(uprightBodyFor(compileSample("1dof")).has_value());
+fitness::ValuationPlan planOf(const Project& project, const sim::Model& model) {
+  std::vector<std::string> names;
+  for (const auto& body : model.bodies) names.push_back(body.name);
+  auto plan = fitness::ValuationPlan::compile(project.task, names);
+  EXPECT_TRUE(plan.ok()) << plan.diagnostics().toString();
+  return plan.value();
+}
+
+TEST(StudyUpright, TheUprightBodyIsTheTasksElseTheTorsoElseNotApplicable) {
+  Project one = loadSample("1dof");
+  const sim::Model blocks = compileSample("1dof");
+  EXPECT_FALSE(uprightBodyFor(blocks, planOf(one, blocks)).has_value());
+  Project walker = loadSample("7dof");
+  walker.task.upright.clear();
   const sim::Model humanoid = compileSample("7dof");
-  const auto body = uprightBodyFor(humanoid);
+  const auto body = uprightBodyFor(humanoid, planOf(walker, humanoid));
   ASSERT_TRUE(body.has_value());
   EXPECT_EQ(humanoid.bodies[static_cast<std::size_t>(*body)].name, "torso");
+  walker.task.upright = {UprightRequirement{"pelvis", 30.0, 0.0, {}}};
+  const auto pelvis = uprightBodyFor(humanoid, planOf(walker, humanoid));
+  ASSERT_TRUE(pelvis.has_value());
+  EXPECT_EQ(humanoid.bodies[static_cast<std::size_t>(*pelvis)].name, "pelvis");
 }
 
 TEST(StudyCriteria, SuccessAndUpright) {

@@ -101,6 +101,9 @@ inline Project richProject() {
   task.penalty_mode = PenaltyMode::Abort;
   task.penalty_check_interval = 0.25;
   task.penalty_per_violation = 3.0;
+  task.upright = {UprightRequirement{"Torso", 25.0, 1.5, {}}, UprightRequirement{"Head", 40.0, 0.0, {}}};
+  task.only_feet_touch_ground = true;
+  task.end_when_fallen = true;
 
   EvolutionSettings& evolution = project.evolution;
   evolution.show_rendering = true;

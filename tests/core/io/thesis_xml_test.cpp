@@ -182,6 +182,61 @@ TEST(ThesisXml, RichProjectRoundTripsThroughXml) {
   EXPECT_EQ(projectToJson(loaded.value()), projectToJson(original));
 }
 
+// The gait controller (a GAC extension: <Controller> in Phenotype.xml) survives JSON and XML.
+TEST(ThesisXml, GaitControllerRoundTripsThroughJsonAndXml) {
+  TempFolder folder("gait");
+  Project original = testing::richProject();
+  Body second_leg = original.structure.bodies[1];
+  second_leg.name = "Leg2";
+  second_leg.position.x = -0.5;
+  original.structure.bodies.push_back(second_leg);
+  original.structure.hinges.push_back(original.structure.hinges.front());
+  original.structure.hinges.back().name = "Hip2";
+  original.structure.hinges.back().body1 = "Leg2";
+  original.structure.hinges.back().anchor.x = -0.5;
+  original.task.controlled_joints.push_back("Hip2");
+  ControllerSettings& controller = original.task.controller;
+  controller.kind = ControllerKind::Gait;
+  controller.tracking_gain = 7.5;
+  controller.ramp_seconds = 0.25;
+  controller.mirrored = {MirroredJoints{"Hip", "Hip2"}};
+  controller.balance.body = "Torso";
+  controller.balance.signals = {BalanceSignal::Roll, BalanceSignal::SpeedError};
+  controller.balance.max_gain = 1.5;
+  controller.balance.forward_speed = 2.0;
+  original.evolution.ga.genotype_dimension = 0;
+  auto from_json = parseProjectJson(projectToJson(original), "gait.gac.json");
+  ASSERT_TRUE(from_json.ok()) << from_json.diagnostics().toString();
+  EXPECT_TRUE(from_json.value() == original) << projectToJson(from_json.value());
+  ASSERT_FALSE(saveThesisFolder(original, folder.path()).hasErrors());
+  auto from_xml = loadThesisFolder(folder.path());
+  ASSERT_TRUE(from_xml.ok()) << from_xml.diagnostics().toString();
+  EXPECT_EQ(from_xml.diagnostics().toString(), "");
+  EXPECT_EQ(projectToJson(from_xml.value()), projectToJson(original));
+  auto phenotype = readTextFile(folder.path() / "Phenotype.xml");
+  ASSERT_TRUE(phenotype.ok());
+  EXPECT_NE(phenotype.value().find("<Controller kind=\"gait\""), std::string::npos);
+  EXPECT_NE(phenotype.value().find("signals=\"roll speed_error\""), std::string::npos);
+  EXPECT_NE(phenotype.value().find("<Fall_check only_feet_touch_ground=\"true\" end_when_fallen=\"true\">"),
+            std::string::npos);
+}
+
+TEST(ThesisXml, AnUnknownBalanceSignalNamesFileAndLine) {
+  TempFolder folder("signal");
+  ASSERT_FALSE(saveThesisFolder(testing::richProject(), folder.path()).hasErrors());
+  auto phenotype = readTextFile(folder.path() / "Phenotype.xml");
+  ASSERT_TRUE(phenotype.ok());
+  std::string text = phenotype.value();
+  const std::size_t end = text.find("</Phenotype>");
+  text.insert(end, "  <Controller kind=\"gait\">\n    <Balance body=\"Torso\" signals=\"pitch wobble\"/>\n  </Controller>\n");
+  folder.write("Phenotype.xml", text);
+  auto loaded = loadThesisFolder(folder.path());
+  ASSERT_FALSE(loaded.ok());
+  EXPECT_NE(loaded.diagnostics().toString().find("Phenotype.xml:"), std::string::npos);
+  EXPECT_NE(loaded.diagnostics().toString().find("unknown balance signal \"wobble\""), std::string::npos)
+      << loaded.diagnostics().toString();
+}
+
 TEST(ThesisXml, JsonToXmlToJsonToXmlGivesIdenticalBytes) {
   TempFolder folder("bytes");
   const std::string json = projectToJson(testing::richProject());
