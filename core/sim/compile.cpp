@@ -370,8 +370,9 @@ class Compiler {
       const SourceRef at{"", 0, base + "/mirrored/" + std::to_string(i)};
       for (const std::string* name : {&pair.left, &pair.right}) {
         const auto hinge = model_.findHinge(*name);
-        if (!hinge || model_.hinges[*hinge].controlled < 0)
-          error(at, "mirrored joint " + quoted(*name) + " is not a controlled joint");
+        if (!hinge) error(at, "mirrored joint " + quoted(*name) + " is not a hinge of the structure");
+        else if (model_.hinges[*hinge].controlled < 0)
+          warning(at, "mirrored joint " + quoted(*name) + " is not controlled; the pair is ignored");
       }
       if (pair.left == pair.right) error(at, "a joint cannot mirror itself (" + quoted(pair.left) + ")");
     }

@@ -13,7 +13,7 @@
         <Position x="0.0" y="0.0" z="0.0"/>
     </Structure_settings>
     <Scene_environment model_name=""/>
-    <GA_settings genotype_dimension="9" number_of_individuals="80" number_of_generations="60" selection_rate="0.1" discard_rate="0.1" mutation_probability="0.3" min_mutation_probability="0.0" max_mutation_probability="0.4" mutation_probability_normalizer="4.0" use_dynamic_mutation_probability="true" a_good_solution_value="0.01" load_generation="false"/>
+    <GA_settings genotype_dimension="0" number_of_individuals="80" number_of_generations="60" selection_rate="0.1" discard_rate="0.1" mutation_probability="0.3" min_mutation_probability="0.0" max_mutation_probability="0.4" mutation_probability_normalizer="4.0" use_dynamic_mutation_probability="true" a_good_solution_value="0.01" load_generation="false"/>
     <Editor_view>
         <Orbit_target x="0.0" y="3.16" z="5.0"/>
         <Orbit distance="16.0" yaw="45.0" pitch="15.0"/>

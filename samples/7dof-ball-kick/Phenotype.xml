@@ -38,4 +38,7 @@
         <Body name="right_foot"/>
         <Body name="ball"/>
     </Foot_bodies>
+    <Fall_check only_feet_touch_ground="true" end_when_fallen="true">
+        <Upright body="torso" max_tilt_deg="30.0" min_height="0.0"/>
+    </Fall_check>
 </Phenotype>

@@ -13,7 +13,7 @@
         <Position x="0.0" y="0.0" z="0.0"/>
     </Structure_settings>
     <Scene_environment model_name=""/>
-    <GA_settings genotype_dimension="21" number_of_individuals="100" number_of_generations="100" selection_rate="0.1" discard_rate="0.1" mutation_probability="0.3" min_mutation_probability="0.0" max_mutation_probability="0.4" mutation_probability_normalizer="4.0" use_dynamic_mutation_probability="true" a_good_solution_value="0.01" load_generation="false"/>
+    <GA_settings genotype_dimension="0" number_of_individuals="100" number_of_generations="100" selection_rate="0.1" discard_rate="0.1" mutation_probability="0.3" min_mutation_probability="0.0" max_mutation_probability="0.4" mutation_probability_normalizer="4.0" use_dynamic_mutation_probability="true" a_good_solution_value="0.01" load_generation="false"/>
     <Scene_physics>
         <Gravity x="0.0" y="-9.81" z="0.0"/>
         <Ground present="true" static_friction="0.9" dynamic_friction="0.7" restitution="0.0"/>

@@ -34,4 +34,14 @@
         <Body name="Leg_3_inf"/>
         <Body name="Leg_4_inf"/>
     </Foot_bodies>
+    <Controller kind="gait" tracking_gain="10.0" ramp_seconds="0.5">
+        <Mirrored left="Leg_2_hip_pitch" right="Leg_1_hip_pitch"/>
+        <Mirrored left="Leg_2_knee_pitch" right="Leg_1_knee_pitch"/>
+        <Mirrored left="Leg_4_hip_pitch" right="Leg_3_hip_pitch"/>
+        <Mirrored left="Leg_4_knee_pitch" right="Leg_3_knee_pitch"/>
+        <Balance body="torso" signals="pitch pitch_rate speed_error" max_gain="1.0" forward_speed="2.0"/>
+    </Controller>
+    <Fall_check only_feet_touch_ground="true" end_when_fallen="true">
+        <Upright body="torso" max_tilt_deg="30.0" min_height="0.0"/>
+    </Fall_check>
 </Phenotype>

@@ -79,10 +79,33 @@ TEST(PlaybackClock, LoopsWhilePlayingAndHoldsAScrubbedTime) {
   EXPECT_DOUBLE_EQ(clock.time, 0.0);
 }
 
+TEST(GeneLayout, NamesTheGaitControllersSharedFrequencyOffsetsAndGains) {
+  auto project = io::loadProject(std::string(GAC_SOURCE_DIR) + "/samples/3dof/3dof.gac.json");
+  ASSERT_TRUE(project.ok()) << project.diagnostics().toString();
+  ASSERT_EQ(project.value().task.controller.kind, ControllerKind::Gait);
+  auto model = sim::compile(project.value());
+  ASSERT_TRUE(model.ok()) << model.diagnostics().toString();
+  const auto genes = describeGenes(model.value());
+  // abdomen and left hip drive (the right hip mirrors the left): 1 + 2 x 3 + 2 x 3 gains.
+  ASSERT_EQ(genes.size(), 13u);
+  EXPECT_EQ(genes[0].kind, GeneKind::Frequency);
+  EXPECT_EQ(genes[0].joint, "every joint");
+  EXPECT_EQ(genes[5].kind, GeneKind::Offset);
+  EXPECT_EQ(genes[5].joint, "left_hip_pitch");
+  EXPECT_DOUBLE_EQ(genes[5].min, -30.0);  // the hip's limits
+  EXPECT_DOUBLE_EQ(genes[5].max, 90.0);
+  EXPECT_EQ(genes[12].kind, GeneKind::Gain);
+  EXPECT_EQ(genes[12].signal, "speed_error");
+  EXPECT_EQ(genes[12].joint, "left_hip_pitch");
+  EXPECT_DOUBLE_EQ(geneToRealUnits(genes[12], 0.75), 0.5);  // gains span [-1, 1]
+  EXPECT_STREQ(geneUnit(GeneKind::Gain), "");
+}
+
 TEST(GeneLayout, NamesEveryGeneAndConvertsToRealUnits) {
   auto project = io::loadProject(std::string(GAC_SOURCE_DIR) + "/samples/3dof/3dof.gac.json");
   ASSERT_TRUE(project.ok()) << project.diagnostics().toString();
   project.value().task.time_steps = {2.0, 3.0};  // the same 5 s in two steps
+  project.value().task.controller = ControllerSettings{};  // the thesis controller's layout
   project.value().evolution.ga.gene_ranges.amplitude_deg = {10.0, 50.0};
   project.value().evolution.ga.genotype_dimension = 0;  // derived from the task
   auto model = sim::compile(project.value());

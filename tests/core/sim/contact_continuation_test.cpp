@@ -17,9 +17,14 @@
 namespace gac::sim {
 namespace {
 
-Model sampleModel(const std::string& name) {
+/// A sample's model; `thesis_controller` swaps its controller for the thesis' own.
+Model sampleModel(const std::string& name, bool thesis_controller = false) {
   auto project = io::loadProject(std::filesystem::path(GAC_SOURCE_DIR) / "samples" / name);
   EXPECT_TRUE(project.ok()) << project.diagnostics().toString();
+  if (thesis_controller) {
+    project.value().task.controller = ControllerSettings{};
+    project.value().evolution.ga.genotype_dimension = 0;
+  }
   auto model = compile(project.value());
   EXPECT_TRUE(model.ok()) << model.diagnostics().toString();
   return std::move(model).value();
@@ -94,8 +99,18 @@ Continuation continueAfter(const Model& model, std::uint64_t seed, double second
   return result;
 }
 
-TEST(ContactContinuation, WalkerContinuesBitForBit) {
+// The gait controller reads the state it continues from (its feedback), so this also checks
+// that a loaded state gives the controller what an uninterrupted run would.
+TEST(ContactContinuation, GaitWalkerContinuesBitForBit) {
   const Model model = sampleModel("5dof");
+  ASSERT_EQ(model.layout.kind, ControllerKind::Gait);
+  const Continuation run = continueAfter(model, 6, 1.0);
+  ASSERT_FALSE(run.saved.contacts.empty());
+  EXPECT_EQ(timeless(run.continued), timeless(run.uninterrupted));
+}
+
+TEST(ContactContinuation, WalkerContinuesBitForBit) {
+  const Model model = sampleModel("5dof", true);
   const Continuation run = continueAfter(model, 6, 1.0);
   ASSERT_FALSE(run.saved.contacts.empty());
   EXPECT_TRUE(touches(run.saved, "left_foot", "") || touches(run.saved, "right_foot", ""))
