@@ -1,5 +1,6 @@
 #include "core/sim/simulate.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <sstream>
@@ -36,10 +37,15 @@ void applyController(const Model& model, const JointPatterns& patterns, double t
     double feedback = 0.0;
     for (std::size_t k = 0; k < gains; ++k)
       feedback += patterns.gains[j * gains + k] * signals[static_cast<std::size_t>(model.balance_signals[k])];
-    const double now = gaitPatternAngle(sinusoid, t, gait.ramp_seconds);
-    const double next = gaitPatternAngle(sinusoid, t + dt, gait.ramp_seconds);
     const int hinge = model.controlled_hinges[j];
-    const double error = now + feedback - frame.joint_angles[static_cast<std::size_t>(hinge)];
+    // Never aim past a limit: a motor driving into its stop pushes the joint through it.
+    const ModelHinge& joint = model.hinges[static_cast<std::size_t>(hinge)];
+    auto withinLimits = [&](double angle) {
+      return joint.limited ? std::clamp(angle, joint.limit_low, joint.limit_high) : angle;
+    };
+    const double now = withinLimits(gaitPatternAngle(sinusoid, t, gait.ramp_seconds) + feedback);
+    const double next = withinLimits(gaitPatternAngle(sinusoid, t + dt, gait.ramp_seconds) + feedback);
+    const double error = now - frame.joint_angles[static_cast<std::size_t>(hinge)];
     state.setMotorTarget(hinge, (next - now) / dt + gait.tracking_gain * error);
   }
 }

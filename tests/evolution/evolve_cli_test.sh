@@ -175,6 +175,22 @@ case "$case_name" in
     grep -q "start.cdb" "$work/err" || fail "the message does not name the missing state file"
     ;;
 
+  time-budget)
+    # --budget-seconds stops after the generation that spends it (the good-solution stop is
+    # switched off), the run stays resumable and says it was cut short.
+    sed 's/"good_solution_value": [0-9.e-]*/"good_solution_value": 0.0/' "$sample"/*.gac.json >"$work/never.gac.json"
+    "$gac" evolve "$work/never.gac.json" --out "$work/run" --seed 2 --population 16 --generations 100000 \
+      --budget-seconds 1 2>"$work/err" >/dev/null
+    grep -q "the time budget of 1 s is spent" "$work/err" || fail "no budget message: $(cat "$work/err")"
+    generations=$(json_number "$work/run/summary.json" generations)
+    [ "$generations" -ge 1 ] && [ "$generations" -lt 100000 ] || fail "ran $generations generations"
+    grep -q '"interrupted": true' "$work/run/summary.json" || fail "a budget stop is not marked as cut short"
+    "$gac" evolve "$work/never.gac.json" --out "$work/run" --resume --generations $((generations + 1)) --quiet
+    [ "$(json_number "$work/run/summary.json" generations)" = $((generations + 1)) ] || fail "resume after a budget stop"
+    status=0
+    "$gac" evolve "$sample" --out "$work/run2" --budget-seconds -1 2>"$work/err" || status=$?
+    [ "$status" = 2 ] || fail "a negative budget: exit code $status, not 2"
+    ;;
   *) fail "unknown case $case_name" ;;
 esac
 echo "ok: $case_name"

@@ -1,7 +1,7 @@
 # End-to-end tests of `gac evolve` / `gac replay` on the 1dof sample (real physics).
 set(GAC_EVOLVE_TEST ${CMAKE_CURRENT_LIST_DIR}/evolve_cli_test.sh)
 set(GAC_EVOLVE_SAMPLE ${PROJECT_SOURCE_DIR}/samples/1dof)
-foreach(case reaches-goal threads-agree kill-resume interrupt interrupt-twice)
+foreach(case reaches-goal threads-agree kill-resume interrupt interrupt-twice time-budget)
   add_test(NAME evolve_cli_${case} COMMAND bash ${GAC_EVOLVE_TEST} ${case} $<TARGET_FILE:gac> ${GAC_EVOLVE_SAMPLE})
   set_tests_properties(evolve_cli_${case} PROPERTIES LABELS "slow;cli" TIMEOUT 60)
 endforeach()

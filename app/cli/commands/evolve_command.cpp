@@ -5,8 +5,8 @@
 #include <signal.h>
 
 #include <cerrno>
-#include <cstdlib>
 #include <chrono>
+#include <cstdlib>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -37,6 +37,7 @@ struct EvolveOptions {
   std::optional<int> threads;
   std::optional<int> generations;
   std::optional<int> population;
+  std::optional<double> budget_seconds;  // wall clock of this session; the run stops after the generation that spends it
   bool resume = false;
   bool quiet = false;
 };
@@ -121,10 +122,20 @@ int runEvolve(const EvolveOptions& options) {
   const sigset_t stop_signals = blockStopSignals();
   evolution::EvolutionRunner runner(*problem, std::move(runner_options));
   runner.start();
+  const auto started = std::chrono::steady_clock::now();
   bool interrupted = false;
+  bool budget_spent = false;
   while (true) {
     const auto status = runner.status();
     if (status.state == evolution::RunnerState::Finished || status.state == evolution::RunnerState::Failed) break;
+    if (options.budget_seconds && !budget_spent && !interrupted &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >= *options.budget_seconds) {
+      budget_spent = true;
+      runner.requestStop();
+      if (style != ProgressStyle::Quiet)
+        std::cerr << (style == ProgressStyle::Bar ? "\n" : "") << "gac evolve: the time budget of "
+                  << *options.budget_seconds << " s is spent; stopping after the current generation (--resume goes on)\n";
+    }
     timespec timeout{0, 100'000'000};  // 0.1 s
     const int signal = sigtimedwait(&stop_signals, nullptr, &timeout);
     if (signal != SIGINT && signal != SIGTERM) continue;
@@ -157,7 +168,8 @@ int runEvolve(const EvolveOptions& options) {
     return 1;
   }
   auto summary = evolution::writeRunResults(*problem, *project, *snapshot, directory, threads,
-                                            interrupted && snapshot->stats.generation < snapshot->settings.number_of_generations);
+                                            (interrupted || budget_spent) &&
+                                                snapshot->stats.generation < snapshot->settings.number_of_generations);
   printDiagnostics(summary.diagnostics());
   if (!summary) return 1;
   if (!options.quiet) {
@@ -183,6 +195,9 @@ void registerEvolveCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--threads", options->threads, "Worker threads (0 = every core)")->check(CLI::NonNegativeNumber);
   command->add_option("--generations", options->generations, "Number of generations")->check(CLI::PositiveNumber);
   command->add_option("--population", options->population, "Individuals per generation")->check(CLI::PositiveNumber);
+  command->add_option("--budget-seconds", options->budget_seconds,
+                      "Stop after the generation during which this many seconds of wall clock have passed")
+      ->check(CLI::PositiveNumber);
   command->add_flag("--resume", options->resume, "Continue the run in --out from its generation file");
   command->add_flag("--quiet", options->quiet, "No progress output");
   command->callback([options, &context] { context.exit_code = runEvolve(*options); });

@@ -148,6 +148,25 @@ TEST(GaitController, UnobstructedJointFollowsItsPattern) {
   EXPECT_LT(degrees(worst), 1.0);
 }
 
+// A pattern that asks for more than the joint's range is clipped at its limits, so the motor
+// never drives the joint into its stop (which soft limits give way to).
+TEST(GaitController, ThePatternIsClippedAtTheJointLimits) {
+  Project project = test::twoBodyHinge();
+  project.task.time_steps = {3.0};
+  project.task.controller.kind = ControllerKind::Gait;
+  project.structure.hinges[0].limit_low_deg = -10;
+  project.structure.hinges[0].limit_high_deg = 10;
+  project.structure.hinges[0].max_force = 400;
+  project.evolution.ga.gene_ranges.amplitude_deg = {0, 60};
+  project.evolution.ga.gene_ranges.frequency_rad_per_s = {0, 8};
+  const auto model = compile(project);
+  ASSERT_TRUE(model.ok()) << model.diagnostics().toString();
+  const std::vector<double> genome{0.5, 1.0, 0.5, 0.25};  // 60 degrees about the middle of a 20-degree range
+  SimState state(model.value());
+  const SimResult result = simulate(model.value(), genome, state);
+  EXPECT_LT(result.max_joint_limit_violation_deg, 0.01) << result.max_joint_limit_violation_deg;
+}
+
 TEST(GaitController, CompileRejectsBadSettings) {
   Project project = gaitWalker(true);
   project.task.controller.mirrored.push_back({"left_hip", "nothing"});

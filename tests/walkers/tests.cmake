@@ -1,0 +1,21 @@
+# Each walker on a fixed evaluation budget, seeds 1-3 (tests/walkers/walker_check.sh): at
+# least two of three must end upright below the stated final error. Deterministic and slow
+# (labels "slow;walker"; the ASan preset leaves them out: they test results, not memory).
+# name | evaluations per seed | stated final error (%)
+set(GAC_WALKER_CHECKS
+  "3dof|2000|60"
+  "5dof|2000|60"
+  "7dof|2000|60"
+  "quadruped-8dof|2000|60"
+  "11dof|1500|70"
+  "15dof-humanoid|600|80")
+foreach(check ${GAC_WALKER_CHECKS})
+  string(REPLACE "|" ";" check "${check}")
+  list(GET check 0 name)
+  list(GET check 1 evaluations)
+  list(GET check 2 max_error)
+  add_test(NAME walker.${name}
+           COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/walker_check.sh $<TARGET_FILE:gac> ${PROJECT_SOURCE_DIR}/samples/${name}
+                   ${evaluations} ${max_error})
+  set_tests_properties(walker.${name} PROPERTIES LABELS "slow;walker" TIMEOUT 900)
+endforeach()

@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# A walker on a fixed evaluation budget (deterministic, not timed): seeds 1, 2 and 3, fixed
+# in advance, each evolved for EVALUATIONS evaluations with `gac study`; at least two of the
+# three must end below MAX_ERROR % final error while walking upright (no ground contact but
+# the feet, torso within 30 degrees, joint limits within 2 degrees, no blow-up).
+# The stated errors are regression guards measured on main, not the < 1 % goal: see
+# docs/results.md for where the walkers stand.
+# Usage: walker_check.sh GAC SAMPLE_DIR EVALUATIONS MAX_ERROR
+set -euo pipefail
+gac="$(realpath "$1")"
+sample="$2"
+evaluations="$3"
+max_error="$4"
+work="$(mktemp -d)"
+trap 'rm -rf "$work"' EXIT
+
+"$gac" study "$sample" --seeds 3 --first-seed 1 --max-evaluations "$evaluations" --budget-seconds 0 \
+  --threads 2 --out "$work/study" --quiet
+passed=$(jq --argjson max "$max_error" \
+  '[.projects[0].runs[] | select(.walks_upright and .final_error_percent < $max)] | length' "$work/study/results.json")
+jq -r '.projects[0].runs[] | "seed \(.seed): \(.final_error_percent) %, upright \(.walks_upright), tilt \(.worst_tilt_deg), limits \(.max_joint_limit_violation_deg)"' \
+  "$work/study/results.json"
+if [ "$passed" -lt 2 ]; then
+  echo "FAIL: $passed of 3 seeds ended upright below $max_error % after $evaluations evaluations" >&2
+  exit 1
+fi
+echo "ok: $passed of 3 seeds upright below $max_error %"
