@@ -11,6 +11,9 @@ target_link_libraries(gac_bullet INTERFACE BulletDynamics BulletCollision Linear
 find_package(tinyxml2 REQUIRED CONFIG)
 find_package(nlohmann_json 3 REQUIRED CONFIG)
 find_package(CLI11 REQUIRED CONFIG)
+# tinygltf (libtinygltf-dev) is used header-only: core/export/tiny_gltf_implementation.cpp
+# compiles it once, without images (no stb in core).
+find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
 
 if(GAC_BUILD_EDITOR)
   find_package(glfw3 3.3 REQUIRED CONFIG)

@@ -12,6 +12,7 @@ void registerBenchSimCommand(CLI::App& app, CommandContext& context);
 void registerEvolveCommand(CLI::App& app, CommandContext& context);
 void registerReplayCommand(CLI::App& app, CommandContext& context);
 void registerStudyCommand(CLI::App& app, CommandContext& context);
+void registerExportCommand(CLI::App& app, CommandContext& context);
 
 const std::vector<CommandRegistrar>& allCommands() {
   static const std::vector<CommandRegistrar> commands = {
@@ -24,6 +25,7 @@ const std::vector<CommandRegistrar>& allCommands() {
       registerEvolveCommand,
       registerReplayCommand,
       registerStudyCommand,
+      registerExportCommand,
   };
   return commands;
 }

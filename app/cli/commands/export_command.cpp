@@ -1,0 +1,137 @@
+// `gac export SOURCE --out FILE [--format F]`: an animation (a run's best, or a project's
+// genome) as CSV, glTF/GLB or BVH.
+// Every file is written atomically; bad input gets a message and exit code 1.
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "app/cli/command.hpp"
+#include "core/export/animation_files.hpp"
+#include "core/export/animation_recording.hpp"
+#include "core/export/export_format.hpp"
+#include "core/export/export_source.hpp"
+#include "core/util/number_format.hpp"
+
+namespace gac::cli {
+
+namespace {
+
+namespace fs = std::filesystem;
+using exports::ExportFormat;
+
+struct ExportOptions {
+  std::string source;
+  std::string out;
+  std::string format;
+  std::string genome;
+  std::optional<double> fps;
+  std::optional<double> seconds;
+  double unit_scale = 1.0;
+  bool no_ground = false;
+  bool quiet = false;
+};
+
+int fail(const std::string& message) {
+  std::cerr << "gac export: " << message << "\n";
+  return 1;
+}
+
+void printDiagnostics(const Diagnostics& diagnostics) {
+  const std::string text = diagnostics.toString();
+  if (!text.empty()) std::cerr << text;
+}
+
+/// Why `out` cannot be written, or an empty string.
+std::string checkWritable(const fs::path& out) {
+  std::error_code error;
+  if (out.empty()) return "--out is empty";
+  if (fs::is_directory(out, error)) return out.string() + ": is a folder; --out names the file to write";
+  const fs::path folder = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  if (!fs::is_directory(folder, error)) return out.string() + ": the folder " + folder.string() + " does not exist";
+  if (::access(folder.c_str(), W_OK) != 0) return out.string() + ": the folder " + folder.string() + " is not writable";
+  return {};
+}
+
+int runExport(const ExportOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  std::optional<ExportFormat> format;
+  if (!options.format.empty()) {
+    format = exports::parseExportFormat(options.format);
+    if (!format) return fail("unknown format \"" + options.format + "\"; use one of " + exports::exportFormatList());
+  } else {
+    format = exports::exportFormatFromExtension(options.out);
+    if (!format)
+      return fail("cannot tell the format from \"" + options.out + "\"; give --format (one of " +
+                  exports::exportFormatList() + ")");
+  }
+  if (!(options.unit_scale > 0.0 && std::isfinite(options.unit_scale)))
+    return fail("--unit-scale must be a positive number, got " + formatNumber(options.unit_scale));
+  const exports::RecordingOptions recording_options{options.fps, options.seconds};
+  if (std::string problem = exports::checkRecordingOptions(recording_options); !problem.empty()) return fail(problem);
+  if (std::string problem = checkWritable(options.out); !problem.empty()) return fail(problem);
+  const fs::path out = options.out;
+  const std::string format_name(exports::exportFormatName(*format));
+  if (!exports::isAnimationFileFormat(*format)) return fail(format_name + " is not written yet; use csv, gltf, glb or bvh");
+
+  std::optional<fs::path> genome_file;
+  if (!options.genome.empty()) genome_file = fs::path(options.genome);
+  auto source = exports::loadExportSource(options.source, genome_file);
+  printDiagnostics(source.diagnostics());
+  if (!source) return 1;
+  const exports::ExportSource& animation = source.value();
+  const exports::Recording recording = exports::recordAnimation(*animation.problem, animation.genome, recording_options);
+  if (recording.blew_up)
+    std::cerr << "gac export: warning: the physics blew up (" << recording.blow_up_reason
+              << "); the animation stops there\n";
+  const sim::Trajectory& trajectory = recording.trajectory;
+  const sim::Model& model = animation.problem->model();
+  const double simulated = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  exports::AnimationFileOptions file_options;
+  file_options.unit_scale = options.unit_scale;
+  file_options.ground = !options.no_ground;
+  const Diagnostics written = exports::writeAnimationFile(*format, out, animation.project, model, trajectory, file_options);
+  printDiagnostics(written);
+  if (written.hasErrors()) return 1;
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!options.quiet) {
+    std::printf("wrote %s: %s, %zu frames at %s fps (%.3g s of animation) from %s; simulated in %.2f s, %.2f s in all\n",
+                out.string().c_str(), format_name.c_str(), trajectory.frames.size(), formatNumber(trajectory.rate).c_str(),
+                trajectory.frames.empty() ? 0.0 : trajectory.frames.back().time, animation.genome_origin.c_str(),
+                simulated, seconds);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void registerExportCommand(CLI::App& app, CommandContext& context) {
+  auto options = std::make_shared<ExportOptions>();
+  CLI::App* command = app.add_subcommand(
+      "export", "Write an animation as csv, gltf, glb or bvh");
+  command->add_option("SOURCE", options->source,
+                      "run directory (its best genome), or a project (NAME.gac.json, its folder, a thesis folder)")
+      ->required();
+  command->add_option("--out", options->out, "the file to write")->required();
+  command->add_option("--format", options->format,
+                      "one of " + exports::exportFormatList() + " (default: from --out's extension)");
+  command->add_option("--genome", options->genome,
+                      "genome file ({\"genome\": [...]} or a list); default: the run's best, or the project's kept animation");
+  command->add_option("--fps", options->fps, "frames per second (default: the project's playback rate)");
+  command->add_option("--seconds", options->seconds, "seconds of animation (default: the task's duration)");
+  command->add_option("--unit-scale", options->unit_scale,
+                      "multiplies every length in csv, gltf/glb and bvh (default 1: thesis units; see docs/export.md)");
+  command->add_flag("--no-ground", options->no_ground, "leave the ground out (gltf/glb)");
+  command->add_flag("--quiet", options->quiet, "print nothing but problems");
+  command->callback([options, &context] { context.exit_code = runExport(*options); });
+}
+
+}  // namespace gac::cli
