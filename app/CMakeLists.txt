@@ -1,7 +1,11 @@
-# Executables: `gac` (CLI, core only) and `gac-editor`.
+# Executables: `gac` (CLI: core, and the renderer library for video and filmstrips) and `gac-editor`.
 file(GLOB_RECURSE GAC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(gac ${GAC_CLI_SOURCES})
 target_link_libraries(gac PRIVATE gac_core CLI11::CLI11)
+if(TARGET gac_render)
+  target_link_libraries(gac PRIVATE gac_render)
+  target_compile_definitions(gac PRIVATE GAC_WITH_RENDER=1)
+endif()
 gac_set_warnings(gac)
 
 if(GAC_BUILD_EDITOR AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/editor_main.cpp)

@@ -20,6 +20,7 @@ if(GAC_BUILD_EDITOR)
   find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
   pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
   pkg_check_modules(EPOXY REQUIRED IMPORTED_TARGET epoxy)
+  pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)  # stb_image_write, compiled into libstb.so
 endif()
 
 if(GAC_BUILD_TESTS)

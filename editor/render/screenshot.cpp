@@ -1,12 +1,12 @@
 #include "editor/render/screenshot.hpp"
 
 #include <epoxy/gl.h>
-#include <stb_image_write.h>
 
 #include <algorithm>
 #include <vector>
 
 #include "core/io/atomic_write.hpp"
+#include "editor/render/png_file.hpp"
 
 namespace gac::editor {
 
@@ -21,11 +21,8 @@ bool saveFramebufferPng(const std::string& path, int width, int height, std::str
     std::copy_n(pixels.begin() + static_cast<std::ptrdiff_t>(row_bytes * static_cast<std::size_t>(height - 1 - row)),
                 row_bytes, flipped.begin() + static_cast<std::ptrdiff_t>(row_bytes * static_cast<std::size_t>(row)));
   // Encode in memory, then write through core's atomic write (temp file + rename).
-  std::string png;
-  auto append = [](void* target, void* data, int size) {
-    static_cast<std::string*>(target)->append(static_cast<const char*>(data), static_cast<std::size_t>(size));
-  };
-  if (!stbi_write_png_to_func(append, &png, width, height, 3, flipped.data(), static_cast<int>(row_bytes))) {
+  const std::string png = encodePng(flipped.data(), width, height);
+  if (png.empty()) {
     error = "cannot encode screenshot " + path;
     return false;
   }

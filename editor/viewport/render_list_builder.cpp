@@ -8,16 +8,6 @@ namespace gac::editor {
 
 namespace {
 
-MeshInstance instanceOf(const Body& body, Vec3 position, Quat orientation) {
-  MeshInstance instance;
-  instance.mesh = body.shape == BodyShape::Sphere ? MeshKind::Sphere : MeshKind::Box;
-  instance.position = position;
-  instance.orientation = orientation;
-  instance.half_size = body.shape == BodyShape::Sphere ? Vec3{body.radius, body.radius, body.radius} : body.half_extents;
-  instance.colour = {body.colour.r, body.colour.g, body.colour.b, 1.0f};
-  return instance;
-}
-
 void addPoseGhosts(const EditorState& state, RenderList& list) {
   // findPoseTarget hands out pointers into a project; a copy keeps the state const.
   Project project = state.project;
@@ -36,7 +26,7 @@ void addPoseGhosts(const EditorState& state, RenderList& list) {
       list.instances.push_back(marker);
     } else if (auto index = project.structure.findBody(body)) {
       const Body& original = project.structure.bodies[*index];
-      MeshInstance ghost = instanceOf(original, at, quatFromAngleAxis(original.orientation));
+      MeshInstance ghost = bodyInstance(original, at, quatFromAngleAxis(original.orientation));
       ghost.colour.a = active ? 0.55f : 0.38f;
       list.instances.push_back(ghost);
     }
@@ -65,15 +55,14 @@ RenderList buildRenderList(const EditorState& state, const std::vector<BodyPlace
     const Body& body = bodies[i];
     Vec3 position = use_placements ? (*placements)[i].position : body.position;
     Quat orientation = use_placements ? (*placements)[i].orientation : quatFromAngleAxis(body.orientation);
-    MeshInstance instance = instanceOf(body, position, orientation);
+    MeshInstance instance = bodyInstance(body, position, orientation);
     instance.outlined = state.selection.hasBody(i);
     if (state.active_pose.active()) {
       // While a pose is edited, the start pose is dimmed so the targets stand out.
       instance.colour.r *= 0.75f, instance.colour.g *= 0.75f, instance.colour.b *= 0.75f;
     }
     list.instances.push_back(instance);
-    double radius = body.shape == BodyShape::Sphere ? body.radius : std::max(body.half_extents.x, body.half_extents.z);
-    list.shadows.push_back({position, radius});
+    list.shadows.push_back({position, bodyShadowRadius(body)});
   }
   if (state.active_pose.active() && state.show_goals) addPoseGhosts(state, list);
   return list;

@@ -6,15 +6,10 @@
 #include <vector>
 
 #include "editor/editor_state.hpp"
+#include "editor/render/body_instances.hpp"
 #include "editor/render/render_list.hpp"
 
 namespace gac::editor {
-
-/// Where one body is drawn: its position and orientation.
-struct BodyPlacement {
-  Vec3 position;
-  Quat orientation;
-};
 
 /// The frame's render list; `placements`, if given (one per body), override the
 /// bodies' positions from the document.

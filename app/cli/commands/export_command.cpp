@@ -1,5 +1,5 @@
 // `gac export SOURCE --out FILE [--format F]`: an animation (a run's best, or a project's
-// genome) as CSV, glTF/GLB or BVH.
+// genome) as CSV, glTF/GLB, BVH or a filmstrip PNG, or a run's fitness plot PNG.
 // Every file is written atomically; bad input gets a message and exit code 1.
 
 #include <unistd.h>
@@ -18,7 +18,14 @@
 #include "core/export/animation_recording.hpp"
 #include "core/export/export_format.hpp"
 #include "core/export/export_source.hpp"
+#include "core/export/run_plot.hpp"
+#include "core/export/run_plot_input.hpp"
 #include "core/util/number_format.hpp"
+#ifdef GAC_WITH_RENDER
+#include "editor/render/egl_context.hpp"
+#include "editor/render/filmstrip.hpp"
+#include "editor/render/png_file.hpp"
+#endif
 
 namespace gac::cli {
 
@@ -36,6 +43,9 @@ struct ExportOptions {
   std::optional<double> seconds;
   double unit_scale = 1.0;
   bool no_ground = false;
+  std::string size;
+  int frames = 6;
+  bool plot_genes = false;
   bool quiet = false;
 };
 
@@ -47,6 +57,24 @@ int fail(const std::string& message) {
 void printDiagnostics(const Diagnostics& diagnostics) {
   const std::string text = diagnostics.toString();
   if (!text.empty()) std::cerr << text;
+}
+
+/// "WxH" as two positive numbers.
+std::optional<std::pair<int, int>> parseSize(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) return std::nullopt;
+  const auto width = parseInteger(text.substr(0, x));
+  const auto height = parseInteger(text.substr(x + 1));
+  if (!width || !height || *width < 1 || *height < 1 || *width > 16384 || *height > 16384) return std::nullopt;
+  return std::pair<int, int>{static_cast<int>(*width), static_cast<int>(*height)};
+}
+
+std::pair<int, int> defaultSize(ExportFormat format, bool plot_genes) {
+  switch (format) {
+    case ExportFormat::Filmstrip: return {320, 400};
+    case ExportFormat::Plot: return {900, plot_genes ? 1080 : 540};
+    default: return {0, 0};
+  }
 }
 
 /// Why `out` cannot be written, or an empty string.
@@ -76,10 +104,44 @@ int runExport(const ExportOptions& options) {
     return fail("--unit-scale must be a positive number, got " + formatNumber(options.unit_scale));
   const exports::RecordingOptions recording_options{options.fps, options.seconds};
   if (std::string problem = exports::checkRecordingOptions(recording_options); !problem.empty()) return fail(problem);
+  std::pair<int, int> size = defaultSize(*format, options.plot_genes);
+  if (!options.size.empty()) {
+    const auto parsed = parseSize(options.size);
+    if (!parsed) return fail("--size must be WIDTHxHEIGHT in pixels (like 1280x720), got \"" + options.size + "\"");
+    size = *parsed;
+  }
+  if (options.frames < 1 || options.frames > 64) return fail("--frames must be from 1 to 64, got " + std::to_string(options.frames));
   if (std::string problem = checkWritable(options.out); !problem.empty()) return fail(problem);
   const fs::path out = options.out;
   const std::string format_name(exports::exportFormatName(*format));
-  if (!exports::isAnimationFileFormat(*format)) return fail(format_name + " is not written yet; use csv, gltf, glb or bvh");
+
+  if (*format == ExportFormat::Mp4 || *format == ExportFormat::Gif)
+    return fail(format_name + " is not written yet; use csv, gltf, glb, bvh, filmstrip or plot");
+#ifndef GAC_WITH_RENDER
+  if (exports::isRenderedFormat(*format) || *format == ExportFormat::Plot)
+    return fail(format_name + " needs the renderer library; this gac was built without the editor (GAC_BUILD_EDITOR)");
+#endif
+
+  if (*format == ExportFormat::Plot) {
+    auto input = exports::loadRunPlotInput(options.source, options.plot_genes);
+    printDiagnostics(input.diagnostics());
+    if (!input) return 1;
+    exports::RunPlotOptions plot_options;
+    plot_options.width = size.first;
+    plot_options.height = size.second;
+    plot_options.title = input->title;
+    plot_options.genes = input->genes;
+    const exports::RunPlot plot = exports::drawRunPlot(input->log, plot_options);
+#ifdef GAC_WITH_RENDER
+    const Diagnostics written = editor::writePng(out, plot.image);
+    printDiagnostics(written);
+    if (written.hasErrors()) return 1;
+#endif
+    if (!options.quiet)
+      std::cout << "wrote " << out.string() << ": plot of " << input->log.size() << " generations, "
+                << plot.image.width() << "x" << plot.image.height() << "\n";
+    return 0;
+  }
 
   std::optional<fs::path> genome_file;
   if (!options.genome.empty()) genome_file = fs::path(options.genome);
@@ -95,10 +157,26 @@ int runExport(const ExportOptions& options) {
   const sim::Model& model = animation.problem->model();
   const double simulated = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  exports::AnimationFileOptions file_options;
-  file_options.unit_scale = options.unit_scale;
-  file_options.ground = !options.no_ground;
-  const Diagnostics written = exports::writeAnimationFile(*format, out, animation.project, model, trajectory, file_options);
+  Diagnostics written;
+  if (exports::isAnimationFileFormat(*format)) {
+    exports::AnimationFileOptions file_options;
+    file_options.unit_scale = options.unit_scale;
+    file_options.ground = !options.no_ground;
+    written = exports::writeAnimationFile(*format, out, animation.project, model, trajectory, file_options);
+  }
+#ifdef GAC_WITH_RENDER
+  else {
+    std::string error;
+    auto context = editor::EglContext::create(error);
+    if (!context) return fail(error);
+    editor::FilmstripOptions filmstrip;
+    filmstrip.frames = options.frames;
+    filmstrip.frame_width = size.first;
+    filmstrip.frame_height = size.second;
+    filmstrip.ground = !options.no_ground;
+    written = editor::writeFilmstrip(out, animation.project, model, trajectory, filmstrip);
+  }
+#endif
   printDiagnostics(written);
   if (written.hasErrors()) return 1;
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -116,7 +194,7 @@ int runExport(const ExportOptions& options) {
 void registerExportCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<ExportOptions>();
   CLI::App* command = app.add_subcommand(
-      "export", "Write an animation as csv, gltf, glb or bvh");
+      "export", "Write an animation as csv, gltf, glb, bvh or a filmstrip PNG, or a run's fitness plot PNG");
   command->add_option("SOURCE", options->source,
                       "run directory (its best genome), or a project (NAME.gac.json, its folder, a thesis folder)")
       ->required();
@@ -129,7 +207,11 @@ void registerExportCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--seconds", options->seconds, "seconds of animation (default: the task's duration)");
   command->add_option("--unit-scale", options->unit_scale,
                       "multiplies every length in csv, gltf/glb and bvh (default 1: thesis units; see docs/export.md)");
-  command->add_flag("--no-ground", options->no_ground, "leave the ground out (gltf/glb)");
+  command->add_flag("--no-ground", options->no_ground, "leave the ground out (gltf/glb, filmstrip)");
+  command->add_option("--size", options->size,
+                      "WIDTHxHEIGHT pixels: each filmstrip frame (320x400) or the plot (900x540)");
+  command->add_option("--frames", options->frames, "filmstrip: how many frames side by side (default 6)");
+  command->add_flag("--plot-genes", options->plot_genes, "plot: add the mutation probability and genes panels");
   command->add_flag("--quiet", options->quiet, "print nothing but problems");
   command->callback([options, &context] { context.exit_code = runExport(*options); });
 }

@@ -132,6 +132,9 @@ case $case_name in
     err=$("$gac" export "$seven" --genome "$work/seven.genome.json" --out "$work/x.csv" --fps -3 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "bad fps exit $code"
     grep -q -- "--fps must be in (0, 1000]" <<<"$err" || fail "message: $err"
+    err=$("$gac" export "$seven" --genome "$work/seven.genome.json" --out "$work/x.png" --format plot 2>&1 >/dev/null); code=$?
+    [[ $code == 1 ]] || fail "plot of a project exit $code"
+    grep -q "a plot needs a run directory" <<<"$err" || fail "message: $err"
     # A failed export leaves the file it would have replaced as it was, and no temporary file.
     "$gac" export "$seven" --genome "$work/seven.genome.json" --out "$work/keep.csv" --quiet || fail "first export"
     cp "$work/keep.csv" "$work/before.csv"
@@ -159,6 +162,46 @@ case $case_name in
         "$work/$name.csv" 30 >"$work/$name.blender.txt" 2>&1 || fail "$name: $(grep -E 'FAIL|Error' "$work/$name.blender.txt" | head -5)"
       echo "$name: $(grep -E '^(glTF|BVH):' "$work/$name.blender.txt" | tr '\n' ' ')"
     done
+    ;;
+  plot)
+    [[ -n $png_probe ]] || skip "png_probe is not built (GAC_BUILD_EDITOR=OFF)"
+    "$gac" evolve "$samples/1dof" --out "$work/run" --generations 3 --population 4 --threads 1 --quiet >/dev/null \
+      || fail "evolve exit $?"
+    "$gac" export "$work/run" --format plot --out "$work/plot.png" >"$work/out.txt" || fail "plot exit $?"
+    grep -q "^wrote $work/plot.png: plot of 3 generations, 900x540$" "$work/out.txt" || fail "report: $(cat "$work/out.txt")"
+    # The data area (110..870 x 50..480): the best curve's blue and the mean's orange in it,
+    # the y axis black down its left edge, tick labels left of it.
+    "$png_probe" "$work/plot.png" 110 50 870 480 --colour 31 119 180 0 0.002 >/dev/null || fail "no best curve"
+    "$png_probe" "$work/plot.png" 110 50 870 480 --colour 255 127 14 0 0.002 >/dev/null || fail "no mean curve"
+    "$png_probe" "$work/plot.png" 109 60 111 470 --colour 0 0 0 0 0.95 >/dev/null || fail "no y axis"
+    "$png_probe" "$work/plot.png" 40 50 100 480 --colour 0 0 0 0 0.003 >/dev/null || fail "no y tick labels"
+    "$png_probe" "$work/plot.png" 110 482 870 540 --colour 0 0 0 0 0.01 >/dev/null || fail "no x ticks and label"
+    "$png_probe" "$work/plot.png" 110 50 870 480 --absent 44 160 44 0 >/dev/null || fail "mutation curve without --plot-genes"
+    # --plot-genes: a mutation-probability panel (green) and a genes panel (red best genome).
+    "$gac" export "$work/run" --format plot --plot-genes --out "$work/genes.png" --quiet || fail "genes exit $?"
+    "$png_probe" "$work/genes.png" 110 560 870 760 --colour 44 160 44 0 0.002 >/dev/null || fail "no mutation curve"
+    "$png_probe" "$work/genes.png" 110 760 870 1080 --colour 214 39 40 0 0.0002 >/dev/null || fail "no best genes"
+    no_temporaries
+    ;;
+  filmstrip)
+    [[ -n $png_probe ]] || skip "png_probe is not built (GAC_BUILD_EDITOR=OFF)"
+    "$gac" export "$seven" --genome "$work/seven.genome.json" --format filmstrip --frames 4 --size 200x250 \
+      --out "$work/strip.png" --quiet || fail "filmstrip exit $?"
+    out=$("$png_probe" "$work/strip.png" 0 0 812 250) || fail "not 812x250: $out"  # 4 x 200 + 3 gaps of 4
+    for tile in 0 1 2 3; do
+      left=$((tile * 204))
+      # Each frame: the character (not the sky's or the ground's flat colours) in the middle,
+      # a white time label at the top left.
+      "$png_probe" "$work/strip.png" $((left + 60)) 60 $((left + 140)) 200 --not-blank >/dev/null || fail "tile $tile blank"
+      "$png_probe" "$work/strip.png" $((left + 8)) 8 $((left + 120)) 22 --colour 255 255 255 0 0.05 >/dev/null \
+        || fail "tile $tile has no time label"
+      if ((tile > 0)); then
+        "$png_probe" "$work/strip.png" $((left - 4)) 0 "$left" 250 --colour 40 40 44 0 1 >/dev/null || fail "gap $tile"
+      fi
+    done
+    # The torso's blue (0.25, 0.45, 0.8), lit, somewhere in the first frame.
+    "$png_probe" "$work/strip.png" 0 0 200 250 --colour 64 115 204 60 0.005 >/dev/null || fail "no torso colour"
+    no_temporaries
     ;;
   *) fail "unknown case $case_name" ;;
 esac
