@@ -2,7 +2,7 @@
 # End-to-end checks of `gac export`:
 #   check_export.sh GAC_BINARY CASE WORK_DIR SAMPLES_DIR [PNG_PROBE] [TOOLS_DIR]
 # TOOLS_DIR holds gltf_validate.js and blender_check.py. Exit 77 (ctest SKIP) when an
-# outside client a case needs (node and gltf-validator, Blender) is missing.
+# outside client a case needs (node and gltf-validator, Blender, ffprobe) is missing.
 set -u
 gac=$1
 case_name=$2
@@ -20,6 +20,8 @@ skip() { echo "SKIP: $*"; exit 77; }
 genome() { awk -v n="$1" -v s="$2" 'BEGIN { srand(s); printf "{\"genome\": ["; for (i = 0; i < n; i++) printf "%s%.6f", (i ? ", " : ""), rand(); print "]}" }'; }
 genome_length() { "$gac" info "$1" --json | sed -n 's/.*"genome_length": \([0-9]*\).*/\1/p'; }
 no_temporaries() { ! ls "$work"/*.tmp-* >/dev/null 2>&1 || fail "temporary file left behind: $(ls "$work"/*.tmp-*)"; }
+# ffprobe's value of one stream field.
+probe() { ffprobe -v error -count_frames -select_streams v:0 -show_entries "stream=$2" -of default=nw=1:nk=1 "$1"; }
 
 seven="$samples/7dof"
 genome "$(genome_length "$seven")" 7 >"$work/seven.genome.json"
@@ -201,6 +203,41 @@ case $case_name in
     done
     # The torso's blue (0.25, 0.45, 0.8), lit, somewhere in the first frame.
     "$png_probe" "$work/strip.png" 0 0 200 250 --colour 64 115 204 60 0.005 >/dev/null || fail "no torso colour"
+    no_temporaries
+    ;;
+  video)
+    command -v ffprobe >/dev/null || skip "ffprobe is not installed"
+    "$gac" export "$seven" --genome "$work/seven.genome.json" --out "$work/walk.mp4" --seconds 2 --size 320x240 \
+      >"$work/out.txt" 2>"$work/err.txt" || fail "mp4 exit $?: $(cat "$work/err.txt")"
+    [[ $(probe "$work/walk.mp4" codec_name) == h264 ]] || fail "mp4 codec $(probe "$work/walk.mp4" codec_name)"
+    [[ $(probe "$work/walk.mp4" pix_fmt) == yuv420p ]] || fail "mp4 pixel format"
+    [[ $(probe "$work/walk.mp4" width)x$(probe "$work/walk.mp4" height) == 320x240 ]] || fail "mp4 size"
+    [[ $(probe "$work/walk.mp4" nb_read_frames) == 121 ]] || fail "mp4 frames $(probe "$work/walk.mp4" nb_read_frames)"
+    [[ $(probe "$work/walk.mp4" r_frame_rate) == 60/1 ]] || fail "mp4 rate $(probe "$work/walk.mp4" r_frame_rate)"
+    grep -q "rendered 121/121 frames" "$work/err.txt" || fail "progress lines: $(cat "$work/err.txt")"
+    # GIF: without --fps the playback rate 60 becomes 50 (GIF delays are whole hundredths).
+    "$gac" export "$seven" --genome "$work/seven.genome.json" --out "$work/walk.gif" --seconds 1 --size 160x120 --quiet \
+      || fail "gif exit $?"
+    [[ $(probe "$work/walk.gif" codec_name) == gif ]] || fail "gif codec"
+    [[ $(probe "$work/walk.gif" width)x$(probe "$work/walk.gif" height) == 160x120 ]] || fail "gif size"
+    [[ $(probe "$work/walk.gif" nb_read_frames) == 51 ]] || fail "gif frames $(probe "$work/walk.gif" nb_read_frames)"
+    # On a terminal the progress is a bar redrawn in place on stderr.
+    if command -v script >/dev/null; then
+      script -qec "'$gac' export '$seven' --genome '$work/seven.genome.json' --out '$work/tty.mp4' --seconds 0.5 --size 64x48" \
+        /dev/null >"$work/tty.txt" 2>&1 || fail "export on a terminal: $(cat "$work/tty.txt")"
+      grep -q '\[##############################\] 31/31 frames' "$work/tty.txt" || fail "no progress bar: $(cat -v "$work/tty.txt")"
+    fi
+    # Problems: an odd size for H.264, ffmpeg missing, ffmpeg failing; no file, no leftovers.
+    err=$("$gac" export "$seven" --genome "$work/seven.genome.json" --out "$work/odd.mp4" --size 321x240 2>&1 >/dev/null); code=$?
+    [[ $code == 1 ]] || fail "odd size exit $code"
+    grep -q "needs an even width and height" <<<"$err" || fail "message: $err"
+    err=$("$gac" export "$seven" --genome "$work/seven.genome.json" --out "$work/none.mp4" --ffmpeg /nonexistent/ffmpeg 2>&1 >/dev/null); code=$?
+    [[ $code == 1 ]] || fail "missing ffmpeg exit $code"
+    grep -q 'ffmpeg ("/nonexistent/ffmpeg") was not found' <<<"$err" || fail "message: $err"
+    err=$("$gac" export "$seven" --genome "$work/seven.genome.json" --out "$work/false.mp4" --size 64x48 --ffmpeg /bin/false 2>&1 >/dev/null); code=$?
+    [[ $code == 1 ]] || fail "failing ffmpeg exit $code"
+    grep -q "ffmpeg failed" <<<"$err" || fail "message: $err"
+    ls "$work"/odd.mp4 "$work"/none.mp4 "$work"/false.mp4 >/dev/null 2>&1 && fail "a failed export wrote a file"
     no_temporaries
     ;;
   *) fail "unknown case $case_name" ;;

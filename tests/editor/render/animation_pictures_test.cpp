@@ -1,9 +1,12 @@
-// Filmstrips drawn offscreen by the editor's renderer (EGL surfaceless).
+// Filmstrips and video drawn offscreen by the editor's renderer (EGL surfaceless).
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <memory>
 
+#include "core/export/video_encoder.hpp"
+#include "editor/render/animation_video.hpp"
 #include "editor/render/egl_context.hpp"
 #include "editor/render/filmstrip.hpp"
 #include "tests/core/export/export_test_helpers.hpp"
@@ -11,6 +14,8 @@
 
 namespace gac::editor {
 namespace {
+
+namespace fs = std::filesystem;
 
 class AnimationPictures : public ::testing::Test {
  protected:
@@ -74,6 +79,39 @@ TEST_F(AnimationPictures, FilmstripFramesSpanTheAnimation) {
   FilmstripOptions too_many;
   too_many.frames = 65;
   EXPECT_FALSE(renderFilmstrip(animation.project, animation.model(), animation.trajectory(), too_many));
+}
+
+TEST_F(AnimationPictures, VideoReportsProgressAndCancelLeavesNoFile) {
+  if (!exports::findProgram("ffmpeg")) GTEST_SKIP() << "ffmpeg is not installed";
+  const auto animation = redWalker();
+  const fs::path folder = fs::path(::testing::TempDir()) / "gac-animation-video";
+  fs::remove_all(folder);
+  fs::create_directories(folder);
+  AnimationVideoOptions options;
+  options.video.width = 64;
+  options.video.height = 48;
+  int calls = 0, last_total = 0;
+  options.progress = [&](int done, int total) {
+    ++calls;
+    last_total = total;
+    EXPECT_EQ(done, calls);
+    return true;
+  };
+  const Diagnostics written = writeAnimationVideo(folder / "walk.mp4", animation.project, animation.model(),
+                                                  animation.trajectory(), options);
+  ASSERT_FALSE(written.hasErrors()) << written.toString();
+  EXPECT_EQ(calls, 61);  // 2 s at 30 fps and t = 0
+  EXPECT_EQ(last_total, 61);
+  EXPECT_GT(fs::file_size(folder / "walk.mp4"), 1000u);
+
+  options.progress = [](int done, int) { return done < 5; };  // Cancel after five frames
+  const Diagnostics cancelled = writeAnimationVideo(folder / "cancelled.mp4", animation.project, animation.model(),
+                                                    animation.trajectory(), options);
+  EXPECT_TRUE(cancelled.hasErrors());
+  EXPECT_NE(cancelled.toString().find("cancelled"), std::string::npos);
+  std::vector<std::string> left;
+  for (const auto& entry : fs::directory_iterator(folder)) left.push_back(entry.path().filename().string());
+  EXPECT_EQ(left, (std::vector<std::string>{"walk.mp4"}));  // no temporary file, no cancelled.mp4
 }
 
 }  // namespace
