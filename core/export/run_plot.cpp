@@ -38,14 +38,15 @@ struct Series {
 /// Grid, ticks and labels of one panel.
 void drawAxes(RgbImage& image, PlotFrame& frame, const std::string& x_label, const std::string& y_label,
               bool integer_x) {
-  std::vector<double> x_ticks = niceTicks(frame.x_min, frame.x_max);
+  // About one tick per 70 pixels across and 45 up, so labels never crowd a small panel.
+  std::vector<double> x_ticks = niceTicks(frame.x_min, frame.x_max, std::clamp((frame.right - frame.left) / 70, 2, 10));
   if (integer_x) {
     std::vector<double> whole;
     for (double t : x_ticks)
       if (std::abs(t - std::round(t)) < 1e-9) whole.push_back(std::round(t));
     x_ticks = whole;
   }
-  const std::vector<double> y_ticks = niceTicks(frame.y_min, frame.y_max);
+  const std::vector<double> y_ticks = niceTicks(frame.y_min, frame.y_max, std::clamp((frame.bottom - frame.top) / 45, 2, 6));
   const double x_step = x_ticks.size() > 1 ? x_ticks[1] - x_ticks[0] : 1.0;
   const double y_step = y_ticks.size() > 1 ? y_ticks[1] - y_ticks[0] : 1.0;
   for (double t : y_ticks) {
@@ -82,15 +83,15 @@ void drawSeries(RgbImage& image, const PlotFrame& frame, const Series& series) {
   if (series.x.size() == 1) image.drawDot(frame.px(series.x[0]), frame.py(series.y[0]), series.colour, 7);
 }
 
+/// The legend in a row above the data area's right end, so it never hides data.
 void drawLegend(RgbImage& image, const PlotFrame& frame, const std::vector<Series>& series) {
-  int widest = 0;
-  for (const Series& s : series) widest = std::max(widest, textWidth(s.label, kTextScale));
-  const int x = frame.right - widest - 50;
-  int y = frame.top + 10;
-  for (const Series& s : series) {
-    image.fillRect(x, y + 5, x + 30, y + 8, s.colour);
-    image.drawText(x + 38, y, s.label, PlotColours::kAxis, kTextScale);
-    y += textHeight(kTextScale) + 8;
+  int x = frame.right;
+  const int y = frame.top - textHeight(kTextScale) - 8;
+  for (auto s = series.rbegin(); s != series.rend(); ++s) {
+    x -= textWidth(s->label, kTextScale);
+    image.drawText(x, y, s->label, PlotColours::kAxis, kTextScale);
+    image.fillRect(x - 38, y + 5, x - 8, y + 8, s->colour);
+    x -= 38 + 24;
   }
 }
 
@@ -99,7 +100,7 @@ PlotFrame panelFrame(int width, int top, int bottom) {
   PlotFrame frame;
   frame.left = 110;
   frame.right = width - 30;
-  frame.top = top + 16;
+  frame.top = top + 30;  // room for the legend
   frame.bottom = bottom - 60;
   return frame;
 }

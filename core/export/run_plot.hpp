@@ -56,7 +56,8 @@ struct RunPlot {
 /// Draws the plot of `log` (at least one generation).
 RunPlot drawRunPlot(const std::vector<RunLogRow>& log, const RunPlotOptions& options);
 
-/// Tick positions covering [low, high] at a round step (1, 2 or 5 times a power of ten).
+/// Tick positions covering [low, high] at a round step (1, 2 or 5 times a power of ten),
+/// about `target_count` of them.
 std::vector<double> niceTicks(double low, double high, int target_count = 5);
 
 }  // namespace gac::exports

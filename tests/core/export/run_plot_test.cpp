@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace gac::exports {
@@ -69,12 +70,12 @@ TEST(RunPlot, HasAxesTicksAndLabels) {
   for (int x = frame.left; x < frame.right; x += 7) EXPECT_EQ(plot.image.at(x, frame.bottom), black) << x;
   // Tick marks and their labels: black pixels left of the y axis at each tick, and below
   // the x axis at each generation tick.
-  for (double t : niceTicks(frame.y_min, frame.y_max)) {
+  for (double t : niceTicks(frame.y_min, frame.y_max, std::clamp((frame.bottom - frame.top) / 45, 2, 6))) {
     const int y = static_cast<int>(std::lround(frame.py(t)));
     EXPECT_EQ(plot.image.at(frame.left - 4, y), black) << "y tick " << t;
     EXPECT_GT(countColour(plot.image, frame.left - 80, y - 8, frame.left - 8, y + 8, black), 10) << "y label " << t;
   }
-  for (double t : niceTicks(frame.x_min, frame.x_max)) {
+  for (double t : niceTicks(frame.x_min, frame.x_max, std::clamp((frame.right - frame.left) / 70, 2, 10))) {
     const int x = static_cast<int>(std::lround(frame.px(t)));
     EXPECT_EQ(plot.image.at(x, frame.bottom + 4), black) << "x tick " << t;
     EXPECT_GT(countColour(plot.image, x - 20, frame.bottom + 9, x + 20, frame.bottom + 26, black), 10) << "x label " << t;
@@ -82,9 +83,10 @@ TEST(RunPlot, HasAxesTicksAndLabels) {
   // The x axis label under the ticks and the y axis label, written upwards at the left.
   EXPECT_GT(countColour(plot.image, frame.left, frame.bottom + 28, frame.right, plot.image.height(), black), 100);
   EXPECT_GT(countColour(plot.image, 0, frame.top, 30, frame.bottom, black), 100);
-  // The legend: a stroke of each curve's colour near the top right.
-  EXPECT_GT(countColour(plot.image, frame.right - 260, frame.top, frame.right, frame.top + 60, PlotColours::kBest), 60);
-  EXPECT_GT(countColour(plot.image, frame.right - 260, frame.top, frame.right, frame.top + 60, PlotColours::kMean), 60);
+  // The legend above the data area's right end: a stroke of each curve's colour and its label.
+  EXPECT_GT(countColour(plot.image, frame.right - 260, frame.top - 30, frame.right, frame.top, PlotColours::kBest), 60);
+  EXPECT_GT(countColour(plot.image, frame.right - 260, frame.top - 30, frame.right, frame.top, PlotColours::kMean), 60);
+  EXPECT_GT(countColour(plot.image, frame.right - 260, frame.top - 30, frame.right, frame.top, black), 60);
 }
 
 TEST(RunPlot, GenesOptionAddsMutationAndGenePanels) {
@@ -112,6 +114,19 @@ TEST(RunPlot, GenesOptionAddsMutationAndGenePanels) {
   }
   // The title sits above the first panel.
   EXPECT_GT(countColour(plot.image, 0, 0, plot.image.width(), plot.fitness.top - 4, PlotColours::kAxis), 50);
+}
+
+TEST(RunPlot, SmallPanelsKeepTheirTickLabelsApart) {
+  RunPlotOptions options;
+  options.height = 700;  // a mutation panel of about 110 pixels
+  options.genes = GenesPanelData{{{0.5}}, {0.5}};
+  const RunPlot plot = drawRunPlot(sampleLog(), options);
+  ASSERT_TRUE(plot.mutation.has_value());
+  const PlotFrame& frame = *plot.mutation;
+  const std::vector<double> ticks = niceTicks(frame.y_min, frame.y_max, std::clamp((frame.bottom - frame.top) / 45, 2, 6));
+  ASSERT_GE(ticks.size(), 2u);
+  // Neighbouring labels (14 pixels tall) are at least 20 pixels apart.
+  EXPECT_GE(frame.py(ticks[0]) - frame.py(ticks[1]), 20.0);
 }
 
 TEST(RunPlot, OneGenerationAndFlatCurvesStillHaveRanges) {
