@@ -18,6 +18,7 @@
 
 namespace gac::editor {
 
+class AnimationExportJob;
 class EvolutionWorkspace;
 class StructureDebugSession;
 
@@ -37,6 +38,7 @@ struct FileDialogState {
   std::string directory;       // the folder being listed
   std::string file_name;       // typed or picked name
   std::string replace_path;    // Save As onto this existing file waits for "Replace?"
+  int export_choice = 0;       // Export animation: index into animationExportChoices()
 };
 
 /// What to do once the unsaved-changes prompt is answered with Save or Discard.
@@ -98,6 +100,8 @@ struct EditorState {
   UserPaths user_paths;
   bool scripted = false;          // driven by --script/--frames: no ini, fixed time step
   std::vector<std::string> recent_files;  // most recent first
+  std::string export_folder;              // where Export animation... opens (the last export's folder)
+  std::shared_ptr<AnimationExportJob> export_job;  // a video export in progress
   std::string status_message;
   double status_message_time = 0.0;  // seconds of application time it was set at
   std::string error_message;         // shown in a modal until dismissed

@@ -19,6 +19,8 @@
 #include "editor/debug/structure_debug.hpp"
 #include "core/io/atomic_write.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
+#include "editor/export/export_actions.hpp"
+#include "editor/export/export_folder.hpp"
 #include "editor/files/autosave.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/files/recent_files.hpp"
@@ -121,6 +123,7 @@ int runEditor(const EditorOptions& options) {
   // GL objects must go before the context that owns them: the renderer before the platform.
   auto renderer = std::make_unique<SceneRenderer>();
   auto shut_down = [&] {
+    cancelAnimationExport(state);  // its GL objects go while the context is there
     if (std::string problem = saveIniSettingsIfWanted(ini_path, true); !problem.empty())
       std::cerr << "gac-editor: the window layout was not kept: " << problem;
     renderer.reset();
@@ -135,6 +138,7 @@ int runEditor(const EditorOptions& options) {
   }
 
   loadRecentFiles(state);
+  loadExportFolder(state);
   newDocument(state);
   if (!options.project_path.empty() && !openDocument(state, options.project_path)) {
     std::cerr << "gac-editor: " << state.error_message << "\n";
@@ -185,6 +189,7 @@ int runEditor(const EditorOptions& options) {
     ImGui::NewFrame();
     drawEditor(state);
     ImGui::Render();
+    stepAnimationExport(state);  // a video export's next frames, offscreen in this GL context
 
     platform->bindFramebuffer();
     int fb_width = platform->framebufferWidth(), fb_height = platform->framebufferHeight();

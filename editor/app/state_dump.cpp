@@ -61,6 +61,10 @@ void writeFiles(JsonWriter& json, const EditorState& state) {
   for (const std::string& path : state.recent_files) json.value(nullptr, path);
   json.endArray();
   json.value("error_message", state.error_message);
+  json.value("export_folder", state.export_folder);
+  json.value("export_running", state.export_job != nullptr);
+  json.value("file_dialog_directory", state.file_dialog.directory);
+  json.value("file_dialog_file_name", state.file_dialog.file_name);
   json.value("recovery_offered", state.recovery.path);
   json.value("quit_requested", state.quit_confirmed);
   json.beginObject("layout");

@@ -7,7 +7,6 @@
 #include "core/evolution/run_session.hpp"
 #include "core/io/project_files.hpp"
 #include "core/io/run_files.hpp"
-#include "core/io/trajectory_file.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/evolution/evolution_workspace.hpp"
 
@@ -110,21 +109,6 @@ void keepShownAnimationAction(EditorState& state) {
   state.project.evolution.animation_genome = genome;
   state.noteEdit("Keep the shown animation");
   state.setStatus("The shown animation is kept in the document (saved with it)");
-}
-
-bool exportAnimationAction(EditorState& state, const std::string& path) {
-  const auto& trajectory = evolutionWorkspace(state).shownTrajectory();
-  if (!trajectory) {
-    state.error_message = "No animation is shown to export: start an evolution or open a run first.";
-    return false;
-  }
-  const Diagnostics written = io::saveTrajectory(path, *trajectory);
-  if (written.hasErrors()) {
-    state.error_message = "Cannot export the animation:\n" + written.toString();
-    return false;
-  }
-  state.setStatus("Exported the shown animation to " + path);
-  return true;
 }
 
 bool openRunAction(EditorState& state, const std::string& path) {

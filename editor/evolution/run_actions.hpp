@@ -1,7 +1,7 @@
 #pragma once
 // What the user does with evolution results: where a run's directory goes (next to the
 // document by default), continuing a run, keeping the shown animation in the document,
-// opening a run directory and exporting the shown animation as a trajectory file.
+// and opening a run directory (exporting the shown animation: editor/export/export_actions.hpp).
 
 #include <string>
 
@@ -21,8 +21,6 @@ void continueRunAction(EditorState& state);
 bool canContinueRun(EditorState& state);
 /// Stores the shown individual's genome in the document (undoable, saved with it).
 void keepShownAnimationAction(EditorState& state);
-/// Writes the shown animation as a trajectory file (`gac simulate --trajectory` format).
-bool exportAnimationAction(EditorState& state, const std::string& path);
 /// Plays the best genome of a run directory made from the open document's character and
 /// task; Continue then resumes that run. False (with state.error_message) otherwise.
 bool openRunAction(EditorState& state, const std::string& directory);

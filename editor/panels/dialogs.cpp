@@ -10,6 +10,8 @@
 
 #include "core/io/project_files.hpp"
 #include "editor/evolution/run_actions.hpp"
+#include "editor/export/animation_export_job.hpp"
+#include "editor/export/export_actions.hpp"
 #include "editor/files/autosave.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/gui/widgets.hpp"
@@ -27,9 +29,33 @@ const char* dialogTitle(FileDialogState::Purpose purpose) {
     case FileDialogState::Purpose::SaveAs: return "Save project as###FileDialog";
     case FileDialogState::Purpose::ImportFolder: return "Import thesis folder###FileDialog";
     case FileDialogState::Purpose::OpenRun: return "Open run directory###FileDialog";
-    case FileDialogState::Purpose::ExportAnimation: return "Export animation (trajectory JSON)###FileDialog";
+    case FileDialogState::Purpose::ExportAnimation: return "Export animation###FileDialog";
   }
   return "###FileDialog";
+}
+
+/// True for the files Export animation... writes (so the user sees what is already there).
+bool isExportFile(const fs::path& path) {
+  const std::string extension = path.extension().string();
+  return extension == ".json" || extension == ".png" || exports::exportFormatFromExtension(path).has_value();
+}
+
+/// The export dialog's formats, one radio button each: picking one changes the file's extension.
+void drawExportFormats(FileDialogState& dialog) {
+  const auto& choices = animationExportChoices();
+  ImGui::TextUnformatted("Format:");
+  for (std::size_t i = 0; i < choices.size(); ++i) {
+    // Files in the first row, pictures and video in the second, under the first button.
+    if (i == 5) ImGui::Dummy(ImVec2(0.0f, 0.0f));
+    if (i == 0 || i == 5) ImGui::SameLine(70.0f);
+    else ImGui::SameLine();
+    if (gui::radioButton(animationExportLabel(choices[i]), dialog.export_choice == static_cast<int>(i))) {
+      dialog.export_choice = static_cast<int>(i);
+      const bool plot = choices[i] == exports::ExportFormat::Plot;
+      dialog.file_name = withExportExtension(dialog.file_name.empty() ? (plot ? "fitness" : "animation") : dialog.file_name,
+                                             choices[i]);
+    }
+  }
 }
 
 /// True for folders holding the thesis' Structure.xml.
@@ -112,8 +138,9 @@ void drawFileDialog(EditorState& state) {
   bool export_animation = dialog.purpose == FileDialogState::Purpose::ExportAnimation;
   ImGui::TextDisabled(import ? "Folders with Structure.xml are thesis folders"
                       : run  ? "Run directories hold best.genome.json"
-                      : export_animation ? "Trajectory files end in .json"
+                      : export_animation ? "The file's extension picks the format too (.png: the filmstrip, or the plot if chosen)"
                                          : "Project files end in .gac.json");
+  if (export_animation) drawExportFormats(dialog);
 
   ImGui::BeginChild("##entries", ImVec2(0, -ImGui::GetFrameHeightWithSpacing() * 2.2f), true);
   std::vector<fs::directory_entry> entries;
@@ -128,7 +155,7 @@ void drawFileDialog(EditorState& state) {
     std::string name = entry.path().filename().string();
     if (name.empty() || name[0] == '.') continue;
     bool folder = entry.is_directory(error);
-    if (!folder && (run || !(export_animation ? entry.path().extension() == ".json" : io::isProjectJsonPath(entry.path()))))
+    if (!folder && (run || !(export_animation ? isExportFile(entry.path()) : io::isProjectJsonPath(entry.path()))))
       continue;
     bool run_folder = folder && fs::is_regular_file(entry.path() / "best.genome.json", error);
     std::string label = (folder ? "[dir] " : "      ") + name + (folder && isThesisFolder(entry.path()) ? "   (thesis)" : "") +
@@ -292,8 +319,31 @@ void drawAbout(EditorState& state) {
 
 }  // namespace
 
+/// A video export in progress: its frames so far and Cancel.
+void drawExportProgress(EditorState& state) {
+  if (state.export_job && !ImGui::IsPopupOpen("Exporting animation")) ImGui::OpenPopup("Exporting animation");
+  if (!ImGui::BeginPopupModal("Exporting animation", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) return;
+  if (!state.export_job) {
+    ImGui::CloseCurrentPopup();
+    ImGui::EndPopup();
+    return;
+  }
+  const AnimationExportJob& job = *state.export_job;
+  ImGui::Text("Writing %s", job.path().filename().string().c_str());
+  const int total = std::max(job.framesTotal(), 1);
+  const std::string overlay = std::to_string(job.framesDone()) + " / " + std::to_string(job.framesTotal()) + " frames";
+  ImGui::ProgressBar(static_cast<float>(job.framesDone()) / static_cast<float>(total), ImVec2(320, 0), overlay.c_str());
+  gui::recordLastItem("Export progress");
+  if (gui::button("Cancel export", ImVec2(140, 0))) {
+    cancelAnimationExport(state);
+    ImGui::CloseCurrentPopup();
+  }
+  ImGui::EndPopup();
+}
+
 void drawDialogs(EditorState& state) {
   drawFileDialog(state);
+  drawExportProgress(state);
   drawUnsavedPrompt(state);
   drawRecoveryOffer(state);
   drawErrorMessage(state);

@@ -9,6 +9,7 @@
 
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/evolution/run_actions.hpp"
+#include "editor/export/export_actions.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/gui/widgets.hpp"
 #include "editor/panels/evolution_tabs.hpp"
@@ -94,10 +95,9 @@ void drawResultButtons(EditorState& state, EvolutionWorkspace& workspace) {
   if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
     ImGui::SetTooltip("Keep the shown animation in the document: saved with it and played when it is opened");
   ImGui::SameLine();
-  if (buttonIf("Export animation...", workspace.shownTrajectory() != nullptr)) {
-    openFileDialog(state, FileDialogState::Purpose::ExportAnimation);
-    state.file_dialog.file_name = "animation.trajectory.json";
-  }
+  if (buttonIf("Export animation...", workspace.shownTrajectory() != nullptr)) openExportDialog(state);
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("Write the shown animation as a trajectory, CSV, glTF, GLB, BVH, MP4, GIF or filmstrip, or the run's plot");
   ImGui::SameLine();
   if (buttonIf("Open run...", workspace.canStart())) openFileDialog(state, FileDialogState::Purpose::OpenRun);
   const auto& kept = state.project.evolution.animation_genome;
