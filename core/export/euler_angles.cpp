@@ -16,7 +16,14 @@ double nearestTurn(double angle, double reference) {
 
 }  // namespace
 
-EulerZxy eulerZxyFromQuat(const sim::Quat& q, const EulerZxy& near) {
+EulerZxy eulerZxyFromQuat(const sim::Quat& unnormalised, const EulerZxy& near) {
+  // Normalised first: simulated (float) quaternions are off unit length by up to ~1e-7,
+  // which near x = +-90 degrees would push sin x past 1 and clamp away a real angle.
+  const double norm = std::sqrt(unnormalised.x * unnormalised.x + unnormalised.y * unnormalised.y +
+                                unnormalised.z * unnormalised.z + unnormalised.w * unnormalised.w);
+  const sim::Quat q = norm > 0.0 ? sim::Quat{unnormalised.x / norm, unnormalised.y / norm, unnormalised.z / norm,
+                                             unnormalised.w / norm}
+                                 : sim::Quat{};
   // Rotation matrix entries m[row][column] of the unit quaternion.
   const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
@@ -27,8 +34,11 @@ EulerZxy eulerZxyFromQuat(const sim::Quat& q, const EulerZxy& near) {
   // Rz Rx Ry has m21 = sin x, m01 = -sin z cos x, m11 = cos z cos x, m20 = -cos x sin y, m22 = cos x cos y.
   EulerZxy angles;
   const double sx = std::clamp(m21, -1.0, 1.0);
-  angles.x = sim::degrees(std::asin(sx));
-  if (std::abs(sx) < 1.0 - 1e-12) {
+  // atan2 of sin x and cos x (from the other entries of the row and column) stays exact
+  // near +-90 degrees, where asin alone loses half the digits.
+  const double cx = std::hypot(m01, m11);
+  angles.x = sim::degrees(std::atan2(sx, cx));
+  if (cx > 1e-12) {
     angles.z = sim::degrees(std::atan2(-m01, m11));
     angles.y = sim::degrees(std::atan2(-m20, m22));
   } else {

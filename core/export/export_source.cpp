@@ -6,6 +6,7 @@
 #include "core/evolution/run_session.hpp"
 #include "core/io/project_files.hpp"
 #include "core/io/simulation_report.hpp"
+#include "core/model/genome_layout.hpp"
 
 namespace gac::exports {
 
@@ -38,8 +39,8 @@ Result<ExportSource> makeExportSource(Project project, std::vector<double> genom
   if (genome.size() != problem.value()->dimension()) {
     diagnostics.error({genome_origin, 0, "/genome"}, "has " + std::to_string(genome.size()) +
                                                          " genes; the project needs " +
-                                                         std::to_string(problem.value()->dimension()) +
-                                                         " (controlled joints x 3 x time steps)");
+                                                         std::to_string(problem.value()->dimension()) + " (" +
+                                                         describeGenomeLength(project.task) + ")");
     return SourceResult::failure(diagnostics);
   }
   ExportSource source;

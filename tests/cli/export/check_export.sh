@@ -143,7 +143,7 @@ case $case_name in
     echo '[0.5]' >"$work/short.json"
     err=$("$gac" export "$seven" --genome "$work/short.json" --out "$work/keep.csv" 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "short genome exit $code"
-    grep -q "short.json:0: /genome: has 1 genes; the project needs 21" <<<"$err" || fail "message: $err"
+    grep -q "short.json:0: /genome: has 1 genes; the project needs $(genome_length "$seven") (" <<<"$err" || fail "message: $err"
     cmp -s "$work/keep.csv" "$work/before.csv" || fail "a failed export changed the file"
     ls "$work"/x.* >/dev/null 2>&1 && fail "a failed export wrote $(ls "$work"/x.*)"
     no_temporaries

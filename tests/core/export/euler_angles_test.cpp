@@ -27,6 +27,30 @@ TEST(EulerAngles, RandomRotationsRoundTrip) {
   }
 }
 
+TEST(EulerAngles, AnyPreviousAnglesGiveTheSameRotation) {
+  std::mt19937 engine(8);
+  std::normal_distribution<double> normal;
+  std::uniform_real_distribution<double> degrees(-400.0, 400.0);
+  for (int i = 0; i < 5000; ++i) {
+    sim::Quat q{normal(engine), normal(engine), normal(engine), normal(engine)};
+    const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
+    q = {q.x / n, q.y / n, q.z / n, q.w / n};
+    const EulerZxy near{degrees(engine), degrees(engine), degrees(engine)};
+    EXPECT_LT(turnBetween(q, quatFromEulerZxy(eulerZxyFromQuat(q, near))), 1e-9) << i;
+  }
+}
+
+TEST(EulerAngles, QuaternionsOffUnitLengthNearNinetyDegrees) {
+  // A float quaternion 3e-7 off unit length, turned just past x = -90 degrees (a hip swung
+  // forward): its angles are still the rotation's, not clamped to -90.
+  for (double x : {-90.03, -89.97, 90.02}) {
+    sim::Quat q = sim::quatFromAxisAngle({1, 0, 0}, sim::radians(x));
+    const double scale = 1.0 + 3e-7;
+    const sim::Quat off{q.x * scale, q.y * scale, q.z * scale, q.w * scale};
+    EXPECT_LT(turnBetween(q, quatFromEulerZxy(eulerZxyFromQuat(off, {0.0, x, 0.0}))), 1e-9) << x;
+  }
+}
+
 TEST(EulerAngles, SingleAxesComeOutOnTheirChannel) {
   const EulerZxy z = eulerZxyFromQuat(sim::quatFromAxisAngle({0, 0, 1}, sim::radians(30)));
   EXPECT_NEAR(z.z, 30.0, 1e-9);
