@@ -65,6 +65,13 @@ struct PanelSizes {
   float timeline_height = 0.0f;
 };
 
+/// Where the viewport drew the gizmo this frame (window pixels), for scripts that drag it.
+struct GizmoScreen {
+  bool shown = false;
+  Vec3 origin;      // x, y (z unused)
+  Vec3 handles[3];  // the tip of the x, y and z handle (move, resize), or a ring point (rotate)
+};
+
 struct EditorState {
   // --- the document ---
   Project project;
@@ -82,6 +89,8 @@ struct EditorState {
   PixelRect viewport_rect;        // where the 3-D view is this frame (window pixels)
   ViewportDrag viewport_drag;     // a drag in the viewport in progress (defers the undo entry)
   bool snap = false;              // gizmo drags snap (0.1 units, 15 degrees); Ctrl toggles while dragging
+  GizmoScreen gizmo_screen;       // filled by the viewport
+  bool resize_about_centre = false;  // resizing keeps the centre; otherwise a body on the ground keeps its bottom there
 
   // --- panels ---
   bool show_toolbar = true;

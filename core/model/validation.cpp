@@ -8,6 +8,7 @@
 #include <set>
 #include <vector>
 
+#include "core/model/start_overlap.hpp"
 #include "core/util/json_pointer.hpp"
 #include "core/util/number_format.hpp"
 
@@ -47,6 +48,7 @@ class ProjectValidator {
   Diagnostics run() {
     checkBodies();
     checkJoints();
+    checkStartOverlaps();
     checkTask();
     checkEvolution();
     checkScene();
@@ -207,6 +209,25 @@ class ProjectValidator {
       if (!joint.name.empty() && !names.insert(joint.name).second)
         error(path + "/name", joint.source, "duplicate joint name " + quoted(joint.name));
       joinBodies(what, joint.body0, joint.body1, path, joint.source);
+    }
+  }
+
+  /// Warnings, not errors: the project still opens and runs, but the physics throws such a body.
+  void checkStartOverlaps() {
+    const auto& bodies = project_.structure.bodies;
+    for (const StartOverlap& overlap : findStartOverlaps(project_)) {
+      const Body& body = bodies[overlap.body];
+      const std::string path = indexed("/structure/bodies", overlap.body) + "/position";
+      const std::string what = "body " + quoted(body.name);
+      const std::string depth = formatNumber(std::round(overlap.depth * 1000.0) / 1000.0);
+      if (!overlap.other)
+        warning(path, body.source,
+                what + " starts " + depth + " inside the ground (its lowest point is at y = -" + depth +
+                    "): the physics will throw it out; lift it above y = 0");
+      else
+        warning(path, body.source,
+                what + " starts " + depth + " inside body " + quoted(bodies[*overlap.other].name) +
+                    ", which no joint connects it to: the physics will push them apart; move one of them");
     }
   }
 

@@ -53,6 +53,11 @@ void writeHistory(JsonWriter& json, const EditorState& state) {
   json.value("redo_count", state.undoStack().redoCount());
   json.value("document_path", state.document_path);
   json.value("problem_count", state.diagnostics.items().size());
+  json.beginArray("problems");  // "ELEMENT: message" ("warning: " before a warning's message)
+  for (const Diagnostic& problem : state.diagnostics.items())
+    json.value(nullptr, problem.where.element + ": " + (problem.severity == Severity::Warning ? "warning: " : "") +
+                            problem.message);
+  json.endArray();
 }
 
 /// The file side: history, messages, the recovery offer, the layout and whether the user quit.
@@ -174,6 +179,19 @@ void writeStructureDebug(JsonWriter& json, const EditorState& state) {
   json.endObject();
 }
 
+/// Where the gizmo is on screen, so that scripts can drag its handles.
+void writeGizmo(JsonWriter& json, const EditorState& state) {
+  const char* modes[] = {"move", "rotate", "resize"};
+  json.beginObject("gizmo");
+  json.value("shown", state.gizmo_screen.shown);
+  json.value("mode", modes[static_cast<int>(state.gizmo_mode)]);
+  json.value("origin", state.gizmo_screen.origin);
+  json.beginArray("handles");
+  for (const Vec3& handle : state.gizmo_screen.handles) json.value(nullptr, handle);
+  json.endArray();
+  json.endObject();
+}
+
 void writeCamera(JsonWriter& json, const OrbitCamera& camera) {
   json.beginObject("camera");
   json.value("target", camera.target);
@@ -197,6 +215,7 @@ std::string stateDumpJson(const EditorState& state) {
   writeGoals(json, state.project.task);
   writeStructureDebug(json, state);
   writeCamera(json, state.camera);
+  writeGizmo(json, state);
   json.endObject();
   return json.str();
 }

@@ -6,6 +6,7 @@
 #include <set>
 #include <string_view>
 
+#include "core/model/start_overlap.hpp"
 #include "editor/math/vec_math.hpp"
 
 namespace gac::editor {
@@ -23,9 +24,8 @@ bool nameTaken(const Structure& structure, const std::string& name) {
          std::any_of(structure.fixed_joints.begin(), structure.fixed_joints.end(), same);
 }
 
-/// Half the size of a body along the x axis of the world (bounding, ignoring rotation).
-double halfWidthX(const Body& body) { return body.shape == BodyShape::Sphere ? body.radius : body.half_extents.x; }
-double halfHeight(const Body& body) { return body.shape == BodyShape::Sphere ? body.radius : body.half_extents.y; }
+/// Half the size of a body along the x axis of the world (its bounding box, rotation included).
+double halfWidthX(const Body& body) { return halfExtentAlong(placedShape(body), {1.0, 0.0, 0.0}); }
 
 bool jointExists(const Structure& structure, const std::string& a, const std::string& b) {
   auto joins = [&](const auto& joint) {
@@ -96,18 +96,40 @@ std::size_t addBody(Project& project, BodyShape shape, std::optional<std::size_t
   body.name = uniqueName(structure, shape == BodyShape::Box ? "Box" : "Sphere");
   body.material = shape == BodyShape::Box ? "cube" : "sphere";
   body.colour = kPalette[structure.bodies.size() % std::size(kPalette)];
-  body.position = {0.0, halfHeight(body), 0.0};
+  const double half_width = halfWidthX(body);
+  // On the ground, beside the neighbour (or the rightmost body), at its depth.
+  body.position = {0.0, -bottomOf(body), 0.0};
   if (next_to && *next_to < structure.bodies.size()) {
     const Body& neighbour = structure.bodies[*next_to];
-    // Touching the neighbour's +x side, centres at the same height.
-    body.position = neighbour.position + Vec3{halfWidthX(neighbour) + halfWidthX(body), 0.0, 0.0};
+    body.position.x = neighbour.position.x + halfWidthX(neighbour) + kNewBodyGap + half_width;
+    body.position.z = neighbour.position.z;
   } else if (!structure.bodies.empty()) {
-    double right = 0.0;
+    double right = -1e300;
     for (const Body& other : structure.bodies) right = std::max(right, other.position.x + halfWidthX(other));
-    body.position.x = right + 0.5 + halfWidthX(body);
+    body.position.x = right + kNewBodyGap + half_width;
+  }
+  // Never inside another body: step past whatever it would overlap (each step moves it
+  // right of one body, so as many steps as bodies suffice).
+  for (std::size_t step = 0; step <= structure.bodies.size(); ++step) {
+    bool moved = false;
+    for (const Body& other : structure.bodies) {
+      if (penetrationDepth(placedShape(body), placedShape(other)) <= -kNewBodyGap + kStartOverlapTolerance) continue;
+      body.position.x = other.position.x + halfWidthX(other) + kNewBodyGap + half_width;
+      moved = true;
+    }
+    if (!moved) break;
   }
   structure.bodies.push_back(body);
   return structure.bodies.size() - 1;
+}
+
+double bottomOf(const Body& body) { return lowestPoint(placedShape(body)); }
+
+bool restsOnGround(const Body& body) { return std::abs(bottomOf(body)) <= kStartOverlapTolerance; }
+
+void keepBottomOnGround(Body& body, const Body& before) {
+  if (!restsOnGround(before)) return;
+  body.position.y += bottomOf(before) - bottomOf(body);
 }
 
 std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::size_t body1, std::string& error) {

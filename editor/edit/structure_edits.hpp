@@ -13,8 +13,19 @@ namespace gac::editor {
 
 /// `base` followed by the smallest number >= 1 that no body or joint uses ("Box3").
 std::string uniqueName(const Structure& structure, const std::string& base);
-/// Adds a box or sphere resting on the ground, beside body `next_to` if given; its index.
+/// Adds a box or sphere resting on the ground, on the +x side of body `next_to` if given
+/// (else of the rightmost body), moved further along +x until it is clear of every body
+/// (kNewBodyGap apart); its index.
 std::size_t addBody(Project& project, BodyShape shape, std::optional<std::size_t> next_to);
+/// The space left between a new body and the bodies beside it (length units).
+inline constexpr double kNewBodyGap = 0.2;
+/// The world height of the body's lowest point in its start pose.
+double bottomOf(const Body& body);
+/// True when the body's lowest point is on the ground plane y = 0 (within kStartOverlapTolerance).
+bool restsOnGround(const Body& body);
+/// After a resize from `before` (same body, old size): a body that rested on the ground is
+/// moved up or down so that its lowest point stays on it. Bodies in the air keep their centre.
+void keepBottomOnGround(Body& body, const Body& before);
 /// Joins two bodies with a hinge at the midpoint of their centres, its axis across the
 /// line between them; the hinge is also made a controlled joint. Its index, or nothing
 /// (with `error`) when the bodies are the same or already joined.

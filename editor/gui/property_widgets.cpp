@@ -1,22 +1,60 @@
 #include "editor/gui/property_widgets.hpp"
 
 #include <imgui.h>
+#include <imgui_internal.h>  // PushMultiItemsWidths, TextEx: one drag field per vector component
 #include <imgui_stdlib.h>
 
 #include "editor/gui/widgets.hpp"
+#include "editor/script/widget_registry.hpp"
 
 namespace gac::editor::gui {
 
 bool editDouble(const char* label, double& value, float speed, double min, double max, const char* format) {
-  return ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, min < max ? &min : nullptr,
-                           min < max ? &max : nullptr, format, min < max ? ImGuiSliderFlags_AlwaysClamp : 0);
+  bool changed = ImGui::DragScalar(label, ImGuiDataType_Double, &value, speed, min < max ? &min : nullptr,
+                                   min < max ? &max : nullptr, format, min < max ? ImGuiSliderFlags_AlwaysClamp : 0);
+  recordLastItem(label);
+  return changed;
 }
 
-bool editVec3(const char* label, Vec3& value, float speed, const char* format) {
+namespace {
+
+/// Like ImGui::DragScalarN, but each component is its own item, recorded as "LABEL x" etc.
+bool dragVec3(const char* label, Vec3& value, float speed, const double* min, const double* max, const char* format) {
+  ImGuiContext& g = *ImGui::GetCurrentContext();
+  const std::string visible = visibleLabel(label);
   double components[3] = {value.x, value.y, value.z};
-  if (!ImGui::DragScalarN(label, ImGuiDataType_Double, components, 3, speed, nullptr, nullptr, format)) return false;
-  value = {components[0], components[1], components[2]};
-  return true;
+  bool changed = false;
+  ImGui::BeginGroup();
+  ImGui::PushID(label);
+  ImGui::PushMultiItemsWidths(3, ImGui::CalcItemWidth());
+  for (int i = 0; i < 3; ++i) {
+    ImGui::PushID(i);
+    if (i > 0) ImGui::SameLine(0, g.Style.ItemInnerSpacing.x);
+    changed |= ImGui::DragScalar("", ImGuiDataType_Double, &components[i], speed, min, max, format,
+                                 min ? ImGuiSliderFlags_AlwaysClamp : 0);
+    recordLastItem((visible + " " + "xyz"[i]).c_str());
+    ImGui::PopID();
+    ImGui::PopItemWidth();
+  }
+  ImGui::PopID();
+  const char* end = ImGui::FindRenderedTextEnd(label);
+  if (label != end) {
+    ImGui::SameLine(0, g.Style.ItemInnerSpacing.x);
+    ImGui::TextEx(label, end);
+  }
+  ImGui::EndGroup();
+  if (changed) value = {components[0], components[1], components[2]};
+  return changed;
+}
+
+}  // namespace
+
+bool editVec3(const char* label, Vec3& value, float speed, const char* format) {
+  return dragVec3(label, value, speed, nullptr, nullptr, format);
+}
+
+bool editVec3InRange(const char* label, Vec3& value, double min, double max, float speed, const char* format) {
+  return dragVec3(label, value, speed, &min, &max, format);
 }
 
 bool editAxisFlags(const char* label, AxisFlags& flags) {
@@ -33,7 +71,9 @@ bool editAxisFlags(const char* label, AxisFlags& flags) {
 }
 
 bool editInt(const char* label, int& value, int min, int max) {
-  return ImGui::DragInt(label, &value, 0.2f, min, max, "%d", ImGuiSliderFlags_AlwaysClamp);
+  bool changed = ImGui::DragInt(label, &value, 0.2f, min, max, "%d", ImGuiSliderFlags_AlwaysClamp);
+  recordLastItem(label);
+  return changed;
 }
 
 bool editBodyReference(const char* label, std::string& body, const Structure& structure, bool allow_com) {

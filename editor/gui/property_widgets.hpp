@@ -10,9 +10,15 @@
 
 namespace gac::editor::gui {
 
+/// A drag field; with min < max the value (dragged or typed) stays in [min, max]. Scripts
+/// click it by its label.
 bool editDouble(const char* label, double& value, float speed = 0.01f, double min = 0.0, double max = 0.0,
                 const char* format = "%.3f");
+/// Three drag fields in a row; scripts click each as "LABEL x", "LABEL y", "LABEL z".
 bool editVec3(const char* label, Vec3& value, float speed = 0.01f, const char* format = "%.3f");
+/// editVec3 whose components stay in [min, max] however they are entered.
+bool editVec3InRange(const char* label, Vec3& value, double min, double max, float speed = 0.01f,
+                     const char* format = "%.3f");
 bool editAxisFlags(const char* label, AxisFlags& flags);
 bool editInt(const char* label, int& value, int min, int max);
 /// A combo of the structure's bodies; with `allow_com`, "" is offered as "centre of mass".

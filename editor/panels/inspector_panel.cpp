@@ -28,10 +28,15 @@ void drawBodyInspector(EditorState& state, std::size_t index) {
     else state.setStatus(name.empty() ? "A body needs a name" : "The name \"" + name + "\" is taken");
   }
   Body& b = project.structure.bodies[index];  // the rename may not move it, but be explicit
+  const Body before = b;  // a resize keeps a body on the ground from sinking into it
+  auto resized = [&](const char* label) {
+    if (!state.resize_about_centre) keepBottomOnGround(b, before);
+    state.noteEdit(label + b.name);
+  };
   int shape = b.shape == BodyShape::Box ? 0 : 1;
   if (ImGui::Combo("Shape", &shape, "Box\0Sphere\0")) {
     b.shape = shape == 0 ? BodyShape::Box : BodyShape::Sphere;
-    state.noteEdit("Change shape");
+    resized("Change shape of ");
   }
   float colour[3] = {b.colour.r, b.colour.g, b.colour.b};
   if (ImGui::ColorEdit3("Colour", colour)) {
@@ -39,16 +44,19 @@ void drawBodyInspector(EditorState& state, std::size_t index) {
     state.noteEdit("Change colour");
   }
   if (gui::editText("Material", b.material)) state.noteEdit("Change material");
-  if (gui::editVec3("Position", b.position)) state.noteEdit("Move " + b.name);
+  if (gui::editVec3("Position (m)", b.position)) state.noteEdit("Move " + b.name);
   if (gui::editDouble("Angle (deg)", b.orientation.angle_deg, 0.5f, -360.0, 360.0, "%.1f")) state.noteEdit("Rotate " + b.name);
   if (gui::editVec3("Axis", b.orientation.axis)) state.noteEdit("Rotate " + b.name);
   if (b.shape == BodyShape::Box) {
-    if (gui::editVec3("Half-extents", b.half_extents, 0.005f)) state.noteEdit("Resize " + b.name);
-  } else if (gui::editDouble("Radius", b.radius, 0.005f, 0.001, 100.0)) {
-    state.noteEdit("Resize " + b.name);
+    if (gui::editVec3("Half-extents (m)", b.half_extents, 0.005f)) resized("Resize ");
+  } else if (gui::editDouble("Radius (m)", b.radius, 0.005f, 0.001, 100.0)) {
+    resized("Resize ");
   }
+  gui::checkbox("Resize about the centre", &state.resize_about_centre);
+  gui::helpMarker("Off: resizing a body that stands on the ground (here or with the R gizmo) keeps its bottom "
+                  "on the ground. On: the centre stays where it is, and the body may sink into the ground.");
   if (gui::editDouble("Mass (kg)", b.mass, 0.05f, 0.0, 1e6)) state.noteEdit("Change mass");
-  if (gui::editVec3("COM offset", b.com_offset)) state.noteEdit("Change COM offset");
+  if (gui::editVec3("COM offset (m)", b.com_offset)) state.noteEdit("Change COM offset");
   if (ImGui::Checkbox("Static (never moves)", &b.is_static)) state.noteEdit("Toggle static");
   auto& weights = project.task.energy_weights;
   double weight = weights.count(b.name) ? weights.at(b.name) : 1.0;
@@ -71,7 +79,7 @@ void drawHingeInspector(EditorState& state, std::size_t index) {
   HingeJoint& h = project.structure.hinges[index];
   if (gui::editBodyReference("Body 0 (parent)", h.body0, project.structure, false)) state.noteEdit("Change hinge bodies");
   if (gui::editBodyReference("Body 1 (child)", h.body1, project.structure, false)) state.noteEdit("Change hinge bodies");
-  if (gui::editVec3("Anchor", h.anchor)) state.noteEdit("Move hinge anchor");
+  if (gui::editVec3("Anchor (m)", h.anchor)) state.noteEdit("Move hinge anchor");
   if (gui::editVec3("Axis", h.axis)) state.noteEdit("Change hinge axis");
   ImGui::SameLine();
   if (ImGui::SmallButton("X")) h.axis = {1, 0, 0}, state.noteEdit("Change hinge axis");

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <cstdio>
 
+#include "core/model/start_overlap.hpp"
 #include "editor/edit/pose_targets.hpp"
 #include "editor/edit/structure_edits.hpp"
 #include "editor/editor_actions.hpp"
 #include "editor/panels/panels.hpp"
+#include "editor/validation_view.hpp"
 #include "editor/viewport/picking.hpp"
 #include "editor/viewport/shown_pose.hpp"
 
@@ -28,6 +30,7 @@ const ImU32 kHoverColour = IM_COL32(255, 225, 90, 255);
 const ImU32 kHingeColour = IM_COL32(250, 205, 70, 255);
 const ImU32 kFixedColour = IM_COL32(90, 215, 225, 255);
 const ImU32 kTargetColour = IM_COL32(120, 235, 140, 255);
+const ImU32 kProblemColour = IM_COL32(235, 60, 50, 255);
 
 /// What the gizmo acts on this frame, and its handles' frame.
 struct GizmoTarget {
@@ -131,19 +134,25 @@ int hoveredHandle(const ViewContext& view, const GizmoTarget& gizmo) {
 }
 
 void drawGizmo(const ViewContext& view, const GizmoTarget& gizmo, int hovered, int dragging) {
+  GizmoScreen& screen = view.state.gizmo_screen;
+  screen = {};
   if (gizmo.kind == GizmoTarget::Kind::None) return;
   double len = view.handleLength(gizmo.origin);
   ImVec2 origin;
   if (!view.toScreen(gizmo.origin, origin)) return;
+  screen.shown = true;
+  screen.origin = {origin.x, origin.y, 0.0};
   for (int axis = 0; axis < 3; ++axis) {
     ImU32 colour = (axis == hovered || axis == dragging) ? kHoverColour : kAxisColours[axis];
     if (gizmo.mode == GizmoMode::Rotate) {
       auto points = ringPoints(view, gizmo, axis, len * 0.8);
       if (points.size() > 1) view.draw->AddPolyline(points.data(), static_cast<int>(points.size()), colour, 0, 2.5f);
+      if (!points.empty()) screen.handles[axis] = {points[points.size() / 4].x, points[points.size() / 4].y, 0.0};
       continue;
     }
     ImVec2 tip;
     if (!view.toScreen(gizmo.origin + gizmo.axes[axis] * len, tip)) continue;
+    screen.handles[axis] = {tip.x, tip.y, 0.0};
     view.draw->AddLine(origin, tip, colour, 3.0f);
     if (gizmo.mode == GizmoMode::Move) {
       view.draw->AddCircleFilled(tip, 6.0f, colour);
@@ -209,6 +218,58 @@ void drawJoints(const ViewContext& view) {
       float s = selected ? 7.0f : 5.5f;
       view.draw->AddQuadFilled(ImVec2(middle.x, middle.y - s), ImVec2(middle.x + s, middle.y), ImVec2(middle.x, middle.y + s),
                                ImVec2(middle.x - s, middle.y), colour);
+    }
+  }
+}
+
+/// Text with a dark shadow, readable over the ground and the bodies.
+void shadowedText(ImDrawList* draw, ImVec2 at, ImU32 colour, const char* text) {
+  draw->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), text);
+  draw->AddText(at, colour, text);
+}
+
+/// A red mark over every body with a problem, saying what it is for a body that starts
+/// inside the ground (whose footprint on the ground is outlined) or inside another body;
+/// hovering the mark lists the problems. Problems concern the start pose: not drawn while
+/// an animation or a simulation is shown.
+void drawBodyProblems(const ViewContext& view) {
+  if (view.posed) return;
+  const EditorState& state = view.state;
+  const Structure& structure = state.project.structure;
+  std::vector<std::string> captions(structure.bodies.size());
+  std::vector<char> in_ground(structure.bodies.size(), 0);
+  for (const StartOverlap& overlap : findStartOverlaps(state.project)) {
+    std::string& caption = captions[overlap.body];
+    caption += (caption.empty() ? "" : ", ") +
+               (overlap.other ? "inside " + structure.bodies[*overlap.other].name : std::string("in the ground"));
+    if (!overlap.other) in_ground[overlap.body] = 1;
+  }
+  for (std::size_t i = 0; i < structure.bodies.size(); ++i) {
+    auto problems = problemsAbout(state.diagnostics, ProblemSubject::Body, i);
+    if (problems.empty()) continue;
+    const Body& body = structure.bodies[i];
+    const PlacedShape shape = placedShape(body);
+    if (in_ground[i]) {
+      // Where the body goes through the ground (its bounding footprint at y = 0).
+      const double hx = halfExtentAlong(shape, {1, 0, 0}), hz = halfExtentAlong(shape, {0, 0, 1});
+      const Vec3 c{body.position.x, 0.0, body.position.z};
+      Vec3 corners[4] = {c + Vec3{-hx, 0, -hz}, c + Vec3{hx, 0, -hz}, c + Vec3{hx, 0, hz}, c + Vec3{-hx, 0, hz}};
+      for (int k = 0; k < 4; ++k) drawArrowLine(view, corners[k], corners[(k + 1) % 4], kProblemColour, 2.5f);
+    }
+    ImVec2 mark;
+    if (!view.toScreen(body.position + Vec3{0, halfExtentAlong(shape, {0, 1, 0}), 0}, mark)) continue;
+    mark.y -= 14.0f;
+    view.draw->AddCircleFilled(mark, 9.0f, kProblemColour);
+    ImVec2 bang = ImGui::CalcTextSize("!");
+    view.draw->AddText(ImVec2(mark.x - bang.x * 0.5f, mark.y - bang.y * 0.5f), IM_COL32(255, 255, 255, 255), "!");
+    const std::string caption = captions[i].empty() ? "problem" : captions[i];
+    shadowedText(view.draw, ImVec2(mark.x + 13, mark.y - bang.y * 0.5f), IM_COL32(255, 120, 105, 255), caption.c_str());
+    if (std::hypot(view.mouse_x - mark.x, view.mouse_y - mark.y) <= 10.0) {
+      ImGui::BeginTooltip();
+      ImGui::PushTextWrapPos(ImGui::GetFontSize() * 32.0f);
+      for (const Diagnostic* problem : problems) ImGui::TextUnformatted(problem->message.c_str());
+      ImGui::PopTextWrapPos();
+      ImGui::EndTooltip();
     }
   }
 }
@@ -386,9 +447,15 @@ void continueDrag(ViewContext& view, const GizmoTarget& gizmo) {
     case ViewportDragKind::GizmoResize:
       if (auto delta = along_axis(); delta && drag.body < structure.bodies.size()) {
         Body& body = structure.bodies[drag.body];
+        Body before = body;  // as the drag found it
+        before.position = drag.start_position;
+        if (before.shape == BodyShape::Sphere) before.radius = drag.start_size.x;
+        else before.half_extents = drag.start_size;
         double size = std::max(0.02, component(drag.start_size, drag.axis) + *delta);
+        body.position = drag.start_position;
         if (body.shape == BodyShape::Sphere) body.radius = size;
         else component(body.half_extents, drag.axis) = size;
+        if (!state.resize_about_centre) keepBottomOnGround(body, before);
         state.noteEdit("Resize " + body.name);
       }
       break;
@@ -549,6 +616,7 @@ void drawViewportPanel(EditorState& state) {
 
   if (state.show_joints) drawJoints(view);
   if (state.show_com) drawCentreOfMass(view);
+  drawBodyProblems(view);
   if (state.show_goals) drawPoseTargets(view);
   bool gizmo_dragging = state.viewport_drag.kind != ViewportDragKind::None &&
                         state.viewport_drag.kind != ViewportDragKind::Pending &&

@@ -73,8 +73,10 @@ TEST(ValidationView, ANegativeMassIsReportedAtItsBody) {
   Project project;
   Body a;
   a.name = "A";
+  a.position = {0.0, 0.5, 0.0};  // resting on the ground
   Body b;
   b.name = "B";
+  b.position = {2.0, 0.5, 0.0};
   b.mass = -1.0;
   project.structure.bodies = {a, b};
   Diagnostics diagnostics = validateForEditor(project);

@@ -12,7 +12,7 @@ Body box(const std::string& name, Vec3 position) {
   return body;
 }
 
-TEST(StructureEdits, AddedBodiesGetFreshNamesAndTouchTheirNeighbour) {
+TEST(StructureEdits, AddedBodiesGetFreshNamesAndStandBesideTheirNeighbour) {
   Project project;
   std::size_t first = addBody(project, BodyShape::Box, std::nullopt);
   std::size_t second = addBody(project, BodyShape::Sphere, first);
@@ -20,9 +20,66 @@ TEST(StructureEdits, AddedBodiesGetFreshNamesAndTouchTheirNeighbour) {
   EXPECT_EQ(bodies[first].name, "Box1");
   EXPECT_EQ(bodies[second].name, "Sphere1");
   EXPECT_DOUBLE_EQ(bodies[first].position.y, 0.5);  // resting on the ground
-  EXPECT_DOUBLE_EQ(bodies[second].position.x, bodies[first].position.x + 0.5 + 0.5);
+  EXPECT_DOUBLE_EQ(bodies[second].position.x, bodies[first].position.x + 0.5 + kNewBodyGap + 0.5);
   EXPECT_EQ(addBody(project, BodyShape::Box, std::nullopt), 2u);
   EXPECT_EQ(bodies[2].name, "Box2");
+}
+
+TEST(StructureEdits, AddedBodiesLandOnTheGroundClearOfEveryBody) {
+  Project project;
+  // A torso up in the air, a small foot on the ground and a tall post right of the torso.
+  Body torso = box("Torso", {0, 2.3, 0});
+  torso.half_extents = {0.5, 0.3, 0.3};
+  Body foot = box("Foot", {0, 0.1, 0});
+  foot.half_extents = {0.2, 0.1, 0.3};
+  Body post = box("Post", {0.9, 1.0, 0});
+  post.half_extents = {0.15, 1.0, 0.15};
+  project.structure.bodies = {torso, foot, post};
+  for (std::size_t neighbour : {0, 1}) {
+    std::size_t added = addBody(project, BodyShape::Box, neighbour);
+    const Body& body = project.structure.bodies[added];
+    EXPECT_DOUBLE_EQ(body.position.y, 0.5) << "beside " << neighbour << ": on the ground, not at the neighbour's height";
+    // Right of the torso's side would be inside the post: it goes on past the post.
+    EXPECT_DOUBLE_EQ(body.position.x, 0.9 + 0.15 + kNewBodyGap + 0.5 + (neighbour == 0 ? 0.0 : 1.0 + kNewBodyGap))
+        << "beside " << neighbour;
+  }
+  // A rotated neighbour counts with its bounding box.
+  Project tilted;
+  Body plank = box("Plank", {0, 1.0, 0});
+  plank.half_extents = {1.0, 0.1, 0.1};
+  plank.orientation = {90.0, {0, 0, 1}};
+  tilted.structure.bodies = {plank};
+  std::size_t added = addBody(tilted, BodyShape::Sphere, 0);
+  EXPECT_NEAR(tilted.structure.bodies[added].position.x, 0.1 + kNewBodyGap + 0.5, 1e-12);
+}
+
+TEST(StructureEdits, ResizingABodyOnTheGroundKeepsItsBottomThere) {
+  Body before = box("Box1", {0, 0.5, 0});
+  Body resized = before;
+  resized.half_extents.y = 1.3;
+  keepBottomOnGround(resized, before);
+  EXPECT_DOUBLE_EQ(resized.position.y, 1.3);
+  EXPECT_DOUBLE_EQ(bottomOf(resized), 0.0);
+  // A sphere shrinks down onto the ground; a tilted box keeps its lowest corner there.
+  Body ball = box("Ball", {0, 0.5, 0});
+  ball.shape = BodyShape::Sphere;
+  Body smaller = ball;
+  smaller.radius = 0.2;
+  keepBottomOnGround(smaller, ball);
+  EXPECT_DOUBLE_EQ(smaller.position.y, 0.2);
+  Body tilted = box("Tilted", {0, 0, 0});
+  tilted.orientation = {45.0, {0, 0, 1}};
+  tilted.position.y = -bottomOf(tilted);
+  Body wider = tilted;
+  wider.half_extents.x = 1.0;
+  keepBottomOnGround(wider, tilted);
+  EXPECT_NEAR(bottomOf(wider), 0.0, 1e-12);
+  // A body in the air (a torso) is resized about its centre.
+  Body torso = box("Torso", {0, 2.3, 0});
+  Body taller = torso;
+  taller.half_extents.y = 0.8;
+  keepBottomOnGround(taller, torso);
+  EXPECT_DOUBLE_EQ(taller.position.y, 2.3);
 }
 
 TEST(StructureEdits, HingeJoinsTwoBodiesOnceAndIsControlled) {

@@ -28,8 +28,8 @@ write_bad_project() {
   "format_version": 1,
   "structure": {
     "bodies": [
-      {"name": "A", "mass": -1},
-      {"name": "A"}
+      {"name": "A", "mass": -1, "position": [0, 0.5, 0]},
+      {"name": "A", "position": [2, 0.5, 0]}
     ]
   }
 }
@@ -55,6 +55,27 @@ case $case_name in
     contains "$out" "$work/bad.gac.json:5: /structure/bodies/0/mass: body \"A\": mass must be positive, got -1"
     contains "$out" "$work/bad.gac.json:6: /structure/bodies/1/name: duplicate body name \"A\""
     contains "$out" "$work/bad.gac.json: invalid (2 errors, 0 warnings)"
+    ;;
+  validate-start-overlap)
+    # A box resized about its centre into the ground, and a ball dropped into it: each a
+    # warning at the line of the body's position; the project stays valid.
+    cat >"$work/sunk.gac.json" <<'JSON'
+{
+  "format_version": 1,
+  "structure": {
+    "bodies": [
+      {"name": "Box1",
+       "position": [0, 0.5, 0], "half_extents": [0.5, 1.3, 0.5]},
+      {"name": "Ball", "shape": "sphere", "radius": 0.5,
+       "position": [0.8, 1.5, 0]}
+    ]
+  }
+}
+JSON
+    run 0 "$gac" validate "$work/sunk.gac.json"
+    contains "$out" "$work/sunk.gac.json:6: /structure/bodies/0/position: warning: body \"Box1\" starts 0.8 inside the ground"
+    contains "$out" "$work/sunk.gac.json:8: /structure/bodies/1/position: warning: body \"Ball\" starts 0.2 inside body \"Box1\", which no joint connects it to"
+    contains "$out" "$work/sunk.gac.json: valid (2 bodies, 0 joints, genome length 0, 2 warnings)"
     ;;
   validate-many)
     write_bad_project "$work/bad.gac.json"

@@ -130,7 +130,7 @@ TEST(ProjectJson, UnknownKeysAndDuplicateKeysAreWarnings) {
   const char* text = R"({
   "format_version": 1,
   "colour_scheme": "dark",
-  "structure": {"bodies": [{"name": "A", "name": "B", "wings": 2}]}
+  "structure": {"bodies": [{"name": "A", "name": "B", "wings": 2, "position": [0, 0.5, 0]}]}
 })";
   auto parsed = parseProjectJson(text, "extra.gac.json");
   ASSERT_TRUE(parsed.ok()) << parsed.diagnostics().toString();
@@ -146,9 +146,9 @@ TEST(ProjectJson, ValidationProblemsCarryTheValueLine) {
   "format_version": 1,
   "structure": {
     "bodies": [
-      {"name": "A", "mass": 1},
+      {"name": "A", "mass": 1, "position": [0, 0.5, 0]},
       {
-        "name": "B",
+        "name": "B", "position": [2, 0.5, 0],
         "mass": -2
       }
     ]
