@@ -31,8 +31,10 @@ void addJoint(EditorState& state, bool hinge) {
   std::string error;
   if (hinge) {
     if (auto index = addHinge(state.project, a, b, error)) {
-      state.noteEdit("Add " + state.project.structure.hinges[*index].name);
-      state.setStatus("Added " + state.project.structure.hinges[*index].name);
+      const HingeJoint& added = state.project.structure.hinges[*index];
+      state.noteEdit("Add " + added.name);
+      state.setStatus("Added " + added.name + " where " + added.body0 + " and " + added.body1 +
+                      " meet, turning about the pitch axis (X); the inspector changes it");
       state.selection.selectHinge(*index);
       return;
     }

@@ -114,6 +114,7 @@ void writeStructure(JsonWriter& json, const EditorState& state) {
     json.value("axis", hinge.axis);
     json.value("limit_low_deg", hinge.limit_low_deg);
     json.value("limit_high_deg", hinge.limit_high_deg);
+    writeScreenPosition(json, state, hinge.anchor);
     json.endObject();
   }
   json.endArray();

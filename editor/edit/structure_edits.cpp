@@ -132,7 +132,73 @@ void keepBottomOnGround(Body& body, const Body& before) {
   body.position.y += bottomOf(before) - bottomOf(body);
 }
 
-std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::size_t body1, std::string& error) {
+Vec3 meetingPoint(const Body& a, const Body& b) {
+  const PlacedShape pa = placedShape(a), pb = placedShape(b);
+  // Two boxes whose faces are parallel: per axis of `a`, the middle of the range the two
+  // share (or of the gap between them). That is the centre of a shared face, of an overlap,
+  // or of the nearest points.
+  auto parallel = [&] {
+    for (const Vec3& axis_b : pb.axes)
+      if (std::none_of(pa.axes.begin(), pa.axes.end(), [&](const Vec3& axis_a) { return std::abs(std::abs(dot(axis_a, axis_b)) - 1.0) < 1e-9; }))
+        return false;
+    return true;
+  };
+  if (a.shape == BodyShape::Box && b.shape == BodyShape::Box && parallel()) {
+    const Vec3 offset = pb.centre - pa.centre;
+    Vec3 local;
+    for (int i = 0; i < 3; ++i) {
+      const double centre_b = dot(offset, pa.axes[i]);
+      const double reach_b = halfExtentAlong(pb, pa.axes[i]);
+      const double low = std::max(-component(pa.half_extents, i), centre_b - reach_b);
+      const double high = std::min(component(pa.half_extents, i), centre_b + reach_b);
+      component(local, i) = (low + high) * 0.5;
+    }
+    return pa.centre + pa.axes[0] * local.x + pa.axes[1] * local.y + pa.axes[2] * local.z;
+  }
+  auto closest_on_box = [](const PlacedShape& box, Vec3 p) {
+    const Vec3 offset = p - box.centre;
+    Vec3 q = box.centre;
+    for (int i = 0; i < 3; ++i) {
+      const double h = component(box.half_extents, i);
+      q = q + box.axes[i] * std::clamp(dot(offset, box.axes[i]), -h, h);
+    }
+    return q;
+  };
+  // A sphere: the nearest points lie on the line from its centre to the other shape.
+  if (a.shape == BodyShape::Sphere || b.shape == BodyShape::Sphere) {
+    const PlacedShape& sphere = a.shape == BodyShape::Sphere ? pa : pb;
+    const PlacedShape& other = a.shape == BodyShape::Sphere ? pb : pa;
+    const Vec3 on_other = other.shape == BodyShape::Sphere
+                              ? other.centre + normalize(sphere.centre - other.centre) * other.radius
+                              : closest_on_box(other, sphere.centre);
+    const Vec3 towards = on_other - sphere.centre;
+    if (length(towards) < 1e-12) return sphere.centre;  // its centre is inside the box
+    return (on_other + sphere.centre + normalize(towards) * sphere.radius) * 0.5;
+  }
+  // Two boxes at an angle: the nearest points (a point both share when they overlap), by
+  // projecting onto one box and then the other until the points settle.
+  Vec3 on_b = (pa.centre + pb.centre) * 0.5, on_a = on_b;
+  for (int step = 0; step < 64; ++step) {
+    on_a = closest_on_box(pa, on_b);
+    const Vec3 next = closest_on_box(pb, on_a);
+    const bool settled = length(next - on_b) < 1e-12;
+    on_b = next;
+    if (settled) break;
+  }
+  return (on_a + on_b) * 0.5;
+}
+
+Vec3 hingeAxisVector(HingeAxis axis) {
+  switch (axis) {
+    case HingeAxis::Yaw: return {0.0, 1.0, 0.0};
+    case HingeAxis::Roll: return {0.0, 0.0, 1.0};
+    case HingeAxis::Pitch: break;
+  }
+  return {1.0, 0.0, 0.0};
+}
+
+std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::size_t body1, std::string& error,
+                                    HingeAxis axis) {
   Structure& structure = project.structure;
   if (!checkJoinable(structure, body0, body1, error)) return std::nullopt;
   const Body& a = structure.bodies[body0];
@@ -141,9 +207,8 @@ std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::si
   hinge.name = uniqueName(structure, "Hinge");
   hinge.body0 = a.name;
   hinge.body1 = b.name;
-  hinge.anchor = (a.position + b.position) * 0.5;
-  Vec3 across = cross(normalize(b.position - a.position), {0.0, 1.0, 0.0});
-  hinge.axis = length(across) > 1e-6 ? normalize(across) : Vec3{1.0, 0.0, 0.0};
+  hinge.anchor = meetingPoint(a, b);
+  hinge.axis = hingeAxisVector(axis);
   hinge.limit_low_deg = -90.0;
   hinge.limit_high_deg = 90.0;
   structure.hinges.push_back(hinge);

@@ -26,10 +26,20 @@ bool restsOnGround(const Body& body);
 /// After a resize from `before` (same body, old size): a body that rested on the ground is
 /// moved up or down so that its lowest point stays on it. Bodies in the air keep their centre.
 void keepBottomOnGround(Body& body, const Body& before);
-/// Joins two bodies with a hinge at the midpoint of their centres, its axis across the
-/// line between them; the hinge is also made a controlled joint. Its index, or nothing
-/// (with `error`) when the bodies are the same or already joined.
-std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::size_t body1, std::string& error);
+/// Where two bodies meet in their start pose: the centre of the region they share (the
+/// face two boxes share when they touch, the middle of their overlap when they go into
+/// each other), else midway between their nearest points.
+Vec3 meetingPoint(const Body& a, const Body& b);
+/// The hinge axes a user picks from: the character's left-right (X, forward is +Z), up (Y)
+/// and forward (Z) axes.
+enum class HingeAxis { Pitch, Yaw, Roll };
+/// The world axis of that name: pitch (1, 0, 0), yaw (0, 1, 0), roll (0, 0, 1).
+Vec3 hingeAxisVector(HingeAxis axis);
+/// Joins two bodies with a hinge at their meetingPoint, turning about `axis` (pitch by
+/// default), limits -90..90 degrees; the hinge is also made a controlled joint. Its index,
+/// or nothing (with `error`) when the bodies are the same or already joined.
+std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::size_t body1, std::string& error,
+                                    HingeAxis axis = HingeAxis::Pitch);
 /// Welds two bodies; its index, or nothing (with `error`).
 std::optional<std::size_t> addFixedJoint(Project& project, std::size_t body0, std::size_t body1, std::string& error);
 /// Renames a body; joints, goals and energy weights follow. False if the name is taken or empty.

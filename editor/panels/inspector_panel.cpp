@@ -77,16 +77,26 @@ void drawHingeInspector(EditorState& state, std::size_t index) {
     else state.setStatus(name.empty() ? "A joint needs a name" : "The name \"" + name + "\" is taken");
   }
   HingeJoint& h = project.structure.hinges[index];
+  // The axis first: it decides how the joint moves, and a new hinge is pitch until told otherwise.
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Turns about");
+  const Vec3 unit = normalize(h.axis);
+  for (HingeAxis choice : {HingeAxis::Pitch, HingeAxis::Yaw, HingeAxis::Roll}) {
+    static const char* const kNames[] = {"Pitch (X)", "Yaw (Y)", "Roll (Z)"};
+    ImGui::SameLine();
+    const Vec3 axis = hingeAxisVector(choice);
+    if (gui::radioButton(kNames[static_cast<int>(choice)], unit == axis)) {
+      h.axis = axis;
+      state.noteEdit("Change hinge axis");
+    }
+  }
+  gui::helpMarker("Pitch: the character's left-right axis X (it faces +Z): a knee, an elbow, a nod. Yaw: the "
+                  "up axis Y: turning the head. Roll: the forward axis Z: leaning to the side. The positive "
+                  "direction turns body 1 relative to body 0 by the right-hand rule (the arrow in the viewport).");
+  if (gui::editVec3("Axis", h.axis)) state.noteEdit("Change hinge axis");
+  if (gui::editVec3("Anchor (m)", h.anchor)) state.noteEdit("Move hinge anchor");
   if (gui::editBodyReference("Body 0 (parent)", h.body0, project.structure, false)) state.noteEdit("Change hinge bodies");
   if (gui::editBodyReference("Body 1 (child)", h.body1, project.structure, false)) state.noteEdit("Change hinge bodies");
-  if (gui::editVec3("Anchor (m)", h.anchor)) state.noteEdit("Move hinge anchor");
-  if (gui::editVec3("Axis", h.axis)) state.noteEdit("Change hinge axis");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("X")) h.axis = {1, 0, 0}, state.noteEdit("Change hinge axis");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Y")) h.axis = {0, 1, 0}, state.noteEdit("Change hinge axis");
-  ImGui::SameLine();
-  if (ImGui::SmallButton("Z")) h.axis = {0, 0, 1}, state.noteEdit("Change hinge axis");
   if (gui::editDouble("Low limit (deg)", h.limit_low_deg, 0.5f, -180.0, 180.0, "%.1f")) state.noteEdit("Change limits");
   if (gui::editDouble("High limit (deg)", h.limit_high_deg, 0.5f, -180.0, 180.0, "%.1f")) state.noteEdit("Change limits");
   if (!h.isLimited()) ImGui::TextDisabled("Equal limits: the hinge turns freely");

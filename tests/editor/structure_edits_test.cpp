@@ -1,5 +1,7 @@
 #include "editor/edit/structure_edits.hpp"
 
+#include "editor/math/vec_math.hpp"
+
 #include <gtest/gtest.h>
 
 namespace gac::editor {
@@ -91,12 +93,53 @@ TEST(StructureEdits, HingeJoinsTwoBodiesOnceAndIsControlled) {
   const HingeJoint& h = project.structure.hinges[*hinge];
   EXPECT_EQ(h.body0, "A");
   EXPECT_EQ(h.body1, "B");
-  EXPECT_DOUBLE_EQ(h.anchor.x, 1.0);
-  EXPECT_NEAR(std::abs(h.axis.z), 1.0, 1e-12);  // across the line from A to B
+  EXPECT_EQ(h.anchor, (Vec3{1.0, 1.0, 0.0}));  // midway across the gap between them
+  EXPECT_EQ(h.axis, (Vec3{1.0, 0.0, 0.0}));    // pitch: the character's left-right axis
   EXPECT_EQ(project.task.controlled_joints, std::vector<std::string>{h.name});
   EXPECT_FALSE(addHinge(project, 1, 0, error));
   EXPECT_NE(error.find("already joined"), std::string::npos);
   EXPECT_FALSE(addFixedJoint(project, 0, 0, error));
+}
+
+TEST(StructureEdits, HingeAnchorIsWhereTheBodiesMeet) {
+  // The torso over a leg: the anchor is the centre of the face they share.
+  Project project;
+  Body torso = box("Torso", {0, 2.3, 0});
+  torso.half_extents = {0.5, 0.3, 0.3};
+  Body leg = box("Leg", {-0.3, 1.1, 0});
+  leg.half_extents = {0.15, 0.9, 0.15};
+  project.structure.bodies = {torso, leg};
+  std::string error;
+  auto hinge = addHinge(project, 0, 1, error);
+  ASSERT_TRUE(hinge) << error;
+  EXPECT_NEAR(length(project.structure.hinges[*hinge].anchor - Vec3{-0.3, 2.0, 0.0}), 0.0, 1e-12);
+  EXPECT_EQ(project.structure.hinges[*hinge].axis, (Vec3{1, 0, 0}));
+  // Another axis on request.
+  project.structure.bodies.push_back(box("Foot", {-0.3, -0.3, 0.4}));
+  auto ankle = addHinge(project, 1, 2, error, HingeAxis::Roll);
+  ASSERT_TRUE(ankle) << error;
+  EXPECT_EQ(project.structure.hinges[*ankle].axis, (Vec3{0, 0, 1}));
+
+  // A leg reaching into the torso: the middle of the overlap.
+  leg.position.y = 1.2;
+  EXPECT_NEAR(length(meetingPoint(torso, leg) - Vec3{-0.3, 2.05, 0.0}), 0.0, 1e-12);
+  // A box turned 90 degrees about y still has parallel faces.
+  Body turned = leg;
+  turned.orientation = {90.0, {0, 1, 0}};
+  EXPECT_NEAR(length(meetingPoint(torso, turned) - Vec3{-0.3, 2.05, 0.0}), 0.0, 1e-9);
+  // A head (sphere) resting on the torso: the point where it touches.
+  Body head = box("Head", {0.1, 2.85, 0});
+  head.shape = BodyShape::Sphere;
+  head.radius = 0.25;
+  EXPECT_NEAR(length(meetingPoint(torso, head) - Vec3{0.1, 2.6, 0.0}), 0.0, 1e-9);
+  // An arm tilted 30 degrees, apart from the torso's side: midway between the nearest points.
+  Body arm = box("Arm", {1.2, 2.3, 0});
+  arm.half_extents = {0.1, 0.4, 0.1};
+  arm.orientation = {30.0, {0, 0, 1}};
+  Vec3 middle = meetingPoint(torso, arm);
+  EXPECT_GT(middle.x, 0.5);  // in the gap, right of the torso's side
+  EXPECT_LT(middle.x, 1.2 - 0.1);
+  EXPECT_NEAR(middle.z, 0.0, 1e-9);
 }
 
 TEST(StructureEdits, RenameFollowsIntoJointsAndGoals) {
