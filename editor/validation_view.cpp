@@ -40,7 +40,27 @@ ProblemPlace placeOfProblem(const std::string& path) {
   return {ProblemSubject::Other, 0};
 }
 
-Diagnostics validateForEditor(const Project& project) {
+bool hasProblemAt(const Diagnostics& diagnostics, const std::string& path) {
+  for (const Diagnostic& diagnostic : diagnostics.items()) {
+    const std::string& at = diagnostic.where.element;
+    if (at == path || (at.size() > path.size() && at.compare(0, path.size(), path) == 0 && at[path.size()] == '/'))
+      return true;
+  }
+  return false;
+}
+
+std::string describeErrors(const Diagnostics& diagnostics, std::size_t shown) {
+  std::string text;
+  std::size_t count = 0;
+  for (const Diagnostic& diagnostic : diagnostics.items()) {
+    if (diagnostic.severity != Severity::Error) continue;
+    if (count++ < shown) text += (text.empty() ? "" : "; ") + diagnostic.message;
+  }
+  if (count > shown) text += "; and " + std::to_string(count - shown) + " more";
+  return text;
+}
+
+Project withoutSources(const Project& project) {
   Project unsourced = project;
   for (Body& body : unsourced.structure.bodies) body.source = {};
   for (HingeJoint& hinge : unsourced.structure.hinges) hinge.source = {};
@@ -50,8 +70,10 @@ Diagnostics validateForEditor(const Project& project) {
   for (KeyPose& pose : unsourced.task.key_poses) pose.source = {};
   unsourced.task.com_position_goal.source = {};
   unsourced.task.com_velocity_goal.source = {};
-  return validateProject(unsourced);
+  return unsourced;
 }
+
+Diagnostics validateForEditor(const Project& project) { return validateProject(withoutSources(project)); }
 
 std::vector<const Diagnostic*> problemsAbout(const Diagnostics& diagnostics, ProblemSubject subject, std::size_t index) {
   std::vector<const Diagnostic*> found;

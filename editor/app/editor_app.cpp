@@ -229,7 +229,7 @@ int runEditor(const EditorOptions& options) {
     std::cerr << "gac-editor: script failed: " << *script->failure() << "\n";
     exit_code = kExitScriptFailed;
   }
-  if (!options.dump_state_path.empty() && !writeOutput(options.dump_state_path, stateDumpJson(state)))
+  if (!options.dump_state_path.empty() && !writeOutput(options.dump_state_path, stateDumpJson(state, &registry)))
     exit_code = std::max(exit_code, static_cast<int>(kExitFailure));
   if (!options.frame_stats_path.empty() &&
       !writeOutput(options.frame_stats_path, frameStatsJson(computeFrameStats(frame_ms))))

@@ -3,6 +3,7 @@
 #include "editor/app/json_writer.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/debug/structure_debug.hpp"
+#include "editor/script/widget_registry.hpp"
 
 namespace gac::editor {
 
@@ -52,6 +53,7 @@ void writeHistory(JsonWriter& json, const EditorState& state) {
   json.value("undo_count", state.undoStack().undoCount());
   json.value("redo_count", state.undoStack().redoCount());
   json.value("document_path", state.document_path);
+  json.value("status_message", state.status_message);
   json.value("problem_count", state.diagnostics.items().size());
   json.beginArray("problems");  // "ELEMENT: message" ("warning: " before a warning's message)
   for (const Diagnostic& problem : state.diagnostics.items())
@@ -204,7 +206,18 @@ void writeCamera(JsonWriter& json, const OrbitCamera& camera) {
 
 }  // namespace
 
-std::string stateDumpJson(const EditorState& state) {
+/// Where scripts can click: every labelled widget of the last frame.
+void writeWidgets(JsonWriter& json, const WidgetRegistry& widgets) {
+  json.beginObject("widgets");
+  for (const auto& [label, rect] : widgets.drawn()) {
+    json.beginArray(label.c_str());
+    for (double v : {rect.min_x, rect.min_y, rect.max_x, rect.max_y}) json.value(nullptr, v);
+    json.endArray();
+  }
+  json.endObject();
+}
+
+std::string stateDumpJson(const EditorState& state, const WidgetRegistry* widgets) {
   JsonWriter json;
   json.beginObject();
   writeCounts(json, state);
@@ -217,6 +230,7 @@ std::string stateDumpJson(const EditorState& state) {
   writeStructureDebug(json, state);
   writeCamera(json, state.camera);
   writeGizmo(json, state);
+  if (widgets) writeWidgets(json, *widgets);
   json.endObject();
   return json.str();
 }

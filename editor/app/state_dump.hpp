@@ -13,7 +13,10 @@
 
 namespace gac::editor {
 
-/// The whole dump as a JSON document.
-std::string stateDumpJson(const EditorState& state);
+class WidgetRegistry;
+
+/// The whole dump as a JSON document; with `widgets`, also where each labelled widget was
+/// drawn in the last frame ("widgets": {LABEL: [min_x, min_y, max_x, max_y]}).
+std::string stateDumpJson(const EditorState& state, const WidgetRegistry* widgets = nullptr);
 
 }  // namespace gac::editor

@@ -74,6 +74,8 @@ class EvolutionWorkspace {
   std::string next_run_directory;
   /// Why the last start() failed ("" if it did not).
   const std::string& startError() const { return start_error_; }
+  /// Records why a start was refused before start() was called (the document has errors).
+  void refuseStart(std::string reason) { start_error_ = std::move(reason); }
   /// No run, or the last one has ended (starting again never waits for a thread).
   bool canStart() const;
   bool hasRun() const { return runner_ != nullptr; }

@@ -9,6 +9,7 @@
 #include "core/io/run_files.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/evolution/evolution_workspace.hpp"
+#include "editor/validation_view.hpp"
 
 namespace gac::editor {
 
@@ -28,9 +29,10 @@ fs::path untitledRunsFolder(const EditorState& state) {
   return fs::temp_directory_path() / "gac-runs";
 }
 
-/// The document as a run stores it: its environment file absolute.
+/// The document as a run stores it: its environment file absolute, and no element citing
+/// the file line it was once read from (problems then name the element as edited).
 Project projectToRun(const EditorState& state) {
-  Project project = state.project;
+  Project project = withoutSources(state.project);
   evolution::makeEnvironmentFileAbsolute(project, documentFolder(state));
   return project;
 }
@@ -73,6 +75,15 @@ std::string defaultRunDirectory(const EditorState& state) {
 void startEvolutionAction(EditorState& state) {
   EvolutionWorkspace& workspace = evolutionWorkspace(state);
   state.commitPendingEdit(false);
+  // The document as it is in the editor, saved or not: its problems by what they are about.
+  if (state.diagnostics.hasErrors()) {
+    const std::size_t errors = state.diagnostics.errorCount();
+    workspace.refuseStart("the document has " + std::to_string(errors) + (errors == 1 ? " problem: " : " problems: ") +
+                          describeErrors(state.diagnostics) +
+                          " (the inspector lists them: Evolution in the toolbar switches back to it)");
+    afterStart(state, workspace, "start the evolution", "");
+    return;
+  }
   const std::string directory =
       workspace.next_run_directory.empty() ? defaultRunDirectory(state) : workspace.next_run_directory;
   workspace.start(projectToRun(state), {directory, false});

@@ -64,9 +64,10 @@ bool beginTabItem(const char* label) {
   return open;
 }
 
-void sectionTitle(const char* text) {
+void sectionTitle(const char* text, const char* help) {
   ImGui::Spacing();
   ImGui::TextColored(ImVec4(0.55f, 0.70f, 0.95f, 1.0f), "%s", text);
+  if (help) helpMarker(help);
   ImGui::Separator();
 }
 

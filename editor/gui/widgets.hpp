@@ -18,8 +18,8 @@ bool selectable(const char* label, bool selected, ImGuiSelectableFlags flags = 0
 bool checkbox(const char* label, bool* value);
 bool radioButton(const char* label, bool active);
 bool beginTabItem(const char* label);
-/// A titled separator between groups of fields.
-void sectionTitle(const char* text);
+/// A titled separator between groups of fields; with `help`, a "(?)" after the title.
+void sectionTitle(const char* text, const char* help = nullptr);
 /// A small "(?)" marker with a tooltip.
 void helpMarker(const char* text);
 

@@ -9,7 +9,6 @@
 #include "editor/editor_actions.hpp"
 #include "editor/gui/property_widgets.hpp"
 #include "editor/gui/widgets.hpp"
-#include "editor/validation_view.hpp"
 
 namespace gac::editor {
 
@@ -17,9 +16,15 @@ namespace {
 
 /// Path limits of a final position goal (the thesis' max_distance, control_only_at_end, accurate).
 void drawPathLimits(EditorState& state, PositionGoal& goal) {
-  if (gui::editVec3("Max distance from path", goal.max_distance, 0.01f)) state.noteEdit("Change path limits");
+  if (gui::editVec3InRange("Max distance from path (m)", goal.max_distance, 0.0, 1e6, 0.01f))
+    state.noteEdit("Change path limits");
+  gui::helpMarker("How far the body may stray, per axis, from the straight path from its start to this goal (through "
+                  "its key-poses); each check that finds it further adds a penalty (Task and goals, Penalties). 0: "
+                  "not checked.");
   if (gui::editAxisFlags("checked only at the end", goal.control_only_at_end)) state.noteEdit("Change path limits");
   if (gui::editAxisFlags("accurate", goal.accurate)) state.noteEdit("Change path limits");
+  gui::helpMarker("Off on an axis: the path is not checked there; instead, at the end anywhere within the max "
+                  "distance of the goal counts as reached.");
 }
 
 void drawTarget(EditorState& state, const std::string& body, std::size_t row) {
@@ -41,13 +46,10 @@ void drawTarget(EditorState& state, const std::string& body, std::size_t row) {
     setTargetWorldPosition(project, *target, world);  // same place, other meaning
     state.noteEdit("Change target");
   }
-  if (gui::editVec3(absolute ? "Position" : "Movement", *target->position)) state.noteEdit("Move target");
+  if (gui::editVec3(absolute ? "Position (m)" : "Movement (m)", *target->position)) state.noteEdit("Move target");
   if (gui::editAxisFlags("use", *target->use)) state.noteEdit("Change target axes");
-  if (gui::editVec3("Tolerance (half)", *target->tolerance, 0.005f)) {
-    Vec3& t = *target->tolerance;
-    t = {std::max(0.0, t.x), std::max(0.0, t.y), std::max(0.0, t.z)};
-    state.noteEdit("Resize tolerance box");
-  }
+  if (gui::editVec3InRange("Tolerance, half (m)", *target->tolerance, 0.0, 1e6, 0.005f)) state.noteEdit("Resize tolerance box");
+  gui::helpMarker("Anywhere inside this box around the target counts as reached (half its size per axis).");
   if (state.active_pose.kind == PoseRef::Kind::Final) {
     Task& task = project.task;
     PositionGoal* goal = body.empty() ? &task.com_position_goal : nullptr;
@@ -76,7 +78,6 @@ void drawPoseInspector(EditorState& state) {
   if (pose.kind == PoseRef::Kind::KeyPose) {
     if (pose.index >= task.key_poses.size()) return;
     ImGui::Text("Key-pose %zu", pose.index + 1);
-    gui::problemList(problemsAbout(state.diagnostics, ProblemSubject::KeyPose, pose.index));
     // Keep the key-poses in time order: a time stays between its neighbours.
     double low = pose.index > 0 ? task.key_poses[pose.index - 1].time : 0.0;
     double high = pose.index + 1 < task.key_poses.size() ? task.key_poses[pose.index + 1].time : task.duration();
@@ -90,11 +91,7 @@ void drawPoseInspector(EditorState& state) {
     }
   } else {
     ImGui::Text("Final pose (at the end, %.2f s)", task.duration());
-    ImGui::TextDisabled("The thesis' position goals.");
-    auto problems = problemsAbout(state.diagnostics, ProblemSubject::PositionGoal);
-    auto com = problemsAbout(state.diagnostics, ProblemSubject::ComGoal);
-    problems.insert(problems.end(), com.begin(), com.end());
-    gui::problemList(problems);
+    ImGui::TextDisabled("Where bodies must be when the animation ends.");
   }
   ImGui::TextDisabled("Drag a body in the viewport to set its target.");
   auto bodies = poseTargetBodies(project, pose);
@@ -119,9 +116,9 @@ void drawPoseInspector(EditorState& state) {
 void drawTaskInspector(EditorState& state) {
   Project& project = state.project;
   Task& task = project.task;
-  gui::problemList(problemsAbout(state.diagnostics, ProblemSubject::Task));
-
-  gui::sectionTitle("Time steps");
+  gui::sectionTitle("Time steps",
+                   "The animation is cut into steps; each controlled hinge gets its own sinusoid (amplitude, "
+                   "frequency, phase) in each step. The steps add up to the animation's duration.");
   for (std::size_t i = 0; i < task.time_steps.size(); ++i) {
     ImGui::PushID(static_cast<int>(i));
     char label[32];
@@ -145,22 +142,23 @@ void drawTaskInspector(EditorState& state) {
   ImGui::SameLine();
   ImGui::TextDisabled("duration %.2f s, genome %zu genes", task.duration(), task.genomeLength());
 
-  gui::sectionTitle("Standardising values");
-  bool changed = gui::editDouble("Distance", task.standard_distance, 0.1f, 1e-6, 1e9);
-  changed |= gui::editDouble("Velocity", task.standard_velocity, 0.1f, 1e-6, 1e9);
-  changed |= gui::editDouble("Energy", task.standard_energy, 10.0f, 1e-6, 1e12, "%.0f");
+  gui::sectionTitle("Standardising values",
+                   "Each goal's error is divided by one of these before the errors are added up, so that a "
+                   "distance, a velocity and an energy weigh alike: an error of this size counts 1.");
+  bool changed = gui::editDouble("Distance (m)", task.standard_distance, 0.1f, 1e-6, 1e9);
+  changed |= gui::editDouble("Velocity (m/s)", task.standard_velocity, 0.1f, 1e-6, 1e9);
+  changed |= gui::editDouble("Energy (J s)", task.standard_energy, 10.0f, 1e-6, 1e12, "%.0f");
   if (changed) state.noteEdit("Change standardising values");
 
   gui::sectionTitle("Centre of mass goal");
-  gui::problemList(problemsAbout(state.diagnostics, ProblemSubject::ComGoal));
   if (ImGui::Checkbox("COM position controlled", &task.com_position_controlled)) state.noteEdit("Toggle COM goal");
   if (task.com_position_controlled) {
     PositionGoal& goal = task.com_position_goal;
     ImGui::PushID("com_position");
     changed = ImGui::Checkbox("Absolute position", &goal.absolute);
-    changed |= gui::editVec3(goal.absolute ? "Target" : "Movement", goal.target);
+    changed |= gui::editVec3(goal.absolute ? "Target (m)" : "Movement (m)", goal.target);
     changed |= gui::editAxisFlags("use", goal.use);
-    changed |= gui::editVec3("Tolerance (half)", goal.tolerance, 0.005f);
+    changed |= gui::editVec3InRange("Tolerance, half (m)", goal.tolerance, 0.0, 1e6, 0.005f);
     if (changed) state.noteEdit("Change COM goal");
     drawPathLimits(state, goal);
     ImGui::PopID();
@@ -170,18 +168,17 @@ void drawTaskInspector(EditorState& state) {
   if (ImGui::Checkbox("COM velocity controlled", &task.com_velocity_controlled)) state.noteEdit("Toggle COM velocity goal");
   if (task.com_velocity_controlled) {
     ImGui::PushID("com_velocity");
-    changed = gui::editVec3("Velocity", task.com_velocity_goal.velocity);
-    changed |= gui::editVec3("Max difference", task.com_velocity_goal.max_difference);
+    changed = gui::editVec3("Velocity (m/s)", task.com_velocity_goal.velocity);
+    changed |= gui::editVec3InRange("Max difference (m/s)", task.com_velocity_goal.max_difference, 0.0, 1e6);
     if (changed) state.noteEdit("Change COM velocity goal");
     ImGui::PopID();
   }
   for (std::size_t i = 0; i < task.body_velocity_goals.size(); ++i) {
     VelocityGoal& goal = task.body_velocity_goals[i];
     ImGui::PushID(static_cast<int>(i));
-    gui::problemList(problemsAbout(state.diagnostics, ProblemSubject::VelocityGoal, i));
     changed = gui::editBodyReference("Body", goal.body, project.structure, false);
-    changed |= gui::editVec3("Velocity", goal.velocity);
-    changed |= gui::editVec3("Max difference", goal.max_difference);
+    changed |= gui::editVec3("Velocity (m/s)", goal.velocity);
+    changed |= gui::editVec3InRange("Max difference (m/s)", goal.max_difference, 0.0, 1e6);
     if (changed) state.noteEdit("Change velocity goal");
     if (ImGui::SmallButton("Remove velocity goal")) {
       task.body_velocity_goals.erase(task.body_velocity_goals.begin() + static_cast<std::ptrdiff_t>(i));
@@ -215,10 +212,14 @@ void drawTaskInspector(EditorState& state) {
 
   gui::sectionTitle("Penalties");
   int mode = task.penalty_mode == PenaltyMode::Additive ? 0 : 1;
-  if (ImGui::Combo("Penalty mode", &mode, "Additive (thesis)\0Abort the evaluation\0")) {
+  if (ImGui::Combo("When a limit is exceeded", &mode, "Add a penalty, go on\0Stop the animation there\0")) {
     task.penalty_mode = mode == 0 ? PenaltyMode::Additive : PenaltyMode::Abort;
     state.noteEdit("Change penalty mode");
   }
+  gui::helpMarker("Path limits (a final pose target's max distance) and velocity limits are checked every check "
+                  "interval. Add: each check that finds a limit exceeded adds the penalty, and the animation goes on "
+                  "(a character that falls late ranks above one that falls early). Stop: the first one ends the "
+                  "animation, which then ranks behind every animation that kept its limits.");
   changed = gui::editDouble("Check interval (s)", task.penalty_check_interval, 0.005f, 0.001, 100.0);
   changed |= gui::editDouble("Penalty per violation", task.penalty_per_violation, 0.01f, 0.0, 1e6);
   if (changed) state.noteEdit("Change penalties");

@@ -20,4 +20,11 @@ std::optional<WidgetRect> WidgetRegistry::find(const std::string& label) const {
   return found->second;
 }
 
+std::vector<std::pair<std::string, WidgetRect>> WidgetRegistry::drawn() const {
+  std::vector<std::pair<std::string, WidgetRect>> out;
+  for (const auto& [label, rect] : rects_)
+    if (rect.frame == frame_) out.emplace_back(label, rect);
+  return out;
+}
+
 }  // namespace gac::editor

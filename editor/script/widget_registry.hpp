@@ -5,6 +5,8 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 namespace gac::editor {
 
@@ -28,6 +30,8 @@ class WidgetRegistry {
   /// The last rectangle drawn for that visible label, if drawn in the latest frame.
   std::optional<WidgetRect> find(const std::string& label) const;
   long frame() const { return frame_; }
+  /// Every label drawn in the latest frame with its rectangle, by label.
+  std::vector<std::pair<std::string, WidgetRect>> drawn() const;
 
  private:
   std::map<std::string, WidgetRect, std::less<>> rects_;

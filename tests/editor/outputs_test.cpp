@@ -86,5 +86,25 @@ TEST(ValidationView, ANegativeMassIsReportedAtItsBody) {
   EXPECT_TRUE(problemsAbout(diagnostics, ProblemSubject::Body, 0).empty()) << diagnostics.toString();
 }
 
+TEST(ValidationView, ProblemsByPathAndInWords) {
+  Diagnostics diagnostics;
+  diagnostics.error({"walker.gac.json", 12, "/structure/bodies/2/mass"}, "body \"Foot\": mass must be positive, got 0");
+  diagnostics.warning({"", 0, "/structure/bodies/1/position"}, "body \"Ball\" starts 0.1 inside the ground");
+  diagnostics.error({"", 0, "/structure/hinges/0/limit_low_deg"}, "joint \"Knee\": low limit 120 is above high limit 90");
+  diagnostics.error({"", 0, "/task/time_steps/0"}, "time step 1 duration must be positive, got 0");
+  EXPECT_TRUE(hasProblemAt(diagnostics, "/structure/bodies/2/mass"));
+  EXPECT_TRUE(hasProblemAt(diagnostics, "/structure/bodies/2"));
+  EXPECT_FALSE(hasProblemAt(diagnostics, "/structure/bodies/2/mas"));
+  EXPECT_FALSE(hasProblemAt(diagnostics, "/structure/bodies/20"));
+  EXPECT_FALSE(hasProblemAt(diagnostics, "/structure/bodies/1/mass"));
+  // Errors only, without file, line or path; the rest counted.
+  EXPECT_EQ(describeErrors(diagnostics),
+            "body \"Foot\": mass must be positive, got 0; joint \"Knee\": low limit 120 is above high limit 90; and 1 more");
+  Project project;
+  project.structure.bodies.resize(1);
+  project.structure.bodies[0].source = {"walker.gac.json", 7, "/structure/bodies/0"};
+  EXPECT_EQ(withoutSources(project).structure.bodies[0].source.line, 0);
+}
+
 }  // namespace
 }  // namespace gac::editor
