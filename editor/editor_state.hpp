@@ -72,6 +72,18 @@ struct GizmoScreen {
   Vec3 handles[3];  // the tip of the x, y and z handle (move, resize), or a ring point (rotate)
 };
 
+/// What is under the pointer in the viewport this frame (its name is shown there).
+struct ViewportHover {
+  enum class Kind { None, Body, Hinge };
+  Kind kind = Kind::None;
+  std::size_t index = 0;  // body or hinge
+};
+
+/// Where the viewport drew the facing arrow (window pixels; both zero when not drawn).
+struct ScreenSegment {
+  Vec3 from, to;  // x, y (z unused)
+};
+
 struct EditorState {
   // --- the document ---
   Project project;
@@ -90,6 +102,8 @@ struct EditorState {
   ViewportDrag viewport_drag;     // a drag in the viewport in progress (defers the undo entry)
   bool snap = false;              // gizmo drags snap (0.1 units, 15 degrees); Ctrl toggles while dragging
   GizmoScreen gizmo_screen;       // filled by the viewport
+  ViewportHover viewport_hover;   // filled by the viewport
+  ScreenSegment facing_arrow_screen;  // filled by the viewport
   bool resize_about_centre = false;  // resizing keeps the centre; otherwise a body on the ground keeps its bottom there
 
   // --- panels ---

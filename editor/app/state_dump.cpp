@@ -1,5 +1,7 @@
 #include "editor/app/state_dump.hpp"
 
+#include <cmath>
+
 #include "editor/app/json_writer.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/debug/structure_debug.hpp"
@@ -117,6 +119,13 @@ void writeStructure(JsonWriter& json, const EditorState& state) {
     json.value("limit_low_deg", hinge.limit_low_deg);
     json.value("limit_high_deg", hinge.limit_high_deg);
     writeScreenPosition(json, state, hinge.anchor);
+    // The tip of the axis' positive end (where its arrowhead is), on screen.
+    const double length = std::sqrt(hinge.axis.x * hinge.axis.x + hinge.axis.y * hinge.axis.y + hinge.axis.z * hinge.axis.z);
+    double x = 0, y = 0;
+    const double reach = length > 0 ? 0.53 / length : 0.0;
+    const Vec3 tip{hinge.anchor.x + hinge.axis.x * reach, hinge.anchor.y + hinge.axis.y * reach, hinge.anchor.z + hinge.axis.z * reach};
+    if (state.camera.project(state.viewport_rect, tip, x, y)) json.value("positive_screen", Vec3{x, y, 0.0});
+    else json.null("positive_screen");
     json.endObject();
   }
   json.endArray();
@@ -195,6 +204,22 @@ void writeGizmo(JsonWriter& json, const EditorState& state) {
   json.endObject();
 }
 
+/// What the pointer is over in the viewport, and where the facing arrow is drawn.
+void writeViewportOverlays(JsonWriter& json, const EditorState& state) {
+  const Structure& structure = state.project.structure;
+  json.beginObject("viewport_hover");
+  const ViewportHover& hover = state.viewport_hover;
+  const bool body = hover.kind == ViewportHover::Kind::Body && hover.index < structure.bodies.size();
+  const bool hinge = hover.kind == ViewportHover::Kind::Hinge && hover.index < structure.hinges.size();
+  json.value("kind", body ? "body" : hinge ? "hinge" : "none");
+  json.value("name", body ? structure.bodies[hover.index].name : hinge ? structure.hinges[hover.index].name : "");
+  json.endObject();
+  json.beginObject("facing_arrow");
+  json.value("from", state.facing_arrow_screen.from);
+  json.value("to", state.facing_arrow_screen.to);
+  json.endObject();
+}
+
 void writeCamera(JsonWriter& json, const OrbitCamera& camera) {
   json.beginObject("camera");
   json.value("target", camera.target);
@@ -230,6 +255,7 @@ std::string stateDumpJson(const EditorState& state, const WidgetRegistry* widget
   writeStructureDebug(json, state);
   writeCamera(json, state.camera);
   writeGizmo(json, state);
+  writeViewportOverlays(json, state);
   if (widgets) writeWidgets(json, *widgets);
   json.endObject();
   return json.str();

@@ -10,6 +10,7 @@
 
 #include "core/model/start_overlap.hpp"
 #include "editor/edit/pose_targets.hpp"
+#include "editor/debug/structure_debug.hpp"
 #include "editor/edit/structure_edits.hpp"
 #include "editor/editor_actions.hpp"
 #include "editor/panels/panels.hpp"
@@ -27,10 +28,13 @@ constexpr double kMoveSnap = 0.1;          // units
 constexpr double kRotateSnapDeg = 15.0;
 const ImU32 kAxisColours[3] = {IM_COL32(235, 80, 80, 255), IM_COL32(110, 210, 90, 255), IM_COL32(80, 140, 245, 255)};
 const ImU32 kHoverColour = IM_COL32(255, 225, 90, 255);
-const ImU32 kHingeColour = IM_COL32(250, 205, 70, 255);
+const ImU32 kHingeColour = IM_COL32(250, 205, 70, 210);
 const ImU32 kFixedColour = IM_COL32(90, 215, 225, 255);
 const ImU32 kTargetColour = IM_COL32(120, 235, 140, 255);
 const ImU32 kProblemColour = IM_COL32(235, 60, 50, 255);
+const ImU32 kSelectedHingeColour = IM_COL32(240, 80, 220, 255);  // magenta: like nothing else in the view
+const ImU32 kSelectedHingeFill = IM_COL32(240, 80, 220, 55);
+const ImU32 kFacingColour = IM_COL32(120, 200, 255, 255);
 
 /// What the gizmo acts on this frame, and its handles' frame.
 struct GizmoTarget {
@@ -168,42 +172,159 @@ void drawArrowLine(const ViewContext& view, Vec3 a, Vec3 b, ImU32 colour, float 
   if (view.toScreen(a, pa) && view.toScreen(b, pb)) view.draw->AddLine(pa, pb, colour, thickness);
 }
 
-/// Hinge axes with their limit arcs, fixed joints as links between the bodies.
-void drawJoints(const ViewContext& view) {
+/// Text with a dark shadow, readable over the ground and the bodies.
+void shadowedText(ImDrawList* draw, ImVec2 at, ImU32 colour, const char* text) {
+  draw->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), text);
+  draw->AddText(at, colour, text);
+}
+
+/// A filled arrowhead at `tip`, pointing away from `from` (screen pixels).
+void arrowHead(ImDrawList* draw, ImVec2 from, ImVec2 tip, ImU32 colour, float size) {
+  float dx = tip.x - from.x, dy = tip.y - from.y;
+  const float norm = std::sqrt(dx * dx + dy * dy);
+  if (norm < 1e-3f) return;
+  dx /= norm, dy /= norm;
+  draw->AddTriangleFilled(tip, ImVec2(tip.x - dx * size - dy * size * 0.55f, tip.y - dy * size + dx * size * 0.55f),
+                          ImVec2(tip.x - dx * size + dy * size * 0.55f, tip.y - dy * size - dx * size * 0.55f), colour);
+}
+
+/// The hinge's frame for arcs: unit `axis`, `zero` across it towards the child body
+/// (angle 0), `side` = axis x zero (where a positive angle turns `zero` first).
+struct HingeFrame {
+  Vec3 axis, zero, side;
+};
+
+HingeFrame hingeFrame(const Structure& structure, const HingeJoint& hinge) {
+  HingeFrame frame;
+  frame.axis = normalize(hinge.axis);
+  Vec3 towards_child{0, -1, 0};
+  if (auto child = structure.findBody(hinge.body1)) towards_child = structure.bodies[*child].position - hinge.anchor;
+  Vec3 zero = towards_child - frame.axis * dot(towards_child, frame.axis);
+  frame.zero = length(zero) > 1e-6 ? normalize(zero)
+                                   : normalize(cross(frame.axis, std::abs(frame.axis.y) < 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0}));
+  frame.side = cross(frame.axis, frame.zero);
+  return frame;
+}
+
+constexpr double kHingeHalfLength = 0.45;  // world length of a hinge axis line each side of its anchor
+
+/// The hinge under the mouse: its anchor dot or its axis line, nearest first.
+std::optional<std::size_t> hoveredHinge(const ViewContext& view) {
+  const auto& hinges = view.shown->hinges;
+  std::optional<std::size_t> best;
+  double best_distance = 6.0;
+  for (std::size_t i = 0; i < hinges.size(); ++i) {
+    const Vec3 axis = normalize(hinges[i].axis);
+    ImVec2 a, b, c;
+    if (!view.toScreen(hinges[i].anchor, c)) continue;
+    double distance = std::hypot(c.x - view.mouse_x, c.y - view.mouse_y) - 3.0;  // the dot counts first
+    if (view.toScreen(hinges[i].anchor - axis * kHingeHalfLength, a) && view.toScreen(hinges[i].anchor + axis * kHingeHalfLength, b))
+      distance = std::min(distance, distanceToSegment(view.mouse_x, view.mouse_y, a.x, a.y, b.x, b.y));
+    if (distance < best_distance) best_distance = distance, best = i;
+  }
+  return best;
+}
+
+/// What a hinge is, in a line: for hover tooltips and labels.
+std::string hingeSummary(const HingeJoint& hinge) {
+  const Vec3 unit = normalize(hinge.axis);
+  const char* axis = unit == Vec3{1, 0, 0} ? "pitch (X)" : unit == Vec3{0, 1, 0} ? "yaw (Y)" : unit == Vec3{0, 0, 1} ? "roll (Z)" : "a custom axis";
+  char limits[64];
+  if (hinge.isLimited()) std::snprintf(limits, sizeof limits, "%.0f..%.0f deg", hinge.limit_low_deg, hinge.limit_high_deg);
+  else std::snprintf(limits, sizeof limits, "unlimited");
+  return hinge.body0 + " - " + hinge.body1 + ", turns about " + axis + ", " + limits;
+}
+
+/// The limit arc in the plane across the axis, from the low to the high limit.
+void drawLimitArc(const ViewContext& view, const HingeJoint& hinge, const HingeFrame& frame, double radius, ImU32 fill,
+                  ImU32 edge) {
+  ImVec2 centre;
+  if (!view.toScreen(hinge.anchor, centre)) return;
+  std::vector<ImVec2> arc{centre};
+  for (int step = 0; step <= 32; ++step) {
+    double angle = radians(hinge.limit_low_deg + (hinge.limit_high_deg - hinge.limit_low_deg) * step / 32.0);
+    ImVec2 p;
+    if (view.toScreen(hinge.anchor + (frame.zero * std::cos(angle) + frame.side * std::sin(angle)) * radius, p)) arc.push_back(p);
+  }
+  arc.push_back(centre);
+  // A fan from the anchor: the arc need not be convex on screen.
+  for (std::size_t i = 1; i + 2 < arc.size(); ++i) view.draw->AddTriangleFilled(centre, arc[i], arc[i + 1], fill);
+  view.draw->AddPolyline(arc.data(), static_cast<int>(arc.size()), edge, 0, 1.5f);
+}
+
+/// The positive direction of a highlighted hinge: an arrowhead on the axis' positive end
+/// and a curved arrow around it turning the right-hand way (body 1 relative to body 0).
+void drawPositiveDirection(const ViewContext& view, const HingeJoint& hinge, const HingeFrame& frame, ImU32 colour) {
+  ImVec2 from, tip;
+  if (view.toScreen(hinge.anchor + frame.axis * (kHingeHalfLength * 0.6), from) &&
+      view.toScreen(hinge.anchor + frame.axis * (kHingeHalfLength + 0.08), tip)) {
+    view.draw->AddLine(from, tip, colour, 3.5f);
+    arrowHead(view.draw, from, tip, colour, 12.0f);
+  }
+  // The curved arrow sits part way along the positive axis, so that it does not hide the arc.
+  const Vec3 centre = hinge.anchor + frame.axis * (kHingeHalfLength * 0.55);
+  const double radius = 0.16;
+  std::vector<ImVec2> points;
+  for (int step = 0; step <= 24; ++step) {
+    const double angle = radians(30.0 + 240.0 * step / 24.0);
+    ImVec2 p;
+    if (view.toScreen(centre + (frame.zero * std::cos(angle) + frame.side * std::sin(angle)) * radius, p)) points.push_back(p);
+  }
+  if (points.size() < 3) return;
+  view.draw->AddPolyline(points.data(), static_cast<int>(points.size()), colour, 0, 2.5f);
+  arrowHead(view.draw, points[points.size() - 2], points.back(), colour, 10.0f);
+}
+
+/// Hinge axes (the selected one, or the one structure debug drives, highlighted with its
+/// positive direction, limit arc and name; the one under the mouse named in a tooltip),
+/// fixed joints as links between the bodies.
+void drawJoints(const ViewContext& view, bool viewport_hovered) {
+  EditorState& state = view.state;
   const Structure& structure = *view.shown;
-  for (std::size_t i = 0; i < structure.hinges.size(); ++i) {
+  // An index, not an optional: GCC 12 wrongly thinks a compared optional may be uninitialised.
+  long hovered = -1;
+  if (viewport_hovered && state.viewport_drag.kind == ViewportDragKind::None)
+    if (auto hinge = hoveredHinge(view)) hovered = static_cast<long>(*hinge);
+  const int driven = state.debug && !state.debug->currentJointName().empty() ? state.debug->currentJoint() : -1;
+  // Highlighted hinges last, so that they are drawn over the others.
+  std::vector<std::size_t> order;
+  for (std::size_t i = 0; i < structure.hinges.size(); ++i) order.push_back(i);
+  auto highlighted = [&](std::size_t i) {
+    return (state.selection.kind == SelectionKind::Hinge && state.selection.joint == i) || static_cast<int>(i) == driven;
+  };
+  std::stable_partition(order.begin(), order.end(), [&](std::size_t i) { return !highlighted(i); });
+  for (std::size_t i : order) {
     const HingeJoint& hinge = structure.hinges[i];
-    bool selected = view.state.selection.kind == SelectionKind::Hinge && view.state.selection.joint == i;
-    ImU32 colour = selected ? kHoverColour : kHingeColour;
-    Vec3 axis = normalize(hinge.axis);
-    if (length(axis) == 0.0) continue;
-    double half = 0.45;
-    drawArrowLine(view, hinge.anchor - axis * half, hinge.anchor + axis * half, colour, selected ? 3.0f : 2.0f);
+    if (length(hinge.axis) == 0.0) continue;
+    const HingeFrame frame = hingeFrame(structure, hinge);
+    const bool strong = highlighted(i);
+    const bool under_mouse = hovered == static_cast<long>(i);
+    const ImU32 colour = strong ? kSelectedHingeColour : (under_mouse ? kHoverColour : kHingeColour);
+    drawArrowLine(view, hinge.anchor - frame.axis * kHingeHalfLength, hinge.anchor + frame.axis * kHingeHalfLength, colour,
+                  strong ? 3.5f : (under_mouse ? 3.0f : 1.5f));
     ImVec2 anchor;
-    if (view.toScreen(hinge.anchor, anchor)) view.draw->AddCircleFilled(anchor, selected ? 5.5f : 4.0f, colour);
-    // Limit arcs only for the hinges being worked on: on a whole humanoid they would hide it.
-    auto body0 = structure.findBody(hinge.body0), body1 = structure.findBody(hinge.body1);
-    bool near_selection = (body0 && view.state.selection.hasBody(*body0)) || (body1 && view.state.selection.hasBody(*body1));
-    if (!hinge.isLimited() || !(selected || near_selection || structure.hinges.size() <= 3)) continue;
-    // The limit arc: in the plane across the axis, from the low to the high limit, with
-    // zero pointing from the anchor towards the child body.
-    Vec3 towards_child{0, -1, 0};
-    if (auto child = structure.findBody(hinge.body1)) towards_child = structure.bodies[*child].position - hinge.anchor;
-    Vec3 zero = towards_child - axis * dot(towards_child, axis);
-    zero = length(zero) > 1e-6 ? normalize(zero) : normalize(cross(axis, std::abs(axis.y) < 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0}));
-    Vec3 side = cross(axis, zero);
-    double radius = 0.35;
-    std::vector<ImVec2> arc;
-    ImVec2 centre = anchor;
-    arc.push_back(centre);
-    for (int step = 0; step <= 24; ++step) {
-      double angle = radians(hinge.limit_low_deg + (hinge.limit_high_deg - hinge.limit_low_deg) * step / 24.0);
-      ImVec2 p;
-      if (view.toScreen(hinge.anchor + (zero * std::cos(angle) + side * std::sin(angle)) * radius, p)) arc.push_back(p);
+    if (!view.toScreen(hinge.anchor, anchor)) continue;
+    view.draw->AddCircleFilled(anchor, strong ? 6.0f : 4.0f, colour);
+    if (strong) {
+      if (hinge.isLimited()) drawLimitArc(view, hinge, frame, 0.38, kSelectedHingeFill, kSelectedHingeColour);
+      drawPositiveDirection(view, hinge, frame, kSelectedHingeColour);
+      std::string label = hinge.name + (static_cast<int>(i) == driven ? "  (driven)" : "");
+      shadowedText(view.draw, ImVec2(anchor.x + 10, anchor.y + 6), kSelectedHingeColour, label.c_str());
+      continue;
     }
-    arc.push_back(centre);
-    view.draw->AddConvexPolyFilled(arc.data() + 1, static_cast<int>(arc.size()) - 2, IM_COL32(250, 205, 70, 40));
-    view.draw->AddPolyline(arc.data(), static_cast<int>(arc.size()), IM_COL32(250, 205, 70, 170), 0, 1.5f);
+    // The limit arcs of hinges next to the selected bodies (on a whole humanoid, all of them would hide it).
+    auto body0 = structure.findBody(hinge.body0), body1 = structure.findBody(hinge.body1);
+    bool near_selection = (body0 && state.selection.hasBody(*body0)) || (body1 && state.selection.hasBody(*body1));
+    if (hinge.isLimited() && (near_selection || structure.hinges.size() <= 3))
+      drawLimitArc(view, hinge, frame, 0.3, IM_COL32(250, 205, 70, 30), IM_COL32(250, 205, 70, 130));
+  }
+  if (hovered >= 0) {
+    state.viewport_hover = {ViewportHover::Kind::Hinge, static_cast<std::size_t>(hovered)};
+    const HingeJoint& hinge = structure.hinges[static_cast<std::size_t>(hovered)];
+    ImGui::BeginTooltip();
+    ImGui::TextUnformatted(hinge.name.c_str());
+    ImGui::TextDisabled("%s", hingeSummary(hinge).c_str());
+    ImGui::EndTooltip();
   }
   for (std::size_t i = 0; i < structure.fixed_joints.size(); ++i) {
     const FixedJoint& joint = structure.fixed_joints[i];
@@ -220,12 +341,6 @@ void drawJoints(const ViewContext& view) {
                                ImVec2(middle.x - s, middle.y), colour);
     }
   }
-}
-
-/// Text with a dark shadow, readable over the ground and the bodies.
-void shadowedText(ImDrawList* draw, ImVec2 at, ImU32 colour, const char* text) {
-  draw->AddText(ImVec2(at.x + 1, at.y + 1), IM_COL32(0, 0, 0, 200), text);
-  draw->AddText(at, colour, text);
 }
 
 /// A red mark over every body with a problem, saying what it is for a body that starts
@@ -272,6 +387,49 @@ void drawBodyProblems(const ViewContext& view) {
       ImGui::EndTooltip();
     }
   }
+}
+
+/// Which way the character faces: an arrow on the ground in front of it, along +Z.
+void drawFacingArrow(const ViewContext& view) {
+  const Structure& structure = *view.shown;
+  if (view.posed || structure.bodies.empty()) return;
+  double min_x = 1e300, max_x = -1e300, max_z = -1e300, min_z = 1e300;
+  for (const Body& body : structure.bodies) {
+    if (body.is_static) continue;
+    const PlacedShape shape = placedShape(body);
+    const double hx = halfExtentAlong(shape, {1, 0, 0}), hz = halfExtentAlong(shape, {0, 0, 1});
+    min_x = std::min(min_x, body.position.x - hx), max_x = std::max(max_x, body.position.x + hx);
+    min_z = std::min(min_z, body.position.z - hz), max_z = std::max(max_z, body.position.z + hz);
+  }
+  if (min_x > max_x) return;
+  const double size = std::max(max_x - min_x, max_z - min_z);
+  const double length = std::clamp(size * 0.5, 0.5, 2.0);
+  const Vec3 start{(min_x + max_x) * 0.5, 0.005, max_z + 0.15};
+  const Vec3 end = start + Vec3{0, 0, length};
+  ImVec2 a, b;
+  if (!view.toScreen(start, a) || !view.toScreen(end, b)) return;
+  view.state.facing_arrow_screen = {{a.x, a.y, 0.0}, {b.x, b.y, 0.0}};
+  view.draw->AddLine(a, b, kFacingColour, 3.0f);
+  arrowHead(view.draw, a, b, kFacingColour, 14.0f);
+  // The label beyond the tip, on whichever side the arrow points.
+  const char* label = "front (+Z)";
+  const ImVec2 text = ImGui::CalcTextSize(label);
+  const float along = std::hypot(b.x - a.x, b.y - a.y);
+  const float dx = along > 1e-3f ? (b.x - a.x) / along : 1.0f, dy = along > 1e-3f ? (b.y - a.y) / along : 0.0f;
+  ImVec2 at(b.x + dx * 10.0f - (dx < 0 ? text.x : 0.0f), b.y + dy * 10.0f - text.y * 0.5f);
+  shadowedText(view.draw, at, kFacingColour, label);
+}
+
+/// The name of the body under the mouse, beside the pointer (when no hinge is hovered).
+void drawHoveredBodyName(const ViewContext& view, bool hovered) {
+  EditorState& state = view.state;
+  if (!hovered || state.viewport_drag.kind != ViewportDragKind::None || state.viewport_hover.kind != ViewportHover::Kind::None)
+    return;
+  auto hit = pickBody(view.mouseRay(), *view.shown);
+  if (!hit) return;
+  state.viewport_hover = {ViewportHover::Kind::Body, hit->body};
+  shadowedText(view.draw, ImVec2(static_cast<float>(view.mouse_x) + 14, static_cast<float>(view.mouse_y) + 4),
+               IM_COL32(240, 240, 240, 255), view.shown->bodies[hit->body].name.c_str());
 }
 
 void drawCentreOfMass(const ViewContext& view) {
@@ -614,14 +772,21 @@ void drawViewportPanel(EditorState& state) {
   shown = posedStructure(state.project.structure, placements);
   gizmo = currentGizmoTarget(state, shown);
 
-  if (state.show_joints) drawJoints(view);
-  if (state.show_com) drawCentreOfMass(view);
-  drawBodyProblems(view);
-  if (state.show_goals) drawPoseTargets(view);
+  state.viewport_hover = {};
+  state.facing_arrow_screen = {};
+  drawFacingArrow(view);
+  // A hinge's anchor gizmo goes under the hinge, whose highlight (positive arrow, arc) it would hide.
+  const bool gizmo_under = gizmo.kind == GizmoTarget::Kind::HingeAnchor;
   bool gizmo_dragging = state.viewport_drag.kind != ViewportDragKind::None &&
                         state.viewport_drag.kind != ViewportDragKind::Pending &&
                         state.viewport_drag.kind != ViewportDragKind::Orbit && state.viewport_drag.kind != ViewportDragKind::Pan;
-  drawGizmo(view, gizmo, hovered_axis, gizmo_dragging ? state.viewport_drag.axis : -1);
+  if (gizmo_under) drawGizmo(view, gizmo, hovered_axis, gizmo_dragging ? state.viewport_drag.axis : -1);
+  if (state.show_joints) drawJoints(view, hovered);
+  drawHoveredBodyName(view, hovered);
+  if (state.show_com) drawCentreOfMass(view);
+  drawBodyProblems(view);
+  if (state.show_goals) drawPoseTargets(view);
+  if (!gizmo_under) drawGizmo(view, gizmo, hovered_axis, gizmo_dragging ? state.viewport_drag.axis : -1);
   drawAxisTriad(view);
   drawViewportCaption(view);
   ImGui::End();

@@ -133,6 +133,11 @@ Result<std::vector<ScriptCommand>> parseScript(std::string_view text, const std:
       command.kind = ScriptCommandKind::ClickAt;
       command.x1 = numbers[0];
       command.y1 = numbers[1];
+    } else if (verb == "move") {
+      if (!readNumbers(argument, numbers, 2)) { fail("`move` needs X Y in window pixels"); continue; }
+      command.kind = ScriptCommandKind::Move;
+      command.x1 = numbers[0];
+      command.y1 = numbers[1];
     } else if (verb == "drag") {
       if (!readNumbers(argument, numbers, 4)) { fail("`drag` needs X1 Y1 X2 Y2 in window pixels"); continue; }
       command.kind = ScriptCommandKind::Drag;

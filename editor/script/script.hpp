@@ -1,6 +1,6 @@
 #pragma once
 // The editor's automation language: one command per line, `#` starts a comment.
-//   frames N | click LABEL | ctrl+click LABEL | shift+click LABEL | click_at X Y
+//   frames N | click LABEL | ctrl+click LABEL | shift+click LABEL | click_at X Y | move X Y
 //   drag X1 Y1 X2 Y2 | key COMBO | type TEXT | screenshot PATH | save PATH
 //   wait_until generation N [timeout SECONDS] | wait_until stopped [timeout SECONDS] | drop PATH | close
 
@@ -25,7 +25,7 @@ struct KeyCombo {
 /// Parses "ctrl+z", "f5", "1", "pagedown", "shift+up" (case-insensitive).
 std::optional<KeyCombo> parseKeyCombo(std::string_view text);
 
-enum class ScriptCommandKind { Frames, Click, ClickAt, Drag, Key, Type, Screenshot, Save, WaitUntilGeneration, WaitUntilStopped, Drop, Close };
+enum class ScriptCommandKind { Frames, Click, ClickAt, Move, Drag, Key, Type, Screenshot, Save, WaitUntilGeneration, WaitUntilStopped, Drop, Close };
 
 struct ScriptCommand {
   ScriptCommandKind kind = ScriptCommandKind::Frames;

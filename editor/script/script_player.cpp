@@ -87,6 +87,11 @@ ScriptFrameActions ScriptPlayer::beginFrame(ImGuiIO& io, const WidgetRegistry& r
       if (++step_ > 2) finishCommand();
       break;
     }
+    case ScriptCommandKind::Move:
+      // The pointer goes there without a press and stays (hovering) for the next frame.
+      mouse_x_ = command.x1, mouse_y_ = command.y1, mouse_down_ = false;
+      if (++step_ > 1) finishCommand();
+      break;
     case ScriptCommandKind::Drag: {
       if (step_ == 0) {
         mouse_x_ = command.x1, mouse_y_ = command.y1, mouse_down_ = false;

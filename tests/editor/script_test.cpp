@@ -80,8 +80,17 @@ TEST(Script, WaitsUntilTheEvolutionStopped) {
   EXPECT_EQ(script.value()[1].timeout_seconds, 5.0);
 }
 
+TEST(Script, MovesThePointerWithoutPressing) {
+  auto script = parseScript("move 120 340.5\n", "s.txt");
+  ASSERT_TRUE(script) << script.diagnostics().toString();
+  ASSERT_EQ(script.value().size(), 1u);
+  EXPECT_EQ(script.value()[0].kind, ScriptCommandKind::Move);
+  EXPECT_EQ(script.value()[0].x1, 120.0);
+  EXPECT_EQ(script.value()[0].y1, 340.5);
+}
+
 TEST(Script, RejectsMalformedArguments) {
-  for (const char* line : {"frames x", "frames -1", "click_at 1", "drag 1 2 3", "key ctrl+nothing", "click",
+  for (const char* line : {"frames x", "frames -1", "click_at 1", "move 1", "move a b", "drag 1 2 3", "key ctrl+nothing", "click",
                            "wait_until generation", "wait_until fitness 2", "wait_until generation 2 timeout -1",
                            "wait_until stopped 3", "wait_until stopped timeout", "screenshot"})
     EXPECT_FALSE(parseScript(line, "s")) << line;
