@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "editor/debug/structure_debug.hpp"
 #include "editor/edit/pose_targets.hpp"
 #include "editor/edit/structure_edits.hpp"
 
@@ -158,6 +159,13 @@ void selectBodyAction(EditorState& state, std::size_t body, bool add) {
   else state.selection.selectBody(body);
   if (state.active_pose.active() && body < state.project.structure.bodies.size())
     state.active_pose_body = state.project.structure.bodies[body].name;
+}
+
+void selectHingeAction(EditorState& state, std::size_t hinge) {
+  if (hinge >= state.project.structure.hinges.size()) return;
+  state.selection.selectHinge(hinge);
+  if (state.debug && state.debug->setCurrentJoint(static_cast<int>(hinge)))
+    state.setStatus("Structure debug drives " + state.project.structure.hinges[hinge].name + " (3 / 4 / 5)");
 }
 
 }  // namespace gac::editor

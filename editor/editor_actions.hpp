@@ -23,5 +23,7 @@ void selectPoseAction(EditorState& state, PoseRef pose);
 void deleteActivePoseAction(EditorState& state);
 /// Selects one body (or toggles it with `add`); in a pose, its target becomes the active one.
 void selectBodyAction(EditorState& state, std::size_t body, bool add);
+/// Selects a hinge; while structure debug runs it becomes the driven one.
+void selectHingeAction(EditorState& state, std::size_t hinge);
 
 }  // namespace gac::editor

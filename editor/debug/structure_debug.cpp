@@ -38,6 +38,12 @@ void StructureDebugSession::selectJoint(int step) {
   current_joint_ = ((current_joint_ + step) % count + count) % count;
 }
 
+bool StructureDebugSession::setCurrentJoint(int index) {
+  if (index < 0 || index >= static_cast<int>(velocities_.size())) return false;
+  current_joint_ = index;
+  return true;
+}
+
 void StructureDebugSession::changeVelocity(double delta) {
   if (velocities_.empty()) return;
   velocities_[current_joint_] += delta;

@@ -30,6 +30,8 @@ class StructureDebugSession {
   bool ragdoll() const { return sim_->ragdoll(); }
   /// 1 / 2: the previous / next hinge becomes the controlled one.
   void selectJoint(int step);
+  /// Hinge `index` (Structure::hinges order) becomes the controlled one; false if there is none such.
+  bool setCurrentJoint(int index);
   /// 3 / 4: faster / slower by kVelocityStep; 5: zero.
   void changeVelocity(double delta);
   void zeroVelocity();

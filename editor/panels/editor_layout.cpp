@@ -77,7 +77,11 @@ void drawEditor(EditorState& state) {
     drawOutlinerPanel(state);
     ImGui::End();
   }
-  const char* right_panel = state.show_evolution ? "Evolution" : state.show_inspector ? "Inspector" : nullptr;
+  // Structure debug takes the inspector's place, beside the character rather than over it.
+  const char* right_panel = state.show_evolution ? "Evolution"
+                            : state.debug        ? "Structure debug"
+                            : state.show_inspector ? "Inspector"
+                                                   : nullptr;
   if (right_panel) {
     // Anchored to the window's right edge: placed by the width it had (the user drags its left edge).
     float default_width = std::min(state.show_evolution ? kEvolutionWidth : kInspectorWidth, max_side);
@@ -85,6 +89,7 @@ void drawEditor(EditorState& state) {
     right = beginResizablePanel(right_panel, ImVec2(width - right, top), ImVec2(default_width, side_height),
                                 ImVec2(kMinPanelWidth, side_height), ImVec2(max_side, side_height)).x;
     if (state.show_evolution) drawEvolutionPanel(state);
+    else if (state.debug) drawStructureDebugPanel(state);
     else drawInspectorPanel(state);
     ImGui::End();
   }
@@ -109,7 +114,6 @@ void drawEditor(EditorState& state) {
   }
   state.viewport_rect = {left, top, std::max(1.0f, width - left - right), std::max(1.0f, bottom - timeline - top)};
   drawViewportPanel(state);
-  drawStructureDebugOverlay(state);
   drawDialogs(state);
 }
 

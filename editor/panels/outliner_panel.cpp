@@ -65,7 +65,7 @@ void drawOutlinerPanel(EditorState& state) {
       ImGui::PushID(static_cast<int>(i));
       std::string label = structure.hinges[i].name + "##hinge";
       bool selected = state.selection.kind == SelectionKind::Hinge && state.selection.joint == i;
-      if (gui::selectable(label.c_str(), selected)) state.selection.selectHinge(i);
+      if (gui::selectable(label.c_str(), selected)) selectHingeAction(state, i);
       ImGui::SameLine();
       ImGui::TextDisabled("hinge");
       problemMark(problemsAbout(diagnostics, ProblemSubject::Hinge, i));

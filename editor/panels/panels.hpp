@@ -20,8 +20,9 @@ void drawEvolutionPanel(EditorState& state);
 void drawStatusBar(EditorState& state);
 /// The 3-D view's input (camera, picking, gizmo, goal dragging) and its 2-D overlays.
 void drawViewportPanel(EditorState& state);
-/// The structure-debug status box over the viewport, while a session runs.
-void drawStructureDebugOverlay(EditorState& state);
+/// Structure debug's panel (in the right column while a session runs): state, driven
+/// joint, hinge angles, keys.
+void drawStructureDebugPanel(EditorState& state);
 /// Modal dialogs: file browser, unsaved-changes prompt, error messages, about.
 void drawDialogs(EditorState& state);
 /// Keyboard shortcuts that work anywhere outside text fields.

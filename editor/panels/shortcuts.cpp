@@ -36,8 +36,11 @@ void handleShortcuts(EditorState& state) {
   if (pressed(GLFW_KEY_F5)) ragdollAction(state);
   if (state.debug) {
     StructureDebugSession& debug = *state.debug;
-    if (pressed(GLFW_KEY_1)) debug.selectJoint(-1);
-    if (pressed(GLFW_KEY_2)) debug.selectJoint(1);
+    // The selection follows the driven joint, so the outliner shows it too.
+    if (pressed(GLFW_KEY_1) || pressed(GLFW_KEY_2)) {
+      debug.selectJoint(pressed(GLFW_KEY_1) ? -1 : 1);
+      if (!debug.currentJointName().empty()) state.selection.selectHinge(static_cast<std::size_t>(debug.currentJoint()));
+    }
     if (pressed(GLFW_KEY_3)) debug.changeVelocity(StructureDebugSession::kVelocityStep);
     if (pressed(GLFW_KEY_4)) debug.changeVelocity(-StructureDebugSession::kVelocityStep);
     if (pressed(GLFW_KEY_5)) debug.zeroVelocity();

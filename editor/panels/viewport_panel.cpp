@@ -673,7 +673,7 @@ void clickAt(ViewContext& view) {
     return;
   }
   if (auto hinge = pickHingeAnchor(view)) {
-    state.selection.selectHinge(*hinge);
+    selectHingeAction(state, *hinge);
     return;
   }
   if (auto hit = pickBody(ray, *view.shown)) selectBodyAction(state, hit->body, add);
