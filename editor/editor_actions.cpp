@@ -104,7 +104,8 @@ void mirrorSelectionAction(EditorState& state) {
   state.noteEdit("Mirror left/right");
   state.selection.clear();
   for (std::size_t index : results) state.selection.toggleBody(index);
-  state.setStatus("Mirrored " + std::to_string(results.size()) + " bodies through x = 0");
+  state.setStatus("Mirrored " + std::to_string(results.size()) + (results.size() == 1 ? " body" : " bodies") +
+                  " through x = 0");
 }
 
 void frameSelectionAction(EditorState& state) {
@@ -130,7 +131,7 @@ void frameSelectionAction(EditorState& state) {
 }
 
 void addKeyPoseAction(EditorState& state) {
-  double time = std::clamp(state.timeline_time, 0.0, state.project.task.duration());
+  double time = newKeyPoseTime(state.project.task, state.timeline_time);
   std::size_t index = addKeyPose(state.project.task, time);
   state.noteEdit("Add key-pose");
   selectPoseAction(state, {PoseRef::Kind::KeyPose, index});

@@ -27,6 +27,12 @@ std::size_t addKeyPose(Task& task, double time) {
   return static_cast<std::size_t>(inserted - poses.begin());
 }
 
+double newKeyPoseTime(const Task& task, double cursor) {
+  const double duration = task.duration();
+  if (cursor > 0.0) return std::min(cursor, duration);
+  return (task.key_poses.empty() ? duration : std::min(task.key_poses.front().time, duration)) * 0.5;
+}
+
 double poseTime(const Task& task, const PoseRef& pose) {
   if (pose.kind == PoseRef::Kind::KeyPose && pose.index < task.key_poses.size()) return task.key_poses[pose.index].time;
   if (pose.kind == PoseRef::Kind::Final) return task.duration();

@@ -26,6 +26,10 @@ inline constexpr double kDefaultTolerance = 0.25;
 
 /// Inserts a key-pose at `time` (kept sorted); an existing one at that time is reused. Its index.
 std::size_t addKeyPose(Task& task, double time);
+/// Where Add key-pose puts a new key-pose with the time cursor at `cursor`: there, unless
+/// that is 0 s or earlier (a key-pose must come after the start), then halfway from the
+/// start to the first key-pose, or to the end of the animation.
+double newKeyPoseTime(const Task& task, double cursor);
 /// The time of a pose: a key-pose's, or the end of the animation for the final pose.
 double poseTime(const Task& task, const PoseRef& pose);
 /// The target of `body` ("" = COM) in `pose`, if it has one.

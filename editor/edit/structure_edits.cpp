@@ -53,9 +53,11 @@ bool checkJoinable(const Structure& structure, std::size_t body0, std::size_t bo
 
 /// Reflection through x = 0 of a rotation: the axis is a pseudovector, (x, -y, -z).
 AngleAxis mirroredRotation(const AngleAxis& rotation) {
-  return {rotation.angle_deg, {rotation.axis.x, -rotation.axis.y, -rotation.axis.z}};
+  if (rotation.angle_deg == 0.0) return rotation;  // no turn: the axis means nothing, keep it as it reads
+  return {rotation.angle_deg, {rotation.axis.x, 0.0 - rotation.axis.y, 0.0 - rotation.axis.z}};
 }
-Vec3 mirroredPoint(Vec3 p) { return {-p.x, p.y, p.z}; }
+/// Through x = 0; `0.0 - x` rather than `-x` so that 0 stays 0, not -0 (shown as "-0.000").
+Vec3 mirroredPoint(Vec3 p) { return {0.0 - p.x, p.y, p.z}; }
 
 /// Swaps every Left/Right (as Left, left or LEFT) for the other; false when there is none.
 bool swapSideWords(std::string& name) {
@@ -347,6 +349,13 @@ std::string mirroredName(const std::string& name) {
   auto is_side = [](char c) { return c == 'L' || c == 'R' || c == 'l' || c == 'r'; };
   // Suffix: "Arm_L", "arm.l".
   if (out.size() >= 3 && is_side(out.back()) && is_separator(out[out.size() - 2])) {
+    out.back() = other_side(out.back());
+    return out;
+  }
+  // Suffix without a separator, after a lower-case letter or a digit: "LegL", "Hand2R".
+  if (out.size() >= 3 && (out.back() == 'L' || out.back() == 'R') &&
+      (std::islower(static_cast<unsigned char>(out[out.size() - 2])) ||
+       std::isdigit(static_cast<unsigned char>(out[out.size() - 2])))) {
     out.back() = other_side(out.back());
     return out;
   }

@@ -53,7 +53,7 @@ void deleteFixedJoint(Project& project, std::size_t joint);
 /// Copies bodies (and the joints among them) beside the originals; the copies' indices.
 std::vector<std::size_t> duplicateBodies(Project& project, const std::vector<std::size_t>& bodies);
 /// The name on the other side: Left<->Right, left<->right, L<->R as a prefix or suffix
-/// ("LArm", "Arm_L", "L_Leg"); the same name when it has no side.
+/// ("LArm", "Arm_L", "L_Leg", "LegL"); the same name when it has no side.
 std::string mirroredName(const std::string& name);
 /// Mirrors bodies through the plane x = 0 onto their other-side counterparts (created,
 /// or updated if they exist), with the joints among them; bodies without a side stay

@@ -22,6 +22,11 @@ void recordRect(const char* label, const ImVec2& min, const ImVec2& max) {
   if (auto* registry = static_cast<WidgetRegistry*>(ImGui::GetIO().UserData)) registry->record(label, min.x, min.y, max.x, max.y);
 }
 
+void recordLastWindow(const char* label) {
+  const ImVec2 min = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  recordRect(label, min, ImVec2(min.x + size.x, min.y + size.y));
+}
+
 bool button(const char* label, const ImVec2& size) {
   bool pressed = ImGui::Button(label, size);
   recordLastItem(label);

@@ -10,6 +10,8 @@ namespace gac::editor::gui {
 void recordRect(const char* label, const ImVec2& min, const ImVec2& max);
 /// Records the last ImGui item under `label` in the registry set as io.UserData.
 void recordLastItem(const char* label);
+/// Records the current window's rectangle under `label`.
+void recordLastWindow(const char* label);
 
 bool button(const char* label, const ImVec2& size = ImVec2(0, 0));
 bool menuItem(const char* label, const char* shortcut = nullptr, bool selected = false, bool enabled = true);

@@ -16,6 +16,7 @@
 #include "editor/files/document_files.hpp"
 #include "editor/gui/widgets.hpp"
 #include "editor/panels/panels.hpp"
+#include "editor/panels/shortcut_rows.hpp"
 
 namespace gac::editor {
 
@@ -285,31 +286,27 @@ void drawErrorMessage(EditorState& state) {
 
 void drawAbout(EditorState& state) {
   if (!state.show_about) return;
-  ImGui::SetNextWindowSize(ImVec2(520, 0), ImGuiCond_Appearing);
-  if (ImGui::Begin("About GAC Editor", &state.show_about, ImGuiWindowFlags_NoCollapse)) {
-    ImGui::TextUnformatted("GAC - Genetic Animation Creator");
+  const ImGuiViewport* screen = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos(ImVec2(screen->WorkPos.x + screen->WorkSize.x * 0.5f, screen->WorkPos.y + screen->WorkSize.y * 0.5f),
+                          ImGuiCond_Appearing, ImVec2(0.5f, 0.5f));
+  // As wide as it needs up to the window, as tall as its rows: no row is ever cut off.
+  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(640.0f, screen->WorkSize.x), 0),
+                                      ImVec2(screen->WorkSize.x, screen->WorkSize.y));
+  if (ImGui::Begin("About GAC Editor", &state.show_about, ImGuiWindowFlags_NoCollapse | ImGuiWindowFlags_AlwaysAutoResize)) {
+    gui::recordLastWindow("About GAC Editor");
+    ImGui::TextUnformatted("GAC - Genetic Animation Creator: build a character, set goals, evolve its motion.");
     ImGui::Separator();
-    const char* rows[][2] = {
-        {"Orbit", "drag in the viewport (left or right button)"},
-        {"Pan", "middle drag, or Shift + drag"},
-        {"Zoom", "mouse wheel"},
-        {"Camera", "arrows move, PgUp / PgDn raise and lower"},
-        {"Frame selection", "F"},
-        {"Gizmo", "W move, E rotate, R resize; Ctrl snaps while dragging"},
-        {"Select", "click; Ctrl+click adds a body"},
-        {"Undo / redo", "Ctrl+Z / Ctrl+Shift+Z or Ctrl+Y"},
-        {"Duplicate / mirror", "Ctrl+D / Ctrl+M"},
-        {"Delete", "Del"},
-        {"Key-pose", "K adds one at the time cursor; Esc leaves pose editing"},
-        {"Files", "Ctrl+N, Ctrl+O, Ctrl+S, Ctrl+Shift+S; drop a file on the window"},
-    };
-    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg)) {
-      for (auto& row : rows) {
+    if (ImGui::BeginTable("shortcuts", 2, ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
+      ImGui::TableSetupColumn("what", ImGuiTableColumnFlags_WidthFixed, 150.0f);
+      ImGui::TableSetupColumn("keys", ImGuiTableColumnFlags_WidthFixed, 460.0f);
+      for (const ShortcutRow& row : shortcutRows()) {
         ImGui::TableNextRow();
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(row[0]);
+        ImGui::TextUnformatted(row.what);
         ImGui::TableNextColumn();
-        ImGui::TextUnformatted(row[1]);
+        ImGui::PushTextWrapPos(0.0f);  // wrapped at the column's edge
+        ImGui::TextUnformatted(row.keys);
+        ImGui::PopTextWrapPos();
       }
       ImGui::EndTable();
     }

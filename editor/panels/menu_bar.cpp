@@ -43,6 +43,8 @@ void drawFileMenu(EditorState& state) {
     ImGui::EndMenu();
   }
   if (gui::menuItem("Import thesis folder...")) openFileDialog(state, FileDialogState::Purpose::ImportFolder);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A folder with Structure.xml, Phenotype.xml and Application_inputs.xml: the original GAC's files");
   ImGui::Separator();
   if (gui::menuItem("Save", "Ctrl+S")) saveOrAskForPath(state);
   if (gui::menuItem("Save As...", "Ctrl+Shift+S")) openFileDialog(state, FileDialogState::Purpose::SaveAs);

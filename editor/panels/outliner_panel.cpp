@@ -28,6 +28,13 @@ void problemMark(const std::vector<const Diagnostic*>& problems) {
   }
 }
 
+/// An open-by-default section header, recorded under its visible text ("Poses (2)").
+bool collapsingHeader(const char* header) {
+  const bool open = ImGui::CollapsingHeader(header, ImGuiTreeNodeFlags_DefaultOpen);
+  gui::recordLastItem(header);
+  return open;
+}
+
 void colourSwatch(const Colour& colour) {
   ImVec2 p = ImGui::GetCursorScreenPos();
   float size = ImGui::GetTextLineHeight() * 0.7f;
@@ -47,7 +54,7 @@ void drawOutlinerPanel(EditorState& state) {
   char header[64];
 
   std::snprintf(header, sizeof header, "Bodies (%zu)###Bodies", structure.bodies.size());
-  if (ImGui::CollapsingHeader(header, ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (collapsingHeader(header)) {
     for (std::size_t i = 0; i < structure.bodies.size(); ++i) {
       const Body& body = structure.bodies[i];
       ImGui::PushID(static_cast<int>(i));
@@ -57,10 +64,14 @@ void drawOutlinerPanel(EditorState& state) {
       problemMark(problemsAbout(diagnostics, ProblemSubject::Body, i));
       ImGui::PopID();
     }
-    if (structure.bodies.empty()) ImGui::TextDisabled("No bodies yet: Add box / Add sphere");
+    if (structure.bodies.empty()) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextDisabled("No bodies yet: Add box / Add sphere");
+      ImGui::PopTextWrapPos();
+    }
   }
   std::snprintf(header, sizeof header, "Joints (%zu)###Joints", structure.hinges.size() + structure.fixed_joints.size());
-  if (ImGui::CollapsingHeader(header, ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (collapsingHeader(header)) {
     for (std::size_t i = 0; i < structure.hinges.size(); ++i) {
       ImGui::PushID(static_cast<int>(i));
       std::string label = structure.hinges[i].name + "##hinge";
@@ -84,8 +95,9 @@ void drawOutlinerPanel(EditorState& state) {
     }
   }
   Task& task = state.project.task;
-  std::snprintf(header, sizeof header, "Poses (%zu)###Poses", task.key_poses.size() + 1);
-  if (ImGui::CollapsingHeader(header, ImGuiTreeNodeFlags_DefaultOpen)) {
+  // Every entry listed: the start pose, the key-poses and the final pose.
+  std::snprintf(header, sizeof header, "Poses (%zu)###Poses", task.key_poses.size() + 2);
+  if (collapsingHeader(header)) {
     if (gui::selectable("Start pose", !state.active_pose.active())) selectPoseAction(state, {});
     for (std::size_t i = 0; i < task.key_poses.size(); ++i) {
       char label[400];  // room for any double, so the label is never cut

@@ -47,16 +47,21 @@ void drawStatusBar(EditorState& state) {
   const ImVec4 red(0.95f, 0.42f, 0.38f, 1), yellow(0.95f, 0.8f, 0.35f, 1);
   std::size_t errors = state.diagnostics.errorCount();
   std::size_t warnings = state.diagnostics.items().size() - errors;
-  // The counts, then the first problem itself, so that a warning is never read as "Valid".
+  // The first problem itself after its count (errors first), so that a warning is never
+  // read as "Valid"; the hover lists them all.
+  const Diagnostic* first = firstProblem(state.diagnostics);
+  const float problem_room = ImGui::GetWindowWidth() * 0.42f;
   ImGui::BeginGroup();
-  if (errors > 0) ImGui::TextColored(red, "%zu problem%s", errors, errors == 1 ? "" : "s");
-  if (errors > 0 && warnings > 0) ImGui::SameLine();
-  if (warnings > 0) ImGui::TextColored(yellow, "%zu warning%s", warnings, warnings == 1 ? "" : "s");
-  if (errors == 0 && warnings == 0) ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.5f, 1), "Valid");
-  if (const Diagnostic* first = firstProblem(state.diagnostics)) {
-    ImGui::SameLine(0.0f, 0.0f);
-    std::string text = fitted(": " + first->message, ImGui::GetWindowWidth() * 0.42f);
-    ImGui::TextColored(first->severity == Severity::Error ? red : yellow, "%s", text.c_str());
+  if (errors > 0) {
+    ImGui::TextColored(red, "%s", fitted(counted(errors, "problem", "problems") + ": " + first->message, problem_room).c_str());
+    if (warnings > 0) {
+      ImGui::SameLine();
+      ImGui::TextColored(yellow, "+ %s", counted(warnings, "warning", "warnings").c_str());
+    }
+  } else if (warnings > 0) {
+    ImGui::TextColored(yellow, "%s", fitted(counted(warnings, "warning", "warnings") + ": " + first->message, problem_room).c_str());
+  } else {
+    ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.5f, 1), "Valid");
   }
   ImGui::EndGroup();
   if ((errors > 0 || warnings > 0) && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", state.diagnostics.toString().c_str());

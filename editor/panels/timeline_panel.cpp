@@ -54,7 +54,16 @@ void drawTimelinePanel(EditorState& state) {
   ImGui::SameLine();
   if (gui::button("Final pose")) selectPoseAction(state, {PoseRef::Kind::Final, 0});
   ImGui::SameLine();
-  ImGui::TextDisabled("  %zu key-poses, animation %.2f s", task.key_poses.size(), task.duration());
+  // What the track holds, as long as it fits in what is left of the row (never cut off).
+  char summary[128];
+  const std::size_t count = task.key_poses.size();
+  std::snprintf(summary, sizeof summary, "%zu key-pose%s, animation %.2f s", count, count == 1 ? "" : "s", task.duration());
+  if (ImGui::CalcTextSize(summary).x > ImGui::GetContentRegionAvail().x)
+    std::snprintf(summary, sizeof summary, "%zu key-pose%s, %.2f s", count, count == 1 ? "" : "s", task.duration());
+  if (ImGui::CalcTextSize(summary).x > ImGui::GetContentRegionAvail().x)
+    std::snprintf(summary, sizeof summary, "%.2f s", task.duration());
+  ImGui::TextDisabled("%s", summary);
+  gui::recordLastItem(summary);  // scripts (and tests) find it by what it says
 
   // The track.
   ImDrawList* draw = ImGui::GetWindowDrawList();

@@ -23,6 +23,10 @@ TEST(PoseTargets, KeyPosesStaySortedAndSameTimeIsReused) {
   EXPECT_EQ(addKeyPose(task, 1.0), 0u);
   EXPECT_EQ(addKeyPose(task, 3.0), 2u);
   EXPECT_EQ(addKeyPose(task, 2.0), 1u);
+  // At 0 s a key-pose cannot be: halfway to the first one (or to the end when there is none).
+  EXPECT_DOUBLE_EQ(newKeyPoseTime(task, 0.0), 0.5);
+  EXPECT_DOUBLE_EQ(newKeyPoseTime(task, 1.5), 1.5);
+  EXPECT_DOUBLE_EQ(newKeyPoseTime(Task{}, 0.0), Task{}.duration() * 0.5);
   ASSERT_EQ(task.key_poses.size(), 3u);
   EXPECT_DOUBLE_EQ(task.key_poses[1].time, 2.0);
 }

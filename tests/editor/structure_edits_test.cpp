@@ -202,6 +202,11 @@ TEST(StructureEdits, MirroredNamesSwapSides) {
   EXPECT_EQ(mirroredName("LArm"), "RArm");
   EXPECT_EQ(mirroredName("Arm_L"), "Arm_R");
   EXPECT_EQ(mirroredName("l_thigh"), "r_thigh");
+  EXPECT_EQ(mirroredName("LegL"), "LegR");
+  EXPECT_EQ(mirroredName("ArmR"), "ArmL");
+  EXPECT_EQ(mirroredName("Hand2L"), "Hand2R");
+  EXPECT_EQ(mirroredName("BALL"), "BALL");  // all capitals: no camel-case side
+  EXPECT_EQ(mirroredName("Pearl"), "Pearl");
   EXPECT_EQ(mirroredName("Leg"), "Leg");
   EXPECT_EQ(mirroredName("Torso"), "Torso");
   EXPECT_EQ(mirroredName("Root"), "Root");
