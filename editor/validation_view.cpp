@@ -40,13 +40,18 @@ ProblemPlace placeOfProblem(const std::string& path) {
   return {ProblemSubject::Other, 0};
 }
 
-bool hasProblemAt(const Diagnostics& diagnostics, const std::string& path) {
+std::optional<Severity> problemSeverityAt(const Diagnostics& diagnostics, const std::string& path) {
+  std::optional<Severity> worst;
   for (const Diagnostic& diagnostic : diagnostics.items()) {
     const std::string& at = diagnostic.where.element;
     if (at == path || (at.size() > path.size() && at.compare(0, path.size(), path) == 0 && at[path.size()] == '/'))
-      return true;
+      if (!worst || diagnostic.severity == Severity::Error) worst = diagnostic.severity;
   }
-  return false;
+  return worst;
+}
+
+bool hasProblemAt(const Diagnostics& diagnostics, const std::string& path) {
+  return problemSeverityAt(diagnostics, path).has_value();
 }
 
 std::string describeErrors(const Diagnostics& diagnostics, std::size_t shown) {

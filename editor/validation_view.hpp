@@ -3,6 +3,7 @@
 // to its body, joint or goal. Problems carry the model path of the offending value
 // ("/structure/bodies/2/mass"); this maps the path back to the element.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ Diagnostics validateForEditor(const Project& project);
 /// True when a problem is reported at model path `path` or at a value inside it
 /// ("/structure/bodies/2" covers "/structure/bodies/2/mass").
 bool hasProblemAt(const Diagnostics& diagnostics, const std::string& path);
+/// The worst severity of the problems hasProblemAt finds, if any.
+std::optional<Severity> problemSeverityAt(const Diagnostics& diagnostics, const std::string& path);
 /// The project with no element remembering the file line it was read from: what the
 /// editor validates and runs (its lines are stale after edits, or of a file never written).
 Project withoutSources(const Project& project);

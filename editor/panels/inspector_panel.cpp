@@ -24,11 +24,14 @@ constexpr double kMinMass = 0.001;   // kg: of a body that moves (a static one m
 const ImVec4 kErrorText(0.95f, 0.42f, 0.38f, 1.0f);
 const ImVec4 kWarningText(0.95f, 0.8f, 0.35f, 1.0f);
 
-/// Draws the fields made while it lives in red when a problem concerns `path` (never moves them).
+/// Draws the fields made while it lives in red (yellow for a warning) when a problem
+/// concerns `path`; the colour never moves them.
 class ProblemMark {
  public:
-  ProblemMark(const EditorState& state, const std::string& path) : on_(hasProblemAt(state.diagnostics, path)) {
-    if (on_) ImGui::PushStyleColor(ImGuiCol_Text, kErrorText);
+  ProblemMark(const EditorState& state, const std::string& path) {
+    const std::optional<Severity> severity = problemSeverityAt(state.diagnostics, path);
+    on_ = severity.has_value();
+    if (on_) ImGui::PushStyleColor(ImGuiCol_Text, *severity == Severity::Error ? kErrorText : kWarningText);
   }
   ~ProblemMark() {
     if (on_) ImGui::PopStyleColor();
@@ -37,7 +40,7 @@ class ProblemMark {
   ProblemMark& operator=(const ProblemMark&) = delete;
 
  private:
-  bool on_;
+  bool on_ = false;
 };
 
 void drawBodyInspector(EditorState& state, std::size_t index) {
@@ -257,8 +260,10 @@ void drawProblemBox(EditorState& state, float height) {
   if (items.empty()) {
     ImGui::TextColored(ImVec4(0.45f, 0.85f, 0.5f, 1), "No problems");
   } else {
-    ImGui::TextDisabled("%zu problem%s, %zu warning%s", errors, errors == 1 ? "" : "s", items.size() - errors,
-                        items.size() - errors == 1 ? "" : "s");
+    const std::size_t warnings = items.size() - errors;
+    std::string counts = errors > 0 ? std::to_string(errors) + (errors == 1 ? " problem" : " problems") : "";
+    if (warnings > 0) counts += (counts.empty() ? "" : ", ") + std::to_string(warnings) + (warnings == 1 ? " warning" : " warnings");
+    ImGui::TextDisabled("%s", counts.c_str());
     gui::helpMarker("The selection's come first. Click one to select what it is about.");
   }
   ImGui::PushTextWrapPos(0.0f);

@@ -3,6 +3,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "editor/editor_actions.hpp"
@@ -15,12 +16,15 @@ namespace gac::editor {
 namespace {
 
 const ImVec4 kProblemColour(0.95f, 0.38f, 0.35f, 1.0f);
+const ImVec4 kWarningColour(0.95f, 0.8f, 0.35f, 1.0f);
 
-/// A red dot with the problems as tooltip, when there are any.
+/// A red "(!)" (yellow when there are only warnings) with the problems as tooltip, when there are any.
 void problemMark(const std::vector<const Diagnostic*>& problems) {
   if (problems.empty()) return;
+  const bool error = std::any_of(problems.begin(), problems.end(),
+                                 [](const Diagnostic* problem) { return problem->severity == Severity::Error; });
   ImGui::SameLine();
-  ImGui::TextColored(kProblemColour, "(!)");
+  ImGui::TextColored(error ? kProblemColour : kWarningColour, "(!)");
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
     for (const Diagnostic* problem : problems) ImGui::TextUnformatted(problem->message.c_str());

@@ -97,6 +97,9 @@ TEST(ValidationView, ProblemsByPathAndInWords) {
   EXPECT_FALSE(hasProblemAt(diagnostics, "/structure/bodies/2/mas"));
   EXPECT_FALSE(hasProblemAt(diagnostics, "/structure/bodies/20"));
   EXPECT_FALSE(hasProblemAt(diagnostics, "/structure/bodies/1/mass"));
+  EXPECT_EQ(problemSeverityAt(diagnostics, "/structure/bodies/1"), Severity::Warning);
+  EXPECT_EQ(problemSeverityAt(diagnostics, "/structure"), Severity::Error);
+  EXPECT_EQ(problemSeverityAt(diagnostics, "/scene"), std::nullopt);
   // Errors only, without file, line or path; the rest counted.
   EXPECT_EQ(describeErrors(diagnostics),
             "body \"Foot\": mass must be positive, got 0; joint \"Knee\": low limit 120 is above high limit 90; and 1 more");

@@ -47,8 +47,13 @@ probe "$WORK/centre.png" $((bx - 80)) $((by - 20)) $((bx + 80)) $((by + 60)) --c
 # In the status bar: the warning, in its colour, instead of "Valid".
 probe "$WORK/centre.png" 0 694 500 718 --colour 242 204 89 60 0.02
 probe "$WORK/centre.png" 0 694 60 718 --absent 115 217 128 20
-# In the outliner: the (!) after Box1, in red.
-probe "$WORK/centre.png" 60 126 100 144 --colour 242 97 89 40 0.02
+# In the inspector: the position field it concerns in the warning colour, the warning in the Problems box.
+read -r zx0 zy0 zx1 zy1 <<<"$(jq -r '.widgets["Position (m) z"] | map(floor) | join(" ")' "$WORK/centre.json")"
+probe "$WORK/centre.png" "$zx1" "$zy0" 1270 "$zy1" --colour 242 204 89 40 0.01
+read -r px0 py0 px1 py1 <<<"$(jq -r '.widgets["Problems box"] | map(floor) | join(" ")' "$WORK/centre.json")"
+probe "$WORK/centre.png" "$px0" "$py0" "$px1" "$py1" --colour 242 204 89 40 0.003
+# In the outliner: the (!) after Box1, in the warning colour.
+probe "$WORK/centre.png" 60 126 100 144 --colour 242 204 89 40 0.02
 
 # gac validate reports it at the line of the box's position, as a warning.
 "$GAC" validate "$WORK/sunk.gac.json" >"$WORK/validate.txt" || fail "gac validate failed on a project with a warning"
