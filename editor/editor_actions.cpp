@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "editor/debug/structure_debug.hpp"
 #include "editor/edit/pose_targets.hpp"
 #include "editor/edit/structure_edits.hpp"
 
@@ -31,8 +32,10 @@ void addJoint(EditorState& state, bool hinge) {
   std::string error;
   if (hinge) {
     if (auto index = addHinge(state.project, a, b, error)) {
-      state.noteEdit("Add " + state.project.structure.hinges[*index].name);
-      state.setStatus("Added " + state.project.structure.hinges[*index].name);
+      const HingeJoint& added = state.project.structure.hinges[*index];
+      state.noteEdit("Add " + added.name);
+      state.setStatus("Added " + added.name + " where " + added.body0 + " and " + added.body1 +
+                      " meet, turning about the pitch axis (X); the inspector changes it");
       state.selection.selectHinge(*index);
       return;
     }
@@ -101,7 +104,8 @@ void mirrorSelectionAction(EditorState& state) {
   state.noteEdit("Mirror left/right");
   state.selection.clear();
   for (std::size_t index : results) state.selection.toggleBody(index);
-  state.setStatus("Mirrored " + std::to_string(results.size()) + " bodies through x = 0");
+  state.setStatus("Mirrored " + std::to_string(results.size()) + (results.size() == 1 ? " body" : " bodies") +
+                  " through x = 0");
 }
 
 void frameSelectionAction(EditorState& state) {
@@ -127,7 +131,7 @@ void frameSelectionAction(EditorState& state) {
 }
 
 void addKeyPoseAction(EditorState& state) {
-  double time = std::clamp(state.timeline_time, 0.0, state.project.task.duration());
+  double time = newKeyPoseTime(state.project.task, state.timeline_time);
   std::size_t index = addKeyPose(state.project.task, time);
   state.noteEdit("Add key-pose");
   selectPoseAction(state, {PoseRef::Kind::KeyPose, index});
@@ -156,6 +160,13 @@ void selectBodyAction(EditorState& state, std::size_t body, bool add) {
   else state.selection.selectBody(body);
   if (state.active_pose.active() && body < state.project.structure.bodies.size())
     state.active_pose_body = state.project.structure.bodies[body].name;
+}
+
+void selectHingeAction(EditorState& state, std::size_t hinge) {
+  if (hinge >= state.project.structure.hinges.size()) return;
+  state.selection.selectHinge(hinge);
+  if (state.debug && state.debug->setCurrentJoint(static_cast<int>(hinge)))
+    state.setStatus("Structure debug drives " + state.project.structure.hinges[hinge].name + " (3 / 4 / 5)");
 }
 
 }  // namespace gac::editor

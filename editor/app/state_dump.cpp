@@ -1,8 +1,11 @@
 #include "editor/app/state_dump.hpp"
 
+#include <cmath>
+
 #include "editor/app/json_writer.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/debug/structure_debug.hpp"
+#include "editor/script/widget_registry.hpp"
 
 namespace gac::editor {
 
@@ -52,7 +55,13 @@ void writeHistory(JsonWriter& json, const EditorState& state) {
   json.value("undo_count", state.undoStack().undoCount());
   json.value("redo_count", state.undoStack().redoCount());
   json.value("document_path", state.document_path);
+  json.value("status_message", state.status_message);
   json.value("problem_count", state.diagnostics.items().size());
+  json.beginArray("problems");  // "ELEMENT: message" ("warning: " before a warning's message)
+  for (const Diagnostic& problem : state.diagnostics.items())
+    json.value(nullptr, problem.where.element + ": " + (problem.severity == Severity::Warning ? "warning: " : "") +
+                            problem.message);
+  json.endArray();
 }
 
 /// The file side: history, messages, the recovery offer, the layout and whether the user quit.
@@ -109,6 +118,14 @@ void writeStructure(JsonWriter& json, const EditorState& state) {
     json.value("axis", hinge.axis);
     json.value("limit_low_deg", hinge.limit_low_deg);
     json.value("limit_high_deg", hinge.limit_high_deg);
+    writeScreenPosition(json, state, hinge.anchor);
+    // The tip of the axis' positive end (where its arrowhead is), on screen.
+    const double length = std::sqrt(hinge.axis.x * hinge.axis.x + hinge.axis.y * hinge.axis.y + hinge.axis.z * hinge.axis.z);
+    double x = 0, y = 0;
+    const double reach = length > 0 ? 0.53 / length : 0.0;
+    const Vec3 tip{hinge.anchor.x + hinge.axis.x * reach, hinge.anchor.y + hinge.axis.y * reach, hinge.anchor.z + hinge.axis.z * reach};
+    if (state.camera.project(state.viewport_rect, tip, x, y)) json.value("positive_screen", Vec3{x, y, 0.0});
+    else json.null("positive_screen");
     json.endObject();
   }
   json.endArray();
@@ -174,6 +191,35 @@ void writeStructureDebug(JsonWriter& json, const EditorState& state) {
   json.endObject();
 }
 
+/// Where the gizmo is on screen, so that scripts can drag its handles.
+void writeGizmo(JsonWriter& json, const EditorState& state) {
+  const char* modes[] = {"move", "rotate", "resize"};
+  json.beginObject("gizmo");
+  json.value("shown", state.gizmo_screen.shown);
+  json.value("mode", modes[static_cast<int>(state.gizmo_mode)]);
+  json.value("origin", state.gizmo_screen.origin);
+  json.beginArray("handles");
+  for (const Vec3& handle : state.gizmo_screen.handles) json.value(nullptr, handle);
+  json.endArray();
+  json.endObject();
+}
+
+/// What the pointer is over in the viewport, and where the facing arrow is drawn.
+void writeViewportOverlays(JsonWriter& json, const EditorState& state) {
+  const Structure& structure = state.project.structure;
+  json.beginObject("viewport_hover");
+  const ViewportHover& hover = state.viewport_hover;
+  const bool body = hover.kind == ViewportHover::Kind::Body && hover.index < structure.bodies.size();
+  const bool hinge = hover.kind == ViewportHover::Kind::Hinge && hover.index < structure.hinges.size();
+  json.value("kind", body ? "body" : hinge ? "hinge" : "none");
+  json.value("name", body ? structure.bodies[hover.index].name : hinge ? structure.hinges[hover.index].name : "");
+  json.endObject();
+  json.beginObject("facing_arrow");
+  json.value("from", state.facing_arrow_screen.from);
+  json.value("to", state.facing_arrow_screen.to);
+  json.endObject();
+}
+
 void writeCamera(JsonWriter& json, const OrbitCamera& camera) {
   json.beginObject("camera");
   json.value("target", camera.target);
@@ -185,7 +231,18 @@ void writeCamera(JsonWriter& json, const OrbitCamera& camera) {
 
 }  // namespace
 
-std::string stateDumpJson(const EditorState& state) {
+/// Where scripts can click: every labelled widget of the last frame.
+void writeWidgets(JsonWriter& json, const WidgetRegistry& widgets) {
+  json.beginObject("widgets");
+  for (const auto& [label, rect] : widgets.drawn()) {
+    json.beginArray(label.c_str());
+    for (double v : {rect.min_x, rect.min_y, rect.max_x, rect.max_y}) json.value(nullptr, v);
+    json.endArray();
+  }
+  json.endObject();
+}
+
+std::string stateDumpJson(const EditorState& state, const WidgetRegistry* widgets) {
   JsonWriter json;
   json.beginObject();
   writeCounts(json, state);
@@ -197,6 +254,9 @@ std::string stateDumpJson(const EditorState& state) {
   writeGoals(json, state.project.task);
   writeStructureDebug(json, state);
   writeCamera(json, state.camera);
+  writeGizmo(json, state);
+  writeViewportOverlays(json, state);
+  if (widgets) writeWidgets(json, *widgets);
   json.endObject();
   return json.str();
 }

@@ -6,6 +6,7 @@
 #include <set>
 #include <string_view>
 
+#include "core/model/start_overlap.hpp"
 #include "editor/math/vec_math.hpp"
 
 namespace gac::editor {
@@ -23,9 +24,8 @@ bool nameTaken(const Structure& structure, const std::string& name) {
          std::any_of(structure.fixed_joints.begin(), structure.fixed_joints.end(), same);
 }
 
-/// Half the size of a body along the x axis of the world (bounding, ignoring rotation).
-double halfWidthX(const Body& body) { return body.shape == BodyShape::Sphere ? body.radius : body.half_extents.x; }
-double halfHeight(const Body& body) { return body.shape == BodyShape::Sphere ? body.radius : body.half_extents.y; }
+/// Half the size of a body along the x axis of the world (its bounding box, rotation included).
+double halfWidthX(const Body& body) { return halfExtentAlong(placedShape(body), {1.0, 0.0, 0.0}); }
 
 bool jointExists(const Structure& structure, const std::string& a, const std::string& b) {
   auto joins = [&](const auto& joint) {
@@ -53,9 +53,11 @@ bool checkJoinable(const Structure& structure, std::size_t body0, std::size_t bo
 
 /// Reflection through x = 0 of a rotation: the axis is a pseudovector, (x, -y, -z).
 AngleAxis mirroredRotation(const AngleAxis& rotation) {
-  return {rotation.angle_deg, {rotation.axis.x, -rotation.axis.y, -rotation.axis.z}};
+  if (rotation.angle_deg == 0.0) return rotation;  // no turn: the axis means nothing, keep it as it reads
+  return {rotation.angle_deg, {rotation.axis.x, 0.0 - rotation.axis.y, 0.0 - rotation.axis.z}};
 }
-Vec3 mirroredPoint(Vec3 p) { return {-p.x, p.y, p.z}; }
+/// Through x = 0; `0.0 - x` rather than `-x` so that 0 stays 0, not -0 (shown as "-0.000").
+Vec3 mirroredPoint(Vec3 p) { return {0.0 - p.x, p.y, p.z}; }
 
 /// Swaps every Left/Right (as Left, left or LEFT) for the other; false when there is none.
 bool swapSideWords(std::string& name) {
@@ -96,21 +98,109 @@ std::size_t addBody(Project& project, BodyShape shape, std::optional<std::size_t
   body.name = uniqueName(structure, shape == BodyShape::Box ? "Box" : "Sphere");
   body.material = shape == BodyShape::Box ? "cube" : "sphere";
   body.colour = kPalette[structure.bodies.size() % std::size(kPalette)];
-  body.position = {0.0, halfHeight(body), 0.0};
+  const double half_width = halfWidthX(body);
+  // On the ground, beside the neighbour (or the rightmost body), at its depth.
+  body.position = {0.0, -bottomOf(body), 0.0};
   if (next_to && *next_to < structure.bodies.size()) {
     const Body& neighbour = structure.bodies[*next_to];
-    // Touching the neighbour's +x side, centres at the same height.
-    body.position = neighbour.position + Vec3{halfWidthX(neighbour) + halfWidthX(body), 0.0, 0.0};
+    body.position.x = neighbour.position.x + halfWidthX(neighbour) + kNewBodyGap + half_width;
+    body.position.z = neighbour.position.z;
   } else if (!structure.bodies.empty()) {
-    double right = 0.0;
+    double right = -1e300;
     for (const Body& other : structure.bodies) right = std::max(right, other.position.x + halfWidthX(other));
-    body.position.x = right + 0.5 + halfWidthX(body);
+    body.position.x = right + kNewBodyGap + half_width;
+  }
+  // Never inside another body: step past whatever it would overlap (each step moves it
+  // right of one body, so as many steps as bodies suffice).
+  for (std::size_t step = 0; step <= structure.bodies.size(); ++step) {
+    bool moved = false;
+    for (const Body& other : structure.bodies) {
+      if (penetrationDepth(placedShape(body), placedShape(other)) <= -kNewBodyGap + kStartOverlapTolerance) continue;
+      body.position.x = other.position.x + halfWidthX(other) + kNewBodyGap + half_width;
+      moved = true;
+    }
+    if (!moved) break;
   }
   structure.bodies.push_back(body);
   return structure.bodies.size() - 1;
 }
 
-std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::size_t body1, std::string& error) {
+double bottomOf(const Body& body) { return lowestPoint(placedShape(body)); }
+
+bool restsOnGround(const Body& body) { return std::abs(bottomOf(body)) <= kStartOverlapTolerance; }
+
+void keepBottomOnGround(Body& body, const Body& before) {
+  if (!restsOnGround(before)) return;
+  body.position.y += bottomOf(before) - bottomOf(body);
+}
+
+Vec3 meetingPoint(const Body& a, const Body& b) {
+  const PlacedShape pa = placedShape(a), pb = placedShape(b);
+  // Two boxes whose faces are parallel: per axis of `a`, the middle of the range the two
+  // share (or of the gap between them). That is the centre of a shared face, of an overlap,
+  // or of the nearest points.
+  auto parallel = [&] {
+    for (const Vec3& axis_b : pb.axes)
+      if (std::none_of(pa.axes.begin(), pa.axes.end(), [&](const Vec3& axis_a) { return std::abs(std::abs(dot(axis_a, axis_b)) - 1.0) < 1e-9; }))
+        return false;
+    return true;
+  };
+  if (a.shape == BodyShape::Box && b.shape == BodyShape::Box && parallel()) {
+    const Vec3 offset = pb.centre - pa.centre;
+    Vec3 local;
+    for (int i = 0; i < 3; ++i) {
+      const double centre_b = dot(offset, pa.axes[i]);
+      const double reach_b = halfExtentAlong(pb, pa.axes[i]);
+      const double low = std::max(-component(pa.half_extents, i), centre_b - reach_b);
+      const double high = std::min(component(pa.half_extents, i), centre_b + reach_b);
+      component(local, i) = (low + high) * 0.5;
+    }
+    return pa.centre + pa.axes[0] * local.x + pa.axes[1] * local.y + pa.axes[2] * local.z;
+  }
+  auto closest_on_box = [](const PlacedShape& box, Vec3 p) {
+    const Vec3 offset = p - box.centre;
+    Vec3 q = box.centre;
+    for (int i = 0; i < 3; ++i) {
+      const double h = component(box.half_extents, i);
+      q = q + box.axes[i] * std::clamp(dot(offset, box.axes[i]), -h, h);
+    }
+    return q;
+  };
+  // A sphere: the nearest points lie on the line from its centre to the other shape.
+  if (a.shape == BodyShape::Sphere || b.shape == BodyShape::Sphere) {
+    const PlacedShape& sphere = a.shape == BodyShape::Sphere ? pa : pb;
+    const PlacedShape& other = a.shape == BodyShape::Sphere ? pb : pa;
+    const Vec3 on_other = other.shape == BodyShape::Sphere
+                              ? other.centre + normalize(sphere.centre - other.centre) * other.radius
+                              : closest_on_box(other, sphere.centre);
+    const Vec3 towards = on_other - sphere.centre;
+    if (length(towards) < 1e-12) return sphere.centre;  // its centre is inside the box
+    return (on_other + sphere.centre + normalize(towards) * sphere.radius) * 0.5;
+  }
+  // Two boxes at an angle: the nearest points (a point both share when they overlap), by
+  // projecting onto one box and then the other until the points settle.
+  Vec3 on_b = (pa.centre + pb.centre) * 0.5, on_a = on_b;
+  for (int step = 0; step < 64; ++step) {
+    on_a = closest_on_box(pa, on_b);
+    const Vec3 next = closest_on_box(pb, on_a);
+    const bool settled = length(next - on_b) < 1e-12;
+    on_b = next;
+    if (settled) break;
+  }
+  return (on_a + on_b) * 0.5;
+}
+
+Vec3 hingeAxisVector(HingeAxis axis) {
+  switch (axis) {
+    case HingeAxis::Yaw: return {0.0, 1.0, 0.0};
+    case HingeAxis::Roll: return {0.0, 0.0, 1.0};
+    case HingeAxis::Pitch: break;
+  }
+  return {1.0, 0.0, 0.0};
+}
+
+std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::size_t body1, std::string& error,
+                                    HingeAxis axis) {
   Structure& structure = project.structure;
   if (!checkJoinable(structure, body0, body1, error)) return std::nullopt;
   const Body& a = structure.bodies[body0];
@@ -119,9 +209,8 @@ std::optional<std::size_t> addHinge(Project& project, std::size_t body0, std::si
   hinge.name = uniqueName(structure, "Hinge");
   hinge.body0 = a.name;
   hinge.body1 = b.name;
-  hinge.anchor = (a.position + b.position) * 0.5;
-  Vec3 across = cross(normalize(b.position - a.position), {0.0, 1.0, 0.0});
-  hinge.axis = length(across) > 1e-6 ? normalize(across) : Vec3{1.0, 0.0, 0.0};
+  hinge.anchor = meetingPoint(a, b);
+  hinge.axis = hingeAxisVector(axis);
   hinge.limit_low_deg = -90.0;
   hinge.limit_high_deg = 90.0;
   structure.hinges.push_back(hinge);
@@ -260,6 +349,13 @@ std::string mirroredName(const std::string& name) {
   auto is_side = [](char c) { return c == 'L' || c == 'R' || c == 'l' || c == 'r'; };
   // Suffix: "Arm_L", "arm.l".
   if (out.size() >= 3 && is_side(out.back()) && is_separator(out[out.size() - 2])) {
+    out.back() = other_side(out.back());
+    return out;
+  }
+  // Suffix without a separator, after a lower-case letter or a digit: "LegL", "Hand2R".
+  if (out.size() >= 3 && (out.back() == 'L' || out.back() == 'R') &&
+      (std::islower(static_cast<unsigned char>(out[out.size() - 2])) ||
+       std::isdigit(static_cast<unsigned char>(out[out.size() - 2])))) {
     out.back() = other_side(out.back());
     return out;
   }

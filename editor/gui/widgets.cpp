@@ -22,6 +22,11 @@ void recordRect(const char* label, const ImVec2& min, const ImVec2& max) {
   if (auto* registry = static_cast<WidgetRegistry*>(ImGui::GetIO().UserData)) registry->record(label, min.x, min.y, max.x, max.y);
 }
 
+void recordLastWindow(const char* label) {
+  const ImVec2 min = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+  recordRect(label, min, ImVec2(min.x + size.x, min.y + size.y));
+}
+
 bool button(const char* label, const ImVec2& size) {
   bool pressed = ImGui::Button(label, size);
   recordLastItem(label);
@@ -64,9 +69,10 @@ bool beginTabItem(const char* label) {
   return open;
 }
 
-void sectionTitle(const char* text) {
+void sectionTitle(const char* text, const char* help) {
   ImGui::Spacing();
   ImGui::TextColored(ImVec4(0.55f, 0.70f, 0.95f, 1.0f), "%s", text);
+  if (help) helpMarker(help);
   ImGui::Separator();
 }
 

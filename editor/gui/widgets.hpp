@@ -10,6 +10,8 @@ namespace gac::editor::gui {
 void recordRect(const char* label, const ImVec2& min, const ImVec2& max);
 /// Records the last ImGui item under `label` in the registry set as io.UserData.
 void recordLastItem(const char* label);
+/// Records the current window's rectangle under `label`.
+void recordLastWindow(const char* label);
 
 bool button(const char* label, const ImVec2& size = ImVec2(0, 0));
 bool menuItem(const char* label, const char* shortcut = nullptr, bool selected = false, bool enabled = true);
@@ -18,8 +20,8 @@ bool selectable(const char* label, bool selected, ImGuiSelectableFlags flags = 0
 bool checkbox(const char* label, bool* value);
 bool radioButton(const char* label, bool active);
 bool beginTabItem(const char* label);
-/// A titled separator between groups of fields.
-void sectionTitle(const char* text);
+/// A titled separator between groups of fields; with `help`, a "(?)" after the title.
+void sectionTitle(const char* text, const char* help = nullptr);
 /// A small "(?)" marker with a tooltip.
 void helpMarker(const char* text);
 

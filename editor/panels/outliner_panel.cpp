@@ -3,6 +3,7 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "editor/editor_actions.hpp"
@@ -15,17 +16,27 @@ namespace gac::editor {
 namespace {
 
 const ImVec4 kProblemColour(0.95f, 0.38f, 0.35f, 1.0f);
+const ImVec4 kWarningColour(0.95f, 0.8f, 0.35f, 1.0f);
 
-/// A red dot with the problems as tooltip, when there are any.
+/// A red "(!)" (yellow when there are only warnings) with the problems as tooltip, when there are any.
 void problemMark(const std::vector<const Diagnostic*>& problems) {
   if (problems.empty()) return;
+  const bool error = std::any_of(problems.begin(), problems.end(),
+                                 [](const Diagnostic* problem) { return problem->severity == Severity::Error; });
   ImGui::SameLine();
-  ImGui::TextColored(kProblemColour, "(!)");
+  ImGui::TextColored(error ? kProblemColour : kWarningColour, "(!)");
   if (ImGui::IsItemHovered()) {
     ImGui::BeginTooltip();
     for (const Diagnostic* problem : problems) ImGui::TextUnformatted(problem->message.c_str());
     ImGui::EndTooltip();
   }
+}
+
+/// An open-by-default section header, recorded under its visible text ("Poses (2)").
+bool collapsingHeader(const char* header) {
+  const bool open = ImGui::CollapsingHeader(header, ImGuiTreeNodeFlags_DefaultOpen);
+  gui::recordLastItem(header);
+  return open;
 }
 
 void colourSwatch(const Colour& colour) {
@@ -47,7 +58,7 @@ void drawOutlinerPanel(EditorState& state) {
   char header[64];
 
   std::snprintf(header, sizeof header, "Bodies (%zu)###Bodies", structure.bodies.size());
-  if (ImGui::CollapsingHeader(header, ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (collapsingHeader(header)) {
     for (std::size_t i = 0; i < structure.bodies.size(); ++i) {
       const Body& body = structure.bodies[i];
       ImGui::PushID(static_cast<int>(i));
@@ -57,15 +68,19 @@ void drawOutlinerPanel(EditorState& state) {
       problemMark(problemsAbout(diagnostics, ProblemSubject::Body, i));
       ImGui::PopID();
     }
-    if (structure.bodies.empty()) ImGui::TextDisabled("No bodies yet: Add box / Add sphere");
+    if (structure.bodies.empty()) {
+      ImGui::PushTextWrapPos(0.0f);
+      ImGui::TextDisabled("No bodies yet: Add box / Add sphere");
+      ImGui::PopTextWrapPos();
+    }
   }
   std::snprintf(header, sizeof header, "Joints (%zu)###Joints", structure.hinges.size() + structure.fixed_joints.size());
-  if (ImGui::CollapsingHeader(header, ImGuiTreeNodeFlags_DefaultOpen)) {
+  if (collapsingHeader(header)) {
     for (std::size_t i = 0; i < structure.hinges.size(); ++i) {
       ImGui::PushID(static_cast<int>(i));
       std::string label = structure.hinges[i].name + "##hinge";
       bool selected = state.selection.kind == SelectionKind::Hinge && state.selection.joint == i;
-      if (gui::selectable(label.c_str(), selected)) state.selection.selectHinge(i);
+      if (gui::selectable(label.c_str(), selected)) selectHingeAction(state, i);
       ImGui::SameLine();
       ImGui::TextDisabled("hinge");
       problemMark(problemsAbout(diagnostics, ProblemSubject::Hinge, i));
@@ -84,8 +99,9 @@ void drawOutlinerPanel(EditorState& state) {
     }
   }
   Task& task = state.project.task;
-  std::snprintf(header, sizeof header, "Poses (%zu)###Poses", task.key_poses.size() + 1);
-  if (ImGui::CollapsingHeader(header, ImGuiTreeNodeFlags_DefaultOpen)) {
+  // Every entry listed: the start pose, the key-poses and the final pose.
+  std::snprintf(header, sizeof header, "Poses (%zu)###Poses", task.key_poses.size() + 2);
+  if (collapsingHeader(header)) {
     if (gui::selectable("Start pose", !state.active_pose.active())) selectPoseAction(state, {});
     for (std::size_t i = 0; i < task.key_poses.size(); ++i) {
       char label[400];  // room for any double, so the label is never cut

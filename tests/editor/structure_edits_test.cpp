@@ -1,5 +1,7 @@
 #include "editor/edit/structure_edits.hpp"
 
+#include "editor/math/vec_math.hpp"
+
 #include <gtest/gtest.h>
 
 namespace gac::editor {
@@ -12,7 +14,7 @@ Body box(const std::string& name, Vec3 position) {
   return body;
 }
 
-TEST(StructureEdits, AddedBodiesGetFreshNamesAndTouchTheirNeighbour) {
+TEST(StructureEdits, AddedBodiesGetFreshNamesAndStandBesideTheirNeighbour) {
   Project project;
   std::size_t first = addBody(project, BodyShape::Box, std::nullopt);
   std::size_t second = addBody(project, BodyShape::Sphere, first);
@@ -20,9 +22,66 @@ TEST(StructureEdits, AddedBodiesGetFreshNamesAndTouchTheirNeighbour) {
   EXPECT_EQ(bodies[first].name, "Box1");
   EXPECT_EQ(bodies[second].name, "Sphere1");
   EXPECT_DOUBLE_EQ(bodies[first].position.y, 0.5);  // resting on the ground
-  EXPECT_DOUBLE_EQ(bodies[second].position.x, bodies[first].position.x + 0.5 + 0.5);
+  EXPECT_DOUBLE_EQ(bodies[second].position.x, bodies[first].position.x + 0.5 + kNewBodyGap + 0.5);
   EXPECT_EQ(addBody(project, BodyShape::Box, std::nullopt), 2u);
   EXPECT_EQ(bodies[2].name, "Box2");
+}
+
+TEST(StructureEdits, AddedBodiesLandOnTheGroundClearOfEveryBody) {
+  Project project;
+  // A torso up in the air, a small foot on the ground and a tall post right of the torso.
+  Body torso = box("Torso", {0, 2.3, 0});
+  torso.half_extents = {0.5, 0.3, 0.3};
+  Body foot = box("Foot", {0, 0.1, 0});
+  foot.half_extents = {0.2, 0.1, 0.3};
+  Body post = box("Post", {0.9, 1.0, 0});
+  post.half_extents = {0.15, 1.0, 0.15};
+  project.structure.bodies = {torso, foot, post};
+  for (std::size_t neighbour : {0, 1}) {
+    std::size_t added = addBody(project, BodyShape::Box, neighbour);
+    const Body& body = project.structure.bodies[added];
+    EXPECT_DOUBLE_EQ(body.position.y, 0.5) << "beside " << neighbour << ": on the ground, not at the neighbour's height";
+    // Right of the torso's side would be inside the post: it goes on past the post.
+    EXPECT_DOUBLE_EQ(body.position.x, 0.9 + 0.15 + kNewBodyGap + 0.5 + (neighbour == 0 ? 0.0 : 1.0 + kNewBodyGap))
+        << "beside " << neighbour;
+  }
+  // A rotated neighbour counts with its bounding box.
+  Project tilted;
+  Body plank = box("Plank", {0, 1.0, 0});
+  plank.half_extents = {1.0, 0.1, 0.1};
+  plank.orientation = {90.0, {0, 0, 1}};
+  tilted.structure.bodies = {plank};
+  std::size_t added = addBody(tilted, BodyShape::Sphere, 0);
+  EXPECT_NEAR(tilted.structure.bodies[added].position.x, 0.1 + kNewBodyGap + 0.5, 1e-12);
+}
+
+TEST(StructureEdits, ResizingABodyOnTheGroundKeepsItsBottomThere) {
+  Body before = box("Box1", {0, 0.5, 0});
+  Body resized = before;
+  resized.half_extents.y = 1.3;
+  keepBottomOnGround(resized, before);
+  EXPECT_DOUBLE_EQ(resized.position.y, 1.3);
+  EXPECT_DOUBLE_EQ(bottomOf(resized), 0.0);
+  // A sphere shrinks down onto the ground; a tilted box keeps its lowest corner there.
+  Body ball = box("Ball", {0, 0.5, 0});
+  ball.shape = BodyShape::Sphere;
+  Body smaller = ball;
+  smaller.radius = 0.2;
+  keepBottomOnGround(smaller, ball);
+  EXPECT_DOUBLE_EQ(smaller.position.y, 0.2);
+  Body tilted = box("Tilted", {0, 0, 0});
+  tilted.orientation = {45.0, {0, 0, 1}};
+  tilted.position.y = -bottomOf(tilted);
+  Body wider = tilted;
+  wider.half_extents.x = 1.0;
+  keepBottomOnGround(wider, tilted);
+  EXPECT_NEAR(bottomOf(wider), 0.0, 1e-12);
+  // A body in the air (a torso) is resized about its centre.
+  Body torso = box("Torso", {0, 2.3, 0});
+  Body taller = torso;
+  taller.half_extents.y = 0.8;
+  keepBottomOnGround(taller, torso);
+  EXPECT_DOUBLE_EQ(taller.position.y, 2.3);
 }
 
 TEST(StructureEdits, HingeJoinsTwoBodiesOnceAndIsControlled) {
@@ -34,12 +93,53 @@ TEST(StructureEdits, HingeJoinsTwoBodiesOnceAndIsControlled) {
   const HingeJoint& h = project.structure.hinges[*hinge];
   EXPECT_EQ(h.body0, "A");
   EXPECT_EQ(h.body1, "B");
-  EXPECT_DOUBLE_EQ(h.anchor.x, 1.0);
-  EXPECT_NEAR(std::abs(h.axis.z), 1.0, 1e-12);  // across the line from A to B
+  EXPECT_EQ(h.anchor, (Vec3{1.0, 1.0, 0.0}));  // midway across the gap between them
+  EXPECT_EQ(h.axis, (Vec3{1.0, 0.0, 0.0}));    // pitch: the character's left-right axis
   EXPECT_EQ(project.task.controlled_joints, std::vector<std::string>{h.name});
   EXPECT_FALSE(addHinge(project, 1, 0, error));
   EXPECT_NE(error.find("already joined"), std::string::npos);
   EXPECT_FALSE(addFixedJoint(project, 0, 0, error));
+}
+
+TEST(StructureEdits, HingeAnchorIsWhereTheBodiesMeet) {
+  // The torso over a leg: the anchor is the centre of the face they share.
+  Project project;
+  Body torso = box("Torso", {0, 2.3, 0});
+  torso.half_extents = {0.5, 0.3, 0.3};
+  Body leg = box("Leg", {-0.3, 1.1, 0});
+  leg.half_extents = {0.15, 0.9, 0.15};
+  project.structure.bodies = {torso, leg};
+  std::string error;
+  auto hinge = addHinge(project, 0, 1, error);
+  ASSERT_TRUE(hinge) << error;
+  EXPECT_NEAR(length(project.structure.hinges[*hinge].anchor - Vec3{-0.3, 2.0, 0.0}), 0.0, 1e-12);
+  EXPECT_EQ(project.structure.hinges[*hinge].axis, (Vec3{1, 0, 0}));
+  // Another axis on request.
+  project.structure.bodies.push_back(box("Foot", {-0.3, -0.3, 0.4}));
+  auto ankle = addHinge(project, 1, 2, error, HingeAxis::Roll);
+  ASSERT_TRUE(ankle) << error;
+  EXPECT_EQ(project.structure.hinges[*ankle].axis, (Vec3{0, 0, 1}));
+
+  // A leg reaching into the torso: the middle of the overlap.
+  leg.position.y = 1.2;
+  EXPECT_NEAR(length(meetingPoint(torso, leg) - Vec3{-0.3, 2.05, 0.0}), 0.0, 1e-12);
+  // A box turned 90 degrees about y still has parallel faces.
+  Body turned = leg;
+  turned.orientation = {90.0, {0, 1, 0}};
+  EXPECT_NEAR(length(meetingPoint(torso, turned) - Vec3{-0.3, 2.05, 0.0}), 0.0, 1e-9);
+  // A head (sphere) resting on the torso: the point where it touches.
+  Body head = box("Head", {0.1, 2.85, 0});
+  head.shape = BodyShape::Sphere;
+  head.radius = 0.25;
+  EXPECT_NEAR(length(meetingPoint(torso, head) - Vec3{0.1, 2.6, 0.0}), 0.0, 1e-9);
+  // An arm tilted 30 degrees, apart from the torso's side: midway between the nearest points.
+  Body arm = box("Arm", {1.2, 2.3, 0});
+  arm.half_extents = {0.1, 0.4, 0.1};
+  arm.orientation = {30.0, {0, 0, 1}};
+  Vec3 middle = meetingPoint(torso, arm);
+  EXPECT_GT(middle.x, 0.5);  // in the gap, right of the torso's side
+  EXPECT_LT(middle.x, 1.2 - 0.1);
+  EXPECT_NEAR(middle.z, 0.0, 1e-9);
 }
 
 TEST(StructureEdits, RenameFollowsIntoJointsAndGoals) {
@@ -102,6 +202,11 @@ TEST(StructureEdits, MirroredNamesSwapSides) {
   EXPECT_EQ(mirroredName("LArm"), "RArm");
   EXPECT_EQ(mirroredName("Arm_L"), "Arm_R");
   EXPECT_EQ(mirroredName("l_thigh"), "r_thigh");
+  EXPECT_EQ(mirroredName("LegL"), "LegR");
+  EXPECT_EQ(mirroredName("ArmR"), "ArmL");
+  EXPECT_EQ(mirroredName("Hand2L"), "Hand2R");
+  EXPECT_EQ(mirroredName("BALL"), "BALL");  // all capitals: no camel-case side
+  EXPECT_EQ(mirroredName("Pearl"), "Pearl");
   EXPECT_EQ(mirroredName("Leg"), "Leg");
   EXPECT_EQ(mirroredName("Torso"), "Torso");
   EXPECT_EQ(mirroredName("Root"), "Root");
