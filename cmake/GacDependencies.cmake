@@ -14,6 +14,8 @@ find_package(CLI11 REQUIRED CONFIG)
 # tinygltf (libtinygltf-dev) is used header-only: core/export/tiny_gltf_implementation.cpp
 # compiles it once, without images (no stb in core).
 find_path(TINYGLTF_INCLUDE_DIR tiny_gltf.h REQUIRED)
+# Eigen 3.4 (libeigen3-dev, header-only): CMA-ES's linear algebra, inside core/ga/cmaes.cpp only.
+find_package(Eigen3 3.3 REQUIRED CONFIG)
 
 if(GAC_BUILD_EDITOR)
   find_package(glfw3 3.3 REQUIRED CONFIG)

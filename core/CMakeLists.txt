@@ -5,5 +5,5 @@ target_include_directories(gac_core PUBLIC ${PROJECT_SOURCE_DIR})
 target_include_directories(gac_core SYSTEM PUBLIC ${TINYGLTF_INCLUDE_DIR})
 target_link_libraries(gac_core
   PUBLIC gac_bullet Threads::Threads
-  PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+  PRIVATE tinyxml2::tinyxml2 nlohmann_json::nlohmann_json Eigen3::Eigen)
 gac_set_warnings(gac_core)

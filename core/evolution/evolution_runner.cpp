@@ -6,7 +6,7 @@
 
 #include "core/evolution/thread_priority.hpp"
 #include "core/ga/csv_log.hpp"
-#include "core/ga/genetic_algorithm.hpp"
+#include "core/ga/optimiser.hpp"
 #include "core/io/generation_file.hpp"
 
 namespace gac::evolution {
@@ -17,13 +17,13 @@ class EvolutionRunner::Session {
   Session(const ga::Problem& problem, const BestRecorder& recorder)
       : term_names_(problem.termNames()), recorder_(recorder), history_(std::make_shared<EvolutionHistory>()) {}
 
-  std::shared_ptr<const EvolutionSnapshot> makeSnapshot(const ga::GeneticAlgorithm& algorithm) {
+  std::shared_ptr<const EvolutionSnapshot> makeSnapshot(const ga::Optimiser& algorithm) {
     const ga::Population& population = algorithm.population();
     auto snapshot = std::make_shared<EvolutionSnapshot>();
     snapshot->stats = algorithm.stats();
     snapshot->term_names = term_names_;
-    snapshot->best_genome = population.best().genome;
-    snapshot->best_result = population.best().result;
+    snapshot->best_genome = algorithm.best().genome;
+    snapshot->best_result = algorithm.best().result;
     if (recorder_ && (!best_trajectory_ || recorded_genome_ != snapshot->best_genome)) {
       best_trajectory_ = recorder_(snapshot->best_genome);
       recorded_genome_ = snapshot->best_genome;
@@ -36,6 +36,7 @@ class EvolutionRunner::Session {
       history->best_fitness.push_back(snapshot->stats.best);
       history->mean_fitness.push_back(snapshot->stats.mean);
       history->mutation_probability.push_back(snapshot->stats.mutation_probability);
+      history->sigma.push_back(snapshot->stats.sigma);
       history->best_genome.push_back(snapshot->best_genome);
       history_ = std::move(history);
     }
@@ -183,10 +184,11 @@ void EvolutionRunner::threadMain() {
   try {
     if (options_.nice_increment > 0) lowerCurrentThreadPriority(options_.nice_increment);
     // Made here so that the worker threads inherit this thread's priority.
-    ga::GeneticAlgorithm algorithm(problem_, options_.settings, options_.threads);
+    const std::unique_ptr<ga::Optimiser> optimiser = ga::makeOptimiser(problem_, options_.settings, options_.threads);
+    ga::Optimiser& algorithm = *optimiser;
     std::optional<ga::CsvLogObserver> log;
     std::optional<io::GenerationFileObserver> generation_file;
-    if (options_.log_file) algorithm.addObserver(log.emplace(*options_.log_file));
+    if (options_.log_file) algorithm.addObserver(log.emplace(*options_.log_file, options_.settings.optimiser));
     if (options_.generation_file) algorithm.addObserver(generation_file.emplace(*options_.generation_file, algorithm));
     for (ga::GenerationObserver* observer : options_.observers) algorithm.addObserver(*observer);
 

@@ -1,5 +1,5 @@
 #pragma once
-// Runs a genetic algorithm on a background thread (ARCHITECTURE.md, "Threads"): start,
+// Runs an optimiser (the GA or CMA-ES, GaSettings::optimiser) on a background thread (ARCHITECTURE.md, "Threads"): start,
 // pause, resume, requestStop, status(); publishes an immutable EvolutionSnapshot after every
 // generation; applies commands (inject a genome, lock genes, change settings) between
 // generations; rethrows the worker's errors to whoever waits for it.
@@ -85,12 +85,13 @@ class EvolutionRunner {
   std::shared_ptr<const EvolutionSnapshot> waitForGeneration(int generation) const;
 
   // Commands, applied in order between generations.
-  /// Evaluates `genome` and puts it in place of the worst individual.
+  /// The GA: evaluates `genome` and puts it in place of the worst individual. CMA-ES: puts it
+  /// into the next generation's sample.
   void injectGenome(std::vector<double> genome);
   /// Holds gene `index` at `value` from the next generation on.
   void lockGene(std::size_t index, double value);
   void unlockGene(std::size_t index);
-  /// New GA settings from the next generation on (the seed never changes).
+  /// New settings from the next generation on (the seed and the optimiser never change).
   void updateSettings(GaSettings settings);
 
  private:

@@ -26,17 +26,18 @@ struct EvolutionHistory {
   std::vector<double> best_fitness;
   std::vector<double> mean_fitness;
   std::vector<double> mutation_probability;
+  std::vector<double> sigma;                     // CMA-ES's step size (all 0 for the GA)
   std::vector<std::vector<double>> best_genome;  // the best individual's genes, per generation
 };
 
 struct EvolutionSnapshot {
   ga::GenerationStats stats;                     // of the latest generation
   std::vector<std::string> term_names;
-  std::vector<double> best_genome;               // every gene in [0,1]
+  std::vector<double> best_genome;               // the run's best so far; every gene in [0,1]
   ga::FitnessResult best_result;
   std::shared_ptr<const sim::Trajectory> best_trajectory;  // at playback rate; null without a recorder
   std::shared_ptr<const EvolutionHistory> history;
-  std::vector<PopulationRow> population;         // best first
+  std::vector<PopulationRow> population;         // best first (CMA-ES: its latest sample)
   std::vector<ga::LockedGene> locked_genes;
   GaSettings settings;                           // in effect for the next generation
 };

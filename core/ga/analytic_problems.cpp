@@ -40,6 +40,35 @@ double rastriginFunction(std::span<const double> genome) {
   return sum;
 }
 
+double ellipsoidFunction(std::span<const double> genome) {
+  const std::size_t n = genome.size();
+  double sum = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double x = analyticCoordinate(genome[i]);
+    const double exponent = n > 1 ? 6.0 * static_cast<double>(i) / static_cast<double>(n - 1) : 0.0;
+    sum += std::pow(10.0, exponent) * x * x;
+  }
+  return sum;
+}
+
+double rosenbrockFunction(std::span<const double> genome) {
+  double sum = 0.0;
+  for (std::size_t i = 0; i + 1 < genome.size(); ++i) {
+    const double x = analyticCoordinate(genome[i]);
+    const double next = analyticCoordinate(genome[i + 1]);
+    sum += 100.0 * (next - x * x) * (next - x * x) + (1.0 - x) * (1.0 - x);
+  }
+  return sum;
+}
+
+AnalyticProblemFunction analyticFunction(std::string_view name) {
+  if (name == "sphere") return sphereFunction;
+  if (name == "rastrigin") return rastriginFunction;
+  if (name == "ellipsoid") return ellipsoidFunction;
+  if (name == "rosenbrock") return rosenbrockFunction;
+  return nullptr;
+}
+
 std::unique_ptr<ProblemContext> AnalyticProblem::makeContext() const {
   return std::make_unique<AnalyticContext>(function_);
 }

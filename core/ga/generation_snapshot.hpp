@@ -1,13 +1,15 @@
 #pragma once
 // Everything needed to continue a run exactly where it stopped (the generation file's
 // content). No engine state is needed: every random draw is derived from (seed,
-// generation, individual, purpose).
+// generation, individual, purpose). A CMA-ES run adds its search state.
 
 #include <cstddef>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "core/ga/cmaes_state.hpp"
 #include "core/ga/population.hpp"
 
 namespace gac::ga {
@@ -27,6 +29,7 @@ struct GenerationSnapshot {
   double seconds = 0;                    // cumulative wall-clock seconds so far
   std::vector<LockedGene> locked_genes;  // ascending index
   std::vector<std::string> term_names;   // names of FitnessResult::terms
+  std::optional<CmaesState> cmaes;       // set for a CMA-ES run (population = its latest sample)
   friend bool operator==(const GenerationSnapshot&, const GenerationSnapshot&) = default;
 };
 

@@ -55,6 +55,10 @@ void GeneticAlgorithm::initialise() {
 Diagnostics GeneticAlgorithm::loadGeneration(const GenerationSnapshot& snapshot) {
   Diagnostics diagnostics;
   const std::size_t dimension = problem_.dimension();
+  if (snapshot.cmaes) {
+    diagnostics.error({}, "the generation was made by CMA-ES, not the GA (evolution.optimiser must match the run)");
+    return diagnostics;
+  }
   if (snapshot.dimension != dimension)
     diagnostics.error({}, "the generation has genomes of " + std::to_string(snapshot.dimension) +
                               " genes but the problem needs " + std::to_string(dimension));
@@ -141,11 +145,6 @@ void GeneticAlgorithm::step() {
   finishGeneration();
 }
 
-void GeneticAlgorithm::run() {
-  if (population_.empty()) initialise();
-  while (!isFinished()) step();
-}
-
 bool GeneticAlgorithm::isFinished() const {
   if (population_.empty()) return false;
   return stop_requested_ || population_.generation >= settings_.number_of_generations ||
@@ -189,6 +188,7 @@ Diagnostics GeneticAlgorithm::updateSettings(const GaSettings& settings) {
   if (!diagnostics.hasErrors()) {
     settings_ = settings;
     settings_.seed = seed_;
+    settings_.optimiser = OptimiserKind::Ga;
   }
   return diagnostics;
 }

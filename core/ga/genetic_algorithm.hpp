@@ -14,6 +14,7 @@
 
 #include "core/ga/generation_observer.hpp"
 #include "core/ga/generation_snapshot.hpp"
+#include "core/ga/optimiser.hpp"
 #include "core/ga/population.hpp"
 #include "core/ga/problem.hpp"
 #include "core/ga/worker_pool.hpp"
@@ -22,61 +23,61 @@
 
 namespace gac::ga {
 
-class GeneticAlgorithm {
+class GeneticAlgorithm : public Optimiser {
  public:
   /// An algorithm for problem (which must outlive it) with thread_count workers (0 = every
   /// core). Throws std::invalid_argument if validateGaSettings(settings) finds errors.
   GeneticAlgorithm(const Problem& problem, const GaSettings& settings, int thread_count);
 
   /// Adds an observer (not owned; must outlive the algorithm's use of it).
-  void addObserver(GenerationObserver& observer);
+  void addObserver(GenerationObserver& observer) override;
 
   /// Generation 1: number_of_individuals * first_generation_factor random individuals,
   /// evaluated and sorted; notifies observers.
-  void initialise();
+  void initialise() override;
   /// Continues from a saved state instead of initialise() (thesis load_generation): the
   /// run then uses the snapshot's seed, counters and locked genes. Errors if the snapshot
   /// does not fit the problem; a warning if it was made with other settings. Observers are
   /// not notified (the generation is not new).
-  Diagnostics loadGeneration(const GenerationSnapshot& snapshot);
+  Diagnostics loadGeneration(const GenerationSnapshot& snapshot) override;
 
   /// Makes and evaluates the next generation: elitism, discarded -> random, the rest bred
   /// gene by gene by mutation or crossover; notifies observers. Needs a population.
-  void step();
-  /// initialise() if there is no population yet, then step() until isFinished().
-  void run();
+  void step() override;
 
   /// The current generation, best first.
-  const Population& population() const { return population_; }
+  const Population& population() const override { return population_; }
+  /// The current best (elitism keeps it unless selection_rate is 0).
+  const Individual& best() const override { return population_.best(); }
   /// Statistics of the current generation.
-  const GenerationStats& stats() const { return stats_; }
+  const GenerationStats& stats() const override { return stats_; }
   /// True once a stop is requested, number_of_generations is reached or the best fitness is
   /// at most good_solution_value (false before there is a population).
-  bool isFinished() const;
+  bool isFinished() const override;
   /// Asks run() to stop after the generation in progress; safe from any thread.
-  void requestStop() { stop_requested_ = true; }
+  void requestStop() override { stop_requested_ = true; }
   bool stopRequested() const { return stop_requested_; }
 
   /// Evaluates genome and puts it in place of the current worst individual. Genes are
   /// clamped into [0,1]; an error if its length is not the problem's dimension.
-  Diagnostics injectGenome(std::span<const double> genome);
+  Diagnostics injectGenome(std::span<const double> genome) override;
   /// Holds gene index at value (clamped into [0,1]) in every individual from the next
   /// generation on (elites included): it is never mutated or crossed.
-  void lockGene(std::size_t index, double value);
+  void lockGene(std::size_t index, double value) override;
   /// Releases a locked gene.
-  void unlockGene(std::size_t index);
+  void unlockGene(std::size_t index) override;
   /// Locked genes, ascending index.
-  std::vector<LockedGene> lockedGenes() const;
+  std::vector<LockedGene> lockedGenes() const override;
 
   /// New settings, used from the next generation (the run's seed never changes). Errors
   /// (and no change) if they are invalid.
-  Diagnostics updateSettings(const GaSettings& settings);
-  const GaSettings& settings() const { return settings_; }
+  Diagnostics updateSettings(const GaSettings& settings) override;
+  const GaSettings& settings() const override { return settings_; }
   /// The seed every random draw of this run derives from.
   std::uint64_t seed() const { return seed_; }
 
   /// Everything needed to continue the run later (the generation file's content).
-  GenerationSnapshot snapshot() const;
+  GenerationSnapshot snapshot() const override;
 
  private:
   std::vector<double> randomGenome(int generation, std::size_t individual) const;

@@ -62,6 +62,14 @@ std::uint64_t settingsHash(const GaSettings& s) {
     hash.add(joint);
     addSinusoidRanges(hash, ranges);
   }
+  // Only a CMA-ES run hashes its settings, so a GA run's hash is what it always was.
+  if (s.optimiser == OptimiserKind::Cmaes) {
+    hash.add(std::string_view("cmaes"));
+    hash.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(s.cmaes.population)));
+    hash.add(s.cmaes.initial_step_size);
+    hash.add(static_cast<std::uint64_t>(s.cmaes.restarts));
+    hash.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(s.cmaes.max_restarts)));
+  }
   return hash.value();
 }
 

@@ -26,7 +26,8 @@ class Fnv1a64 {
 };
 
 /// Hash of every setting that shapes the search: all of GaSettings except `threads`
-/// (results never depend on it), `load_generation` and `generation_file`.
+/// (results never depend on it), `load_generation` and `generation_file`; `optimiser` and
+/// `cmaes` only for a CMA-ES run (a GA run's hash is unchanged by them).
 std::uint64_t settingsHash(const GaSettings& settings);
 
 /// value as 16 lower-case hex digits.

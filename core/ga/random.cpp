@@ -1,5 +1,7 @@
 #include "core/ga/random.hpp"
 
+#include <cmath>
+
 namespace gac::ga {
 
 namespace {
@@ -48,6 +50,20 @@ std::uint64_t RandomStream::uniformIndex(std::uint64_t count) {
   std::uint64_t bits = engine_();
   while (bits >= limit) bits = engine_();
   return bits % count;
+}
+
+void fillStandardNormal(RandomStream& random, std::span<double> out) {
+  for (std::size_t i = 0; i < out.size(); i += 2) {
+    double u = 0, v = 0, s = 0;
+    do {
+      u = 2.0 * random.uniform01() - 1.0;
+      v = 2.0 * random.uniform01() - 1.0;
+      s = u * u + v * v;
+    } while (s >= 1.0 || s == 0.0);
+    const double factor = std::sqrt(-2.0 * std::log(s) / s);
+    out[i] = u * factor;
+    if (i + 1 < out.size()) out[i + 1] = v * factor;
+  }
 }
 
 }  // namespace gac::ga

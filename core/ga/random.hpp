@@ -6,6 +6,7 @@
 // whose output differs between standard libraries), so files are portable.
 
 #include <cstdint>
+#include <span>
 
 namespace gac::ga {
 
@@ -15,6 +16,8 @@ enum class RandomPurpose : std::uint64_t {
   RandomGenome = 1,  // a fresh random individual (first generation, discarded ones)
   Selection = 2,     // choosing the parents of one child
   Breeding = 3,      // mutation-or-crossover draws for the genes of one child
+  CmaesSample = 4,   // CMA-ES: the standard normal vector of one sample (individual = its index)
+  CmaesStart = 5,    // CMA-ES: the start mean of one restart (generation = the restart number)
 };
 
 /// A bijective 64-bit mixing function with good avalanche: SplitMix64's first output from
@@ -59,5 +62,10 @@ class RandomStream {
  private:
   SplitMix64 engine_;
 };
+
+/// Fills `out` with independent standard normal numbers from `random` (Marsaglia's polar
+/// method, two per accepted pair; only +, *, log and sqrt, so portable bit for bit wherever
+/// std::log and std::sqrt are correctly rounded the same way).
+void fillStandardNormal(RandomStream& random, std::span<double> out);
 
 }  // namespace gac::ga

@@ -53,6 +53,20 @@ Diagnostics validateGaSettings(const GaSettings& s, const SourceRef& where) {
   check.require(std::isfinite(s.elite_similarity_threshold) && s.elite_similarity_threshold >= 0.0,
                 "elite_similarity_threshold", "must be a non-negative number");
   check.require(s.threads >= 0, "threads", "must be 0 (every core) or more");
+  // CMA-ES (the Optimiser extension element of Application_inputs.xml).
+  auto cmaes = [&](bool condition, const char* attribute, const std::string& message) {
+    if (condition) return;
+    SourceRef at = where;
+    at.element = at.element.empty() ? std::string("Optimiser/") + attribute : at.element + "/" + attribute;
+    check.diagnostics.error(at, message);
+  };
+  cmaes(s.cmaes.population == 0 || s.cmaes.population >= 2, "population",
+        "must be 0 (4 + floor(3 ln n)) or at least 2, got " + std::to_string(s.cmaes.population));
+  cmaes(std::isfinite(s.cmaes.initial_step_size) && s.cmaes.initial_step_size > 0.0 &&
+            s.cmaes.initial_step_size <= 1.0,
+        "initial_step_size", "must be in (0, 1] (gene units), got " + std::to_string(s.cmaes.initial_step_size));
+  cmaes(s.cmaes.max_restarts >= 0 && s.cmaes.max_restarts <= kMaxCmaesRestarts, "max_restarts",
+        "must be between 0 and " + std::to_string(kMaxCmaesRestarts) + ", got " + std::to_string(s.cmaes.max_restarts));
   return std::move(check.diagnostics);
 }
 

@@ -6,7 +6,7 @@
 
 namespace gac::ga {
 
-/// Every problem with settings (each names its GA_settings attribute); `where` gives the
+/// Every problem with settings (each names its GA_settings or Optimiser attribute); `where` gives the
 /// file and line the settings came from (may be empty).
 Diagnostics validateGaSettings(const GaSettings& settings, const SourceRef& where = {});
 

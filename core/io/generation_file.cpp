@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/ga/genetic_algorithm.hpp"
+#include "core/ga/optimiser.hpp"
 #include "core/ga/hashing.hpp"
 #include "core/io/atomic_write.hpp"
 #include "core/io/json_locations.hpp"
@@ -38,6 +38,49 @@ json individualToJson(const ga::Individual& individual) {
   object["terms"] = std::move(terms);
   object["genome"] = std::move(genome);
   return object;
+}
+
+json doublesToJson(const std::vector<double>& values) {
+  json array = json::array();
+  for (double value : values) array.push_back(doubleToJson(value));
+  return array;
+}
+
+/// The "cmaes" member: the search state, one matrix row per line.
+std::string cmaesStateToText(const ga::CmaesState& state) {
+  const std::size_t n = state.mean.size();
+  auto matrix = [&](const std::vector<double>& values) {
+    std::string text = "[";
+    for (std::size_t row = 0; row < n; ++row) {
+      std::vector<double> entries(values.begin() + static_cast<std::ptrdiff_t>(row * n),
+                                  values.begin() + static_cast<std::ptrdiff_t>((row + 1) * n));
+      text += (row == 0 ? "\n      " : ",\n      ") + doublesToJson(entries).dump();
+    }
+    return text + "\n    ]";
+  };
+  std::ostringstream out;
+  out << "{\n"
+      << "    \"restart\": " << state.restart << ",\n"
+      << "    \"population\": " << state.population << ",\n"
+      << "    \"iteration\": " << state.iteration << ",\n"
+      << "    \"eigen_iteration\": " << state.eigen_iteration << ",\n"
+      << "    \"sigma\": " << doubleToJson(state.sigma).dump() << ",\n"
+      << "    \"mean\": " << doublesToJson(state.mean).dump() << ",\n"
+      << "    \"sigma_path\": " << doublesToJson(state.sigma_path).dump() << ",\n"
+      << "    \"rank_one_path\": " << doublesToJson(state.rank_one_path).dump() << ",\n"
+      << "    \"covariance\": " << matrix(state.covariance) << ",\n"
+      << "    \"axes\": " << matrix(state.axes) << ",\n"
+      << "    \"axis_lengths\": " << doublesToJson(state.axis_lengths).dump() << ",\n"
+      << "    \"recent_best\": " << doublesToJson(state.recent_best).dump() << ",\n"
+      << "    \"restart_best\": " << doubleToJson(state.restart_best).dump() << ",\n"
+      << "    \"latest_spread\": " << doubleToJson(state.latest_spread).dump() << ",\n"
+      << "    \"stale_iterations\": " << state.stale_iterations << ",\n"
+      << "    \"last_restart_reason\": " << json(state.last_restart_reason).dump() << ",\n"
+      << "    \"converged\": " << (state.converged ? "true" : "false") << ",\n"
+      << "    \"best_generation\": " << state.best_generation << ",\n"
+      << "    \"best\": " << individualToJson(state.best).dump() << "\n"
+      << "  }";
+  return out.str();
 }
 
 /// Reads one JSON document's fields, collecting every problem with its JSON pointer and
@@ -124,6 +167,31 @@ class Reader {
   Diagnostics diagnostics_;
 };
 
+/// One individual {"fitness", "terms", "genome"} of `dimension` genes in [0,1].
+ga::Individual readIndividual(Reader& reader, const json& entry, const std::string& pointer, std::size_t dimension) {
+  ga::Individual individual;
+  if (!entry.is_object()) {
+    reader.error(pointer, "expected an object");
+    return individual;
+  }
+  const json* fitness = reader.member(entry, pointer, "fitness");
+  const json* genome = reader.member(entry, pointer, "genome");
+  if (fitness) reader.readDouble(*fitness, pointer + "/fitness", individual.result.fitness);
+  if (genome && reader.readDoubleArray(*genome, pointer + "/genome", individual.genome)) {
+    if (individual.genome.size() != dimension)
+      reader.error(pointer + "/genome", "has " + std::to_string(individual.genome.size()) +
+                                            " genes, \"dimension\" says " + std::to_string(dimension));
+    for (std::size_t g = 0; g < individual.genome.size(); ++g)
+      if (!(individual.genome[g] >= 0.0 && individual.genome[g] <= 1.0)) {
+        reader.error(pointer + "/genome/" + std::to_string(g), "a gene must be in [0,1]");
+        break;
+      }
+  }
+  if (const auto terms = entry.find("terms"); terms != entry.end())
+    reader.readDoubleArray(*terms, pointer + "/terms", individual.result.terms);
+  return individual;
+}
+
 void readIndividuals(Reader& reader, const json& individuals, ga::GenerationSnapshot& snapshot) {
   if (!individuals.is_array()) {
     reader.error("/individuals", "expected an array");
@@ -131,31 +199,78 @@ void readIndividuals(Reader& reader, const json& individuals, ga::GenerationSnap
   }
   for (std::size_t i = 0; i < individuals.size(); ++i) {
     const std::string pointer = "/individuals/" + std::to_string(i);
-    const json& entry = individuals[i];
-    if (!entry.is_object()) {
+    if (!individuals[i].is_object()) {
       reader.error(pointer, "expected an object");
       continue;
     }
-    ga::Individual individual;
-    const json* fitness = reader.member(entry, pointer, "fitness");
-    const json* genome = reader.member(entry, pointer, "genome");
-    if (fitness) reader.readDouble(*fitness, pointer + "/fitness", individual.result.fitness);
-    if (genome && reader.readDoubleArray(*genome, pointer + "/genome", individual.genome)) {
-      if (individual.genome.size() != snapshot.dimension)
-        reader.error(pointer + "/genome", "has " + std::to_string(individual.genome.size()) +
-                                              " genes, \"dimension\" says " +
-                                              std::to_string(snapshot.dimension));
-      for (std::size_t g = 0; g < individual.genome.size(); ++g)
-        if (!(individual.genome[g] >= 0.0 && individual.genome[g] <= 1.0)) {
-          reader.error(pointer + "/genome/" + std::to_string(g), "a gene must be in [0,1]");
-          break;
-        }
-    }
-    if (const auto terms = entry.find("terms"); terms != entry.end())
-      reader.readDoubleArray(*terms, pointer + "/terms", individual.result.terms);
-    snapshot.population.individuals.push_back(std::move(individual));
+    snapshot.population.individuals.push_back(readIndividual(reader, individuals[i], pointer, snapshot.dimension));
   }
   if (individuals.empty()) reader.error("/individuals", "holds no individual");
+}
+
+/// The "cmaes" member (format_version 2): CMA-ES's search state for `dimension` genes.
+ga::CmaesState readCmaesState(Reader& reader, const json& object, std::size_t dimension) {
+  const std::string at = "/cmaes";
+  ga::CmaesState state;
+  if (!object.is_object()) {
+    reader.error(at, "expected an object");
+    return state;
+  }
+  reader.readInteger(object, at, "restart", state.restart);
+  reader.readInteger(object, at, "population", state.population);
+  reader.readInteger(object, at, "iteration", state.iteration);
+  reader.readInteger(object, at, "eigen_iteration", state.eigen_iteration);
+  reader.readInteger(object, at, "stale_iterations", state.stale_iterations);
+  reader.readInteger(object, at, "best_generation", state.best_generation);
+  auto number = [&](const char* key, double& out) {
+    if (const json* value = reader.member(object, at, key)) reader.readDouble(*value, at + "/" + key, out);
+  };
+  number("sigma", state.sigma);
+  number("restart_best", state.restart_best);
+  number("latest_spread", state.latest_spread);
+  auto vector = [&](const char* key, std::vector<double>& out, std::size_t size) {
+    const json* value = reader.member(object, at, key);
+    if (!value || !reader.readDoubleArray(*value, at + "/" + key, out)) return;
+    if (size != 0 && out.size() != size)
+      reader.error(at + "/" + key, "has " + std::to_string(out.size()) + " numbers, want " + std::to_string(size));
+  };
+  auto matrix = [&](const char* key, std::vector<double>& out) {
+    const json* value = reader.member(object, at, key);
+    if (!value) return;
+    if (!value->is_array() || value->size() != dimension) {
+      reader.error(at + "/" + key, "expected " + std::to_string(dimension) + " rows");
+      return;
+    }
+    out.clear();
+    for (std::size_t row = 0; row < dimension; ++row) {
+      std::vector<double> entries;
+      const std::string pointer = at + "/" + key + "/" + std::to_string(row);
+      if (!reader.readDoubleArray((*value)[row], pointer, entries)) return;
+      if (entries.size() != dimension) {
+        reader.error(pointer, "expected " + std::to_string(dimension) + " numbers");
+        return;
+      }
+      out.insert(out.end(), entries.begin(), entries.end());
+    }
+  };
+  vector("mean", state.mean, dimension);
+  vector("sigma_path", state.sigma_path, dimension);
+  vector("rank_one_path", state.rank_one_path, dimension);
+  matrix("covariance", state.covariance);
+  matrix("axes", state.axes);
+  vector("axis_lengths", state.axis_lengths, dimension);
+  vector("recent_best", state.recent_best, 0);
+  if (const json* reason = reader.member(object, at, "last_restart_reason")) {
+    if (reason->is_string()) state.last_restart_reason = reason->get<std::string>();
+    else reader.error(at + "/last_restart_reason", "expected a string");
+  }
+  if (const json* converged = reader.member(object, at, "converged")) {
+    if (converged->is_boolean()) state.converged = converged->get<bool>();
+    else reader.error(at + "/converged", "expected true or false");
+  }
+  if (const json* best = reader.member(object, at, "best"))
+    state.best = readIndividual(reader, *best, at + "/best", dimension);
+  return state;
 }
 
 }  // namespace
@@ -167,7 +282,7 @@ std::string formatGenerationFile(const ga::GenerationSnapshot& snapshot) {
   std::ostringstream out;
   out << "{\n"
       << "  \"format\": \"" << kFormatName << "\",\n"
-      << "  \"format_version\": " << kGenerationFileVersion << ",\n"
+      << "  \"format_version\": " << (snapshot.cmaes ? 2 : 1) << ",\n"
       << "  \"generation\": " << snapshot.population.generation << ",\n"
       << "  \"dimension\": " << snapshot.dimension << ",\n"
       << "  \"seed\": " << snapshot.seed << ",\n"
@@ -181,7 +296,10 @@ std::string formatGenerationFile(const ga::GenerationSnapshot& snapshot) {
   const auto& individuals = snapshot.population.individuals;
   for (std::size_t i = 0; i < individuals.size(); ++i)
     out << (i == 0 ? "\n    " : ",\n    ") << individualToJson(individuals[i]).dump();
-  out << "\n  ]\n}\n";
+  out << "\n  ]";
+  if (snapshot.cmaes)
+    out << ",\n  \"optimiser\": \"cmaes\",\n  \"cmaes\": " << cmaesStateToText(*snapshot.cmaes);
+  out << "\n}\n";
   return out.str();
 }
 
@@ -250,6 +368,19 @@ Result<ga::GenerationSnapshot> parseGenerationFile(std::string_view text, const 
   }
   if (const json* individuals = reader.member(document, "", "individuals"))
     readIndividuals(reader, *individuals, snapshot);
+  if (const auto cmaes = document.find("cmaes"); cmaes != document.end()) {
+    if (version < 2) reader.error("/cmaes", "a CMA-ES state needs format_version 2");
+    snapshot.cmaes = readCmaesState(reader, *cmaes, snapshot.dimension);
+  }
+  if (const auto optimiser = document.find("optimiser"); optimiser != document.end()) {
+    const bool cmaes = optimiser->is_string() && optimiser->get<std::string>() == "cmaes";
+    const bool ga = optimiser->is_string() && optimiser->get<std::string>() == "ga";
+    if (!cmaes && !ga) reader.error("/optimiser", "expected \"ga\" or \"cmaes\"");
+    else if (cmaes != snapshot.cmaes.has_value())
+      reader.error("/optimiser", cmaes ? "says cmaes but there is no \"cmaes\" state" : "says ga but there is a \"cmaes\" state");
+  } else if (snapshot.cmaes) {
+    reader.error("/cmaes", "a CMA-ES state needs \"optimiser\": \"cmaes\"");
+  }
   if (reader.diagnostics().hasErrors())
     return Result<ga::GenerationSnapshot>::failure(std::move(reader.diagnostics()));
   return Result<ga::GenerationSnapshot>(std::move(snapshot), std::move(reader.diagnostics()));
@@ -266,7 +397,7 @@ Result<ga::GenerationSnapshot> readGenerationFile(const std::filesystem::path& p
   return parseGenerationFile(text.value(), path.string());
 }
 
-Diagnostics loadGenerationFile(ga::GeneticAlgorithm& algorithm, const std::filesystem::path& path) {
+Diagnostics loadGenerationFile(ga::Optimiser& algorithm, const std::filesystem::path& path) {
   const auto snapshot = readGenerationFile(path);
   if (!snapshot) return snapshot.diagnostics();
   Diagnostics diagnostics = snapshot.diagnostics();

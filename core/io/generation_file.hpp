@@ -1,7 +1,8 @@
 #pragma once
 // The generation file (thesis Last_generation_file.dna): the whole population with its
-// fitness, the generation number and everything needed to continue the run bit for bit.
-// JSON; see docs/file-formats.md, "Generation file".
+// fitness, the generation number and everything needed to continue the run bit for bit
+// (for CMA-ES also its search state, format_version 2). JSON; see docs/file-formats.md,
+// "Generation file".
 
 #include <filesystem>
 #include <string>
@@ -12,13 +13,14 @@
 #include "core/util/diagnostics.hpp"
 
 namespace gac::ga {
-class GeneticAlgorithm;
+class Optimiser;
 }
 
 namespace gac::io {
 
-/// The format_version this code writes (and the newest it reads).
-inline constexpr int kGenerationFileVersion = 1;
+/// The newest format_version this code reads; it writes 1 for a GA run (as ever) and 2 for
+/// a CMA-ES run (the "optimiser" and "cmaes" members).
+inline constexpr int kGenerationFileVersion = 2;
 
 /// The file's text for snapshot; doubles written so they read back bit-identical.
 std::string formatGenerationFile(const ga::GenerationSnapshot& snapshot);
@@ -33,13 +35,13 @@ Result<ga::GenerationSnapshot> readGenerationFile(const std::filesystem::path& p
 
 /// Reads a generation file and continues algorithm from it (thesis load_generation);
 /// every problem, including the algorithm's (wrong dimension, other settings), names path.
-Diagnostics loadGenerationFile(ga::GeneticAlgorithm& algorithm, const std::filesystem::path& path);
+Diagnostics loadGenerationFile(ga::Optimiser& algorithm, const std::filesystem::path& path);
 
 /// Rewrites the generation file after every generation of an algorithm.
 class GenerationFileObserver : public ga::GenerationObserver {
  public:
   /// Writes algorithm.snapshot() to path (the algorithm must outlive the observer).
-  GenerationFileObserver(std::filesystem::path path, const ga::GeneticAlgorithm& algorithm)
+  GenerationFileObserver(std::filesystem::path path, const ga::Optimiser& algorithm)
       : path_(std::move(path)), algorithm_(algorithm) {}
   void onGeneration(const ga::GenerationStats& stats, const ga::Population& population) override;
   /// Problems writing so far (the run goes on; the previous file stays intact).
@@ -47,7 +49,7 @@ class GenerationFileObserver : public ga::GenerationObserver {
 
  private:
   std::filesystem::path path_;
-  const ga::GeneticAlgorithm& algorithm_;
+  const ga::Optimiser& algorithm_;
   Diagnostics diagnostics_;
 };
 

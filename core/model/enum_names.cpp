@@ -17,6 +17,7 @@ constexpr NameTable<CrossoverMethod, 3> kCrossovers{{{CrossoverMethod::Linear, "
                                                     {CrossoverMethod::Blend, "blend"},
                                                     {CrossoverMethod::FitnessProportioned, "fitness-proportioned"}}};
 constexpr NameTable<MutationMode, 2> kMutationModes{{{MutationMode::Static, "static"}, {MutationMode::Dynamic, "dynamic"}}};
+constexpr NameTable<OptimiserKind, 2> kOptimisers{{{OptimiserKind::Ga, "ga"}, {OptimiserKind::Cmaes, "cmaes"}}};
 constexpr NameTable<PenaltyMode, 2> kPenaltyModes{{{PenaltyMode::Abort, "abort"}, {PenaltyMode::Additive, "additive"}}};
 constexpr NameTable<UncontrolledJointMode, 2> kUncontrolledModes{
     {{UncontrolledJointMode::Hold, "hold"}, {UncontrolledJointMode::Passive, "passive"}}};
@@ -47,6 +48,7 @@ std::string_view toString(BodyShape shape) { return nameOf(kBodyShapes, shape); 
 std::string_view toString(SelectionMethod method) { return nameOf(kSelections, method); }
 std::string_view toString(CrossoverMethod method) { return nameOf(kCrossovers, method); }
 std::string_view toString(MutationMode mode) { return nameOf(kMutationModes, mode); }
+std::string_view toString(OptimiserKind kind) { return nameOf(kOptimisers, kind); }
 std::string_view toString(PenaltyMode mode) { return nameOf(kPenaltyModes, mode); }
 std::string_view toString(UncontrolledJointMode mode) { return nameOf(kUncontrolledModes, mode); }
 
@@ -57,6 +59,7 @@ std::optional<BodyShape> parseBodyShape(std::string_view name) { return valueOf(
 std::optional<SelectionMethod> parseSelectionMethod(std::string_view name) { return valueOf(kSelections, name); }
 std::optional<CrossoverMethod> parseCrossoverMethod(std::string_view name) { return valueOf(kCrossovers, name); }
 std::optional<MutationMode> parseMutationMode(std::string_view name) { return valueOf(kMutationModes, name); }
+std::optional<OptimiserKind> parseOptimiserKind(std::string_view name) { return valueOf(kOptimisers, name); }
 std::optional<PenaltyMode> parsePenaltyMode(std::string_view name) { return valueOf(kPenaltyModes, name); }
 std::optional<UncontrolledJointMode> parseUncontrolledJointMode(std::string_view name) {
   return valueOf(kUncontrolledModes, name);
@@ -69,6 +72,7 @@ std::string_view bodyShapeNames() { return "box, sphere"; }
 std::string_view selectionMethodNames() { return "roulette, category"; }
 std::string_view crossoverMethodNames() { return "linear, blend, fitness-proportioned"; }
 std::string_view mutationModeNames() { return "static, dynamic"; }
+std::string_view optimiserKindNames() { return "ga, cmaes"; }
 std::string_view penaltyModeNames() { return "abort, additive"; }
 std::string_view uncontrolledJointModeNames() { return "hold, passive"; }
 

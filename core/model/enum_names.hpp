@@ -16,6 +16,8 @@ std::string_view toString(SelectionMethod method);
 std::string_view toString(CrossoverMethod method);
 /// "static" or "dynamic".
 std::string_view toString(MutationMode mode);
+/// "ga" or "cmaes".
+std::string_view toString(OptimiserKind kind);
 /// "abort" or "additive".
 std::string_view toString(PenaltyMode mode);
 /// "hold" or "passive".
@@ -30,6 +32,7 @@ std::optional<BodyShape> parseBodyShape(std::string_view name);
 std::optional<SelectionMethod> parseSelectionMethod(std::string_view name);
 std::optional<CrossoverMethod> parseCrossoverMethod(std::string_view name);
 std::optional<MutationMode> parseMutationMode(std::string_view name);
+std::optional<OptimiserKind> parseOptimiserKind(std::string_view name);
 std::optional<PenaltyMode> parsePenaltyMode(std::string_view name);
 std::optional<UncontrolledJointMode> parseUncontrolledJointMode(std::string_view name);
 std::optional<ControllerKind> parseControllerKind(std::string_view name);
@@ -40,6 +43,7 @@ std::string_view bodyShapeNames();
 std::string_view selectionMethodNames();
 std::string_view crossoverMethodNames();
 std::string_view mutationModeNames();
+std::string_view optimiserKindNames();
 std::string_view penaltyModeNames();
 std::string_view uncontrolledJointModeNames();
 std::string_view controllerKindNames();

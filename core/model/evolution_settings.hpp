@@ -14,6 +14,8 @@ namespace gac {
 enum class SelectionMethod { Roulette, Category };
 enum class CrossoverMethod { Linear, Blend, FitnessProportioned };
 enum class MutationMode { Static, Dynamic };
+/// Which search runs: the thesis' genetic algorithm or CMA-ES (docs/genetic-algorithm.md).
+enum class OptimiserKind { Ga, Cmaes };
 
 /// A closed interval a gene in [0,1] maps onto linearly.
 struct GeneRange {
@@ -30,6 +32,22 @@ struct SinusoidRanges {
   friend bool operator==(const SinusoidRanges&, const SinusoidRanges&) = default;
 };
 
+/// Most IPOP restarts allowed: each doubles the population (2^20 lambda is plenty).
+inline constexpr int kMaxCmaesRestarts = 20;
+
+/// CMA-ES (Hansen's tutorial 2016) with IPOP restarts (Auger & Hansen 2005). Files keep these
+/// at evolution.cmaes, beside evolution.ga.
+struct CmaesSettings {
+  int population = 0;             // lambda, samples per generation; 0 = 4 + floor(3 ln n)
+  double initial_step_size = 0.3; // sigma0, in gene units (genes are in [0,1])
+  bool restarts = true;           // restart with twice the population when the search stalls
+  int max_restarts = 9;
+  friend bool operator==(const CmaesSettings&, const CmaesSettings&) = default;
+};
+
+// The search settings of a run. number_of_generations, good_solution_value, seed, threads and
+// the gene ranges hold for both optimisers; `optimiser` (evolution.optimiser in files) picks
+// one, and the GA fields are the GA's, `cmaes` CMA-ES's.
 struct GaSettings {
   int genotype_dimension = 0;                // 0 = derive from the task; else must equal it
   int number_of_individuals = 100;
@@ -54,6 +72,8 @@ struct GaSettings {
   double elite_similarity_threshold = 0.01;  // category selection: closer elite members leave the elite
   SinusoidRanges gene_ranges;                // for every joint unless overridden
   std::map<std::string, SinusoidRanges> joint_gene_ranges;  // joint name -> override
+  OptimiserKind optimiser = OptimiserKind::Ga;
+  CmaesSettings cmaes;
   friend bool operator==(const GaSettings&, const GaSettings&) = default;
 };
 

@@ -1,6 +1,7 @@
-// `gac bench-ga`: the genetic algorithm on analytic problems (sphere, Rastrigin), to test
-// and compare its operators without physics. `--study` reproduces the thesis' section 5.2
-// comparison: every selection x crossover x mutation combination over several seeds.
+// `gac bench-ga`: the genetic algorithm or CMA-ES (--optimiser) on analytic problems (sphere,
+// Rastrigin, ellipsoid, Rosenbrock), to test and compare them without physics. `--study`
+// reproduces the thesis' section 5.2 comparison: every selection x crossover x mutation
+// combination of the GA over several seeds.
 
 #include <cmath>
 #include <cstdio>
@@ -16,9 +17,11 @@
 #include "core/ga/analytic_problems.hpp"
 #include "core/ga/csv_log.hpp"
 #include "core/ga/genetic_algorithm.hpp"
+#include "core/ga/optimiser.hpp"
 #include "core/ga/hashing.hpp"
 #include "core/ga/settings_validation.hpp"
 #include "core/io/generation_file.hpp"
+#include "core/model/enum_names.hpp"
 #include "core/util/number_format.hpp"
 
 namespace gac::cli {
@@ -27,7 +30,9 @@ namespace {
 
 struct BenchGaOptions {
   std::string problem = "sphere";
+  std::string optimiser = "ga";
   int dimension = 10;
+  bool population_given = false;  // --population: the GA's individuals or CMA-ES's lambda
   std::optional<std::string> selection;
   std::optional<std::string> crossover;
   std::optional<std::string> mutation;
@@ -79,20 +84,20 @@ class ThresholdWatch : public ga::GenerationObserver {
 /// Requests a stop once a generation number is reached (simulates an interrupted run).
 class StopAfter : public ga::GenerationObserver {
  public:
-  StopAfter(ga::GeneticAlgorithm& algorithm, int generation)
+  StopAfter(ga::Optimiser& algorithm, int generation)
       : algorithm_(algorithm), generation_(generation) {}
   void onGeneration(const ga::GenerationStats& stats, const ga::Population&) override {
     if (generation_ > 0 && stats.generation >= generation_) algorithm_.requestStop();
   }
 
  private:
-  ga::GeneticAlgorithm& algorithm_;
+  ga::Optimiser& algorithm_;
   int generation_;
 };
 
 std::unique_ptr<ga::Problem> makeProblem(const BenchGaOptions& options) {
-  const auto function = options.problem == "sphere" ? ga::sphereFunction : ga::rastriginFunction;
-  return std::make_unique<ga::AnalyticProblem>(function, static_cast<std::size_t>(options.dimension));
+  return std::make_unique<ga::AnalyticProblem>(ga::analyticFunction(options.problem),
+                                               static_cast<std::size_t>(options.dimension));
 }
 
 int runSingle(const BenchGaOptions& options, GaSettings settings) {
@@ -100,11 +105,12 @@ int runSingle(const BenchGaOptions& options, GaSettings settings) {
   if (options.crossover) settings.crossover = kCrossovers.at(*options.crossover);
   if (options.mutation) settings.mutation_mode = kMutations.at(*options.mutation);
   const auto problem = makeProblem(options);
-  ga::GeneticAlgorithm algorithm(*problem, settings, options.threads);
+  const std::unique_ptr<ga::Optimiser> optimiser = ga::makeOptimiser(*problem, settings, options.threads);
+  ga::Optimiser& algorithm = *optimiser;
 
   std::optional<ga::CsvLogObserver> log;
   if (!options.log_path.empty()) {
-    log.emplace(options.log_path);
+    log.emplace(options.log_path, settings.optimiser);
     if (log->diagnostics().hasErrors()) {
       std::cerr << log->diagnostics().toString();
       return 1;
@@ -131,18 +137,30 @@ int runSingle(const BenchGaOptions& options, GaSettings settings) {
     return 1;
   }
   const ga::Population& population = algorithm.population();
-  const ga::Individual& best = population.best();
+  const ga::Individual& best = algorithm.best();
+  const bool cmaes = settings.optimiser == OptimiserKind::Cmaes;
   if (options.json) {
     std::ostringstream genome;
     for (std::size_t i = 0; i < best.genome.size(); ++i)
       genome << (i ? ", " : "") << formatNumber(best.genome[i]);
     std::cout << "{\"problem\": \"" << options.problem << "\", \"dimension\": " << options.dimension
+              << ", \"optimiser\": \"" << toString(settings.optimiser) << "\""
               << ", \"generation\": " << population.generation
               << ", \"best_fitness\": " << jsonNumber(best.result.fitness)
               << ", \"evaluations\": " << algorithm.stats().evaluations
-              << ", \"seconds\": " << jsonNumber(algorithm.stats().seconds)
-              << ", \"best_genome\": [" << genome.str() << "]"
+              << ", \"seconds\": " << jsonNumber(algorithm.stats().seconds);
+    if (cmaes)
+      std::cout << ", \"sigma\": " << jsonNumber(algorithm.stats().sigma)
+                << ", \"restarts\": " << algorithm.snapshot().cmaes->restart
+                << ", \"population\": " << population.individuals.size();
+    std::cout << ", \"best_genome\": [" << genome.str() << "]"
               << ", \"population_hash\": \"" << ga::toHex(ga::populationHash(population)) << "\"}\n";
+  } else if (cmaes) {
+    std::cout << options.problem << "-" << options.dimension << " (cmaes): best "
+              << formatNumber(best.result.fitness) << " at generation " << population.generation << ", "
+              << algorithm.stats().evaluations << " evaluations, sigma " << formatNumber(algorithm.stats().sigma)
+              << ", " << algorithm.snapshot().cmaes->restart << " restarts, " << algorithm.stats().seconds
+              << " s, population hash " << ga::toHex(ga::populationHash(population)) << "\n";
   } else {
     std::cout << options.problem << "-" << options.dimension << " ("
               << nameOf(kSelections, settings.selection) << ", "
@@ -216,6 +234,9 @@ int runStudy(const BenchGaOptions& options, const GaSettings& base) {
 
 int runBenchGa(const BenchGaOptions& options) {
   GaSettings settings = options.settings;
+  settings.optimiser = *parseOptimiserKind(options.optimiser);
+  if (settings.optimiser == OptimiserKind::Cmaes && options.population_given)
+    settings.cmaes.population = settings.number_of_individuals;
   Diagnostics problems = ga::validateGaSettings(settings, {"command line", 0, ""});
   if (options.dimension < 1) problems.error({"command line", 0, "--dim"}, "must be at least 1");
   if (problems.hasErrors()) {
@@ -233,12 +254,20 @@ void registerBenchGaCommand(CLI::App& app, CommandContext& context) {
   options->settings.number_of_generations = 100;
   GaSettings& s = options->settings;
   CLI::App* command = app.add_subcommand(
-      "bench-ga", "Run the genetic algorithm on an analytic problem (genes map to x = 10.24 g - 5.12)");
-  command->add_option("--problem", options->problem, "sphere (sum x^2) or rastrigin")
-      ->check(CLI::IsMember({"sphere", "rastrigin"}))->capture_default_str();
+      "bench-ga", "Run the GA or CMA-ES on an analytic problem (genes map to x = 10.24 g - 5.12)");
+  command->add_option("--problem", options->problem, "sphere (sum x^2), rastrigin, ellipsoid or rosenbrock")
+      ->check(CLI::IsMember({"sphere", "rastrigin", "ellipsoid", "rosenbrock"}))->capture_default_str();
+  auto* optimiser = command->add_option("--optimiser", options->optimiser, "ga or cmaes")
+                        ->check(CLI::IsMember({"ga", "cmaes"}))->capture_default_str();
   command->add_option("--dim", options->dimension, "genes per genome")->capture_default_str();
-  command->add_option("--population", s.number_of_individuals, "individuals per generation")
+  auto* population = command->add_option("--population", s.number_of_individuals,
+                                         "individuals per generation (cmaes: lambda; default 4 + floor(3 ln n))")
+                         ->capture_default_str();
+  command->add_option("--sigma0", s.cmaes.initial_step_size, "cmaes: initial step size in gene units")
       ->capture_default_str();
+  command->add_option("--max-restarts", s.cmaes.max_restarts, "cmaes: IPOP restarts at most")->capture_default_str();
+  command->add_flag("--no-restarts", [options](std::int64_t) { options->settings.cmaes.restarts = false; },
+                    "cmaes: no IPOP restarts (the run ends when the search stalls)");
   command->add_option("--generations", s.number_of_generations, "maximum number of generations")
       ->capture_default_str();
   command->add_option("--seed", s.seed, "master seed")->capture_default_str();
@@ -274,7 +303,7 @@ void registerBenchGaCommand(CLI::App& app, CommandContext& context) {
   command->add_flag("--json", options->json, "print JSON");
   auto* study = command->add_flag("--study", options->study,
                                   "every selection x crossover x mutation over several seeds");
-  study->excludes(selection)->excludes(crossover)->excludes(mutation);
+  study->excludes(selection)->excludes(crossover)->excludes(mutation)->excludes(optimiser);
   command->add_option("--study-seeds", options->study_seeds, "runs per combination in --study")
       ->check(CLI::PositiveNumber)->capture_default_str();
   command->add_option("--threshold", options->threshold,
@@ -287,7 +316,10 @@ void registerBenchGaCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--stop-after", options->stop_after,
                       "stop after this generation, as if interrupted (0 = never)");
   study->excludes(log)->excludes(save)->excludes(resume);
-  command->callback([options, &context] { context.exit_code = runBenchGa(*options); });
+  command->callback([options, population, &context] {
+    options->population_given = population->count() > 0;
+    context.exit_code = runBenchGa(*options);
+  });
 }
 
 }  // namespace gac::cli

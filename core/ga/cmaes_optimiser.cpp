@@ -1,0 +1,229 @@
+#include "core/ga/cmaes_optimiser.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "core/ga/hashing.hpp"
+#include "core/ga/settings_validation.hpp"
+
+namespace gac::ga {
+
+CmaesOptimiser::CmaesOptimiser(const Problem& problem, const GaSettings& settings, int thread_count)
+    : problem_(problem),
+      settings_(settings),
+      seed_(settings.seed),
+      pool_(problem, thread_count),
+      search_(problem.dimension(), settings.cmaes, settings.seed) {
+  const Diagnostics problems = validateGaSettings(settings);
+  if (problems.hasErrors()) throw std::invalid_argument(problems.toString());
+  if (problem.dimension() == 0) throw std::invalid_argument("CMA-ES needs at least one gene");
+  started_ = std::chrono::steady_clock::now();
+}
+
+std::size_t CmaesOptimiser::firstPopulation() const {
+  return settings_.cmaes.population > 0 ? static_cast<std::size_t>(settings_.cmaes.population)
+                                        : defaultCmaesPopulation(problem_.dimension());
+}
+
+void CmaesOptimiser::initialise() {
+  started_ = std::chrono::steady_clock::now();
+  seconds_before_ = 0;
+  evaluations_ = 0;
+  search_.state() = CmaesState{};
+  search_.beginRestart(0, firstPopulation());
+  runGeneration(1);
+}
+
+Diagnostics CmaesOptimiser::loadGeneration(const GenerationSnapshot& snapshot) {
+  Diagnostics diagnostics;
+  const std::size_t dimension = problem_.dimension();
+  if (!snapshot.cmaes) {
+    diagnostics.error({}, "the generation was made by the GA, not CMA-ES (evolution.optimiser must match the run)");
+    return diagnostics;
+  }
+  if (snapshot.dimension != dimension)
+    diagnostics.error({}, "the generation has genomes of " + std::to_string(snapshot.dimension) +
+                              " genes but the problem needs " + std::to_string(dimension));
+  if (snapshot.population.individuals.empty()) diagnostics.error({}, "the generation holds no individual");
+  if (snapshot.population.generation < 1)
+    diagnostics.error({}, "the generation number must be at least 1, got " +
+                              std::to_string(snapshot.population.generation));
+  for (const LockedGene& lock : snapshot.locked_genes)
+    if (lock.index >= dimension || !(lock.value >= 0.0 && lock.value <= 1.0))
+      diagnostics.error({}, "locked gene " + std::to_string(lock.index) + " is out of range");
+  if (diagnostics.hasErrors()) return diagnostics;
+  Cmaes restored(dimension, settings_.cmaes, snapshot.seed);
+  diagnostics.append(restored.restore(*snapshot.cmaes));
+  if (diagnostics.hasErrors()) return diagnostics;
+
+  if (snapshot.settings_hash != settingsHash(settings_))
+    diagnostics.warning({}, "the generation was made with other settings (hash " + toHex(snapshot.settings_hash) +
+                                ", now " + toHex(settingsHash(settings_)) + "); continuing with the new ones");
+  search_ = std::move(restored);
+  population_ = snapshot.population;
+  sortBestFirst(population_);
+  seed_ = snapshot.seed;
+  evaluations_ = snapshot.evaluations;
+  seconds_before_ = snapshot.seconds;
+  started_ = std::chrono::steady_clock::now();
+  locked_genes_.clear();
+  for (const LockedGene& lock : snapshot.locked_genes) locked_genes_[lock.index] = lock.value;
+  injected_.clear();
+  stats_ = GenerationStats{};
+  fillStats(search_.state().restart, search_.state().sigma);
+  stats_.seconds = seconds_before_;
+  return diagnostics;
+}
+
+void CmaesOptimiser::step() {
+  if (population_.empty()) throw std::logic_error("CmaesOptimiser::step() before initialise()");
+  runGeneration(population_.generation + 1);
+}
+
+void CmaesOptimiser::runGeneration(int generation) {
+  const std::vector<CmaesSample> samples = search_.ask(static_cast<std::uint64_t>(generation), injected_);
+  injected_.clear();
+
+  // What is evaluated: the sample with the locked genes set.
+  Population next;
+  next.generation = generation;
+  next.individuals.resize(samples.size());
+  std::vector<const std::vector<double>*> genomes;
+  genomes.reserve(samples.size());
+  for (std::size_t k = 0; k < samples.size(); ++k) {
+    std::vector<double>& genome = next.individuals[k].genome;
+    genome = samples[k].point;
+    for (const auto& [index, value] : locked_genes_)
+      if (index < genome.size()) genome[index] = value;
+    genomes.push_back(&genome);
+  }
+  std::vector<FitnessResult> results = pool_.evaluate(genomes);
+  std::vector<double> fitness(results.size());
+  for (std::size_t k = 0; k < results.size(); ++k) {
+    fitness[k] = results[k].fitness;
+    next.individuals[k].result = std::move(results[k]);
+  }
+  evaluations_ += samples.size();
+  search_.tell(samples, fitness);
+
+  population_ = std::move(next);
+  sortBestFirst(population_);
+  CmaesState& state = search_.state();
+  const Individual& sample_best = population_.best();
+  if (state.best.genome.empty() || sample_best.result.fitness < state.best.result.fitness) {
+    state.best = sample_best;
+    state.best_generation = generation;
+  }
+  const int restart = state.restart;
+  const double sigma = state.sigma;
+  restartIfStalled();
+  fillStats(restart, sigma);
+  stats_.seconds = elapsedSeconds();
+  for (GenerationObserver* observer : observers_) observer->onGeneration(stats_, population_);
+}
+
+void CmaesOptimiser::restartIfStalled() {
+  CmaesState& state = search_.state();
+  const std::string reason = search_.stallReason();
+  if (reason.empty()) return;
+  if (!settings_.cmaes.restarts || state.restart >= settings_.cmaes.max_restarts) {
+    state.converged = true;
+    state.last_restart_reason = reason;
+    return;
+  }
+  // IPOP: the next restart samples twice as many as this one, from a new random mean.
+  const int restart = state.restart + 1;
+  std::size_t population = firstPopulation();
+  for (int r = 0; r < restart; ++r) population *= 2;
+  search_.beginRestart(restart, population);
+  search_.state().last_restart_reason = reason;
+}
+
+void CmaesOptimiser::fillStats(int restart, double sigma) {
+  stats_.generation = population_.generation;
+  stats_.best = best().result.fitness;
+  stats_.mean = meanFitness(population_);
+  stats_.worst = population_.individuals.back().result.fitness;
+  stats_.mutation_probability = 0.0;
+  stats_.diversity = diversity(population_);
+  stats_.evaluations = evaluations_;
+  stats_.sigma = sigma;
+  stats_.restart = restart;
+}
+
+const Individual& CmaesOptimiser::best() const {
+  const CmaesState& state = search_.state();
+  if (state.best.genome.empty()) return population_.best();
+  return state.best;
+}
+
+bool CmaesOptimiser::isFinished() const {
+  if (population_.empty()) return false;
+  return stop_requested_ || population_.generation >= settings_.number_of_generations ||
+         best().result.fitness <= settings_.good_solution_value || search_.state().converged;
+}
+
+Diagnostics CmaesOptimiser::injectGenome(std::span<const double> genome) {
+  Diagnostics diagnostics;
+  if (genome.size() != problem_.dimension()) {
+    diagnostics.error({}, "an injected genome needs " + std::to_string(problem_.dimension()) + " genes, got " +
+                              std::to_string(genome.size()));
+    return diagnostics;
+  }
+  if (population_.empty()) {
+    diagnostics.error({}, "there is no population to inject a genome into yet");
+    return diagnostics;
+  }
+  std::vector<double> clamped(genome.begin(), genome.end());
+  for (double& gene : clamped) gene = std::isnan(gene) ? 0.0 : std::clamp(gene, 0.0, 1.0);
+  injected_.push_back(std::move(clamped));
+  return diagnostics;
+}
+
+void CmaesOptimiser::lockGene(std::size_t index, double value) {
+  locked_genes_[index] = std::isnan(value) ? 0.0 : std::clamp(value, 0.0, 1.0);
+}
+
+std::vector<LockedGene> CmaesOptimiser::lockedGenes() const {
+  std::vector<LockedGene> locks;
+  for (const auto& [index, value] : locked_genes_) locks.push_back({index, value});
+  return locks;
+}
+
+Diagnostics CmaesOptimiser::updateSettings(const GaSettings& settings) {
+  Diagnostics diagnostics = validateGaSettings(settings);
+  if (diagnostics.hasErrors()) return diagnostics;
+  settings_ = settings;
+  settings_.seed = seed_;
+  settings_.optimiser = OptimiserKind::Cmaes;
+  search_.setSettings(settings_.cmaes);
+  // A search that had run its course goes on if restarts are allowed again.
+  if (search_.state().converged && settings_.cmaes.restarts && search_.state().restart < settings_.cmaes.max_restarts) {
+    search_.state().converged = false;
+    restartIfStalled();
+  }
+  return diagnostics;
+}
+
+GenerationSnapshot CmaesOptimiser::snapshot() const {
+  GenerationSnapshot snapshot;
+  snapshot.dimension = problem_.dimension();
+  snapshot.population = population_;
+  snapshot.seed = seed_;
+  snapshot.settings_hash = settingsHash(settings_);
+  snapshot.evaluations = evaluations_;
+  snapshot.seconds = stats_.seconds;
+  snapshot.locked_genes = lockedGenes();
+  snapshot.term_names = problem_.termNames();
+  snapshot.cmaes = search_.state();
+  return snapshot;
+}
+
+double CmaesOptimiser::elapsedSeconds() const {
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
+  return seconds_before_ + elapsed.count();
+}
+
+}  // namespace gac::ga
