@@ -526,6 +526,15 @@ void readEvolution(ObjectReader& fields, EvolutionSettings& evolution) {
   fields.vec3("structure_position", evolution.structure_position);
   fields.text("scene_model_name", evolution.scene_model_name);
   fields.numberList("animation_genome", evolution.animation_genome);
+  // The optimiser's choice and CMA-ES's settings sit beside "ga" (model: GaSettings).
+  fields.enumeration("optimiser", evolution.ga.optimiser, parseOptimiserKind, optimiserKindNames(), "optimiser");
+  if (const Json* cmaes = fields.object("cmaes")) {
+    ObjectReader cmaes_fields(fields.context(), *cmaes, fields.path("cmaes"));
+    cmaes_fields.integer("population", evolution.ga.cmaes.population);
+    cmaes_fields.number("initial_step_size", evolution.ga.cmaes.initial_step_size);
+    cmaes_fields.boolean("restarts", evolution.ga.cmaes.restarts);
+    cmaes_fields.integer("max_restarts", evolution.ga.cmaes.max_restarts);
+  }
   if (const Json* ga = fields.object("ga")) {
     ObjectReader ga_fields(fields.context(), *ga, fields.path("ga"));
     readGa(ga_fields, evolution.ga);

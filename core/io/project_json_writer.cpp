@@ -190,6 +190,11 @@ Json toJson(const EvolutionSettings& evolution) {
                               {"yaw_deg", evolution.camera.yaw_deg}}},
               {"structure_position", toJson(evolution.structure_position)},
               {"scene_model_name", evolution.scene_model_name},
+              {"optimiser", text(toString(evolution.ga.optimiser))},
+              {"cmaes", Json{{"population", evolution.ga.cmaes.population},
+                             {"initial_step_size", evolution.ga.cmaes.initial_step_size},
+                             {"restarts", evolution.ga.cmaes.restarts},
+                             {"max_restarts", evolution.ga.cmaes.max_restarts}}},
               {"ga", toJson(evolution.ga)}};
   // Optional: only a document that keeps an animation has it.
   if (!evolution.animation_genome.empty()) json["animation_genome"] = evolution.animation_genome;

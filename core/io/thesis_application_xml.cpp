@@ -1,7 +1,7 @@
 // Application_inputs.xml (thesis appendix A.3): rendering flags, environment files, camera,
 // structure position, scene model and GA_settings. Extensions: a `file` attribute on the two
-// environment elements, extra GA_settings attributes, <Gene_ranges>, <Project name/>,
-// <Scene_physics> and <Editor_view>.
+// environment elements, extra GA_settings attributes, <Gene_ranges>, <Optimiser> (CMA-ES),
+// <Project name/>, <Scene_physics> and <Editor_view>.
 
 #include "core/io/json_locations.hpp"
 #include "core/io/thesis_xml.hpp"
@@ -96,6 +96,17 @@ void readGeneRanges(ElementReader& r, GaSettings& ga) {
   }
 }
 
+/// <Optimiser name="cmaes" population="0" initial_step_size="0.3" restarts="true" max_restarts="9"/>
+void readOptimiser(ElementReader& r, GaSettings& ga) {
+  readEnum(r, "name", ga.optimiser, parseOptimiserKind, optimiserKindNames(), "optimiser");
+  r.integer("population", ga.cmaes.population, Need::Optional);
+  r.number("initial_step_size", ga.cmaes.initial_step_size, Need::Optional);
+  r.boolean("restarts", ga.cmaes.restarts, Need::Optional);
+  r.integer("max_restarts", ga.cmaes.max_restarts, Need::Optional);
+  for (const char* name : {"population", "initial_step_size", "restarts", "max_restarts"})
+    r.file().record(std::string("/evolution/cmaes/") + name, r.at(name));
+}
+
 void readScenePhysics(ElementReader& r, Scene& scene) {
   readChild(r, "Gravity", "/scene/gravity", [&](ElementReader& g) { g.vec3(scene.gravity); });
   readChild(r, "Ground", "/scene/has_ground", [&](ElementReader& g) {
@@ -187,6 +198,19 @@ void writeGaSettings(XMLElement& root, const GaSettings& ga) {
   }
 }
 
+/// Only a project that does not use the GA's defaults gets the element, so thesis files stay as they are.
+void writeOptimiser(XMLElement& root, const GaSettings& ga) {
+  const CmaesSettings defaults;
+  if (ga.optimiser == OptimiserKind::Ga && ga.cmaes == defaults) return;
+  XMLElement* element = addElement(root, "Optimiser");
+  element->SetAttribute("name", std::string(toString(ga.optimiser)).c_str());
+  if (ga.cmaes.population != defaults.population) element->SetAttribute("population", ga.cmaes.population);
+  if (ga.cmaes.initial_step_size != defaults.initial_step_size)
+    setNumber(*element, "initial_step_size", ga.cmaes.initial_step_size);
+  if (ga.cmaes.restarts != defaults.restarts) element->SetAttribute("restarts", xmlBool(ga.cmaes.restarts));
+  if (ga.cmaes.max_restarts != defaults.max_restarts) element->SetAttribute("max_restarts", ga.cmaes.max_restarts);
+}
+
 void writeScenePhysics(XMLElement& root, const Scene& scene) {
   XMLElement* element = addElement(root, "Scene_physics");
   setVec3(*addElement(*element, "Gravity"), scene.gravity);
@@ -246,6 +270,7 @@ void readApplicationInputsXml(ElementReader& root, Project& project) {
             [&](ElementReader& r) { r.text("model_name", evolution.scene_model_name); });
   readChild(root, "GA_settings", "/evolution/ga", [&](ElementReader& r) { readGaSettings(r, evolution.ga); });
   readChild(root, "Gene_ranges", "/evolution/ga/gene_ranges", [&](ElementReader& r) { readGeneRanges(r, evolution.ga); });
+  readChild(root, "Optimiser", "/evolution/optimiser", [&](ElementReader& r) { readOptimiser(r, evolution.ga); });
   readChild(root, "Scene_physics", "/scene", [&](ElementReader& r) { readScenePhysics(r, project.scene); });
   readChild(root, "Editor_view", "/view", [&](ElementReader& r) { readEditorView(r, project.view); });
 }
@@ -272,6 +297,7 @@ void writeApplicationInputsXml(const Project& project, tinyxml2::XMLDocument& do
   setVec3(*addElement(*addElement(*root, "Structure_settings"), "Position"), evolution.structure_position);
   addElement(*root, "Scene_environment")->SetAttribute("model_name", evolution.scene_model_name.c_str());
   writeGaSettings(*root, evolution.ga);
+  writeOptimiser(*root, evolution.ga);
   if (!(project.scene == Scene{})) writeScenePhysics(*root, project.scene);
   if (!(project.view == EditorView{})) writeEditorView(*root, project.view);
 }

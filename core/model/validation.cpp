@@ -364,6 +364,7 @@ class ProjectValidator {
     finite(evolution.camera.yaw_deg, "/evolution/camera/yaw_deg", {}, "camera yaw");
     finite(evolution.structure_position, "/evolution/structure_position", {}, "structure position");
     checkGa(evolution.ga);
+    checkCmaes(evolution.ga);
     checkAnimationGenome(evolution.animation_genome);
   }
 
@@ -426,6 +427,23 @@ class ProjectValidator {
       if (!project_.structure.findHinge(joint)) error(path, {}, "gene ranges name a missing revolute joint " + quoted(joint));
       checkSinusoidRanges(ranges, path, "gene ranges of joint " + quoted(joint));
     }
+  }
+
+  // CMA-ES's settings live beside the GA's in files: /evolution/optimiser, /evolution/cmaes.
+  void checkCmaes(const GaSettings& ga) {
+    const std::string base = "/evolution/cmaes/";
+    const CmaesSettings& cmaes = ga.cmaes;
+    if (cmaes.population != 0 && cmaes.population < 2)
+      error(base + "population", {},
+            "CMA-ES population must be 0 (4 + floor(3 ln n)) or at least 2, got " + std::to_string(cmaes.population));
+    if (finite(cmaes.initial_step_size, base + "initial_step_size", {}, "CMA-ES initial_step_size") &&
+        (cmaes.initial_step_size <= 0.0 || cmaes.initial_step_size > 1.0))
+      error(base + "initial_step_size", {},
+            "CMA-ES initial_step_size must lie in (0, 1] (gene units), got " + formatNumber(cmaes.initial_step_size));
+    if (cmaes.max_restarts < 0 || cmaes.max_restarts > kMaxCmaesRestarts)
+      error(base + "max_restarts", {},
+            "CMA-ES max_restarts must be between 0 and " + std::to_string(kMaxCmaesRestarts) + ", got " +
+                std::to_string(cmaes.max_restarts));
   }
 
   void checkSinusoidRanges(const SinusoidRanges& ranges, const std::string& path, const std::string& what) {

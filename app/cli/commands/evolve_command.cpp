@@ -23,6 +23,7 @@
 #include "core/evolution/run_session.hpp"
 #include "core/fitness/animation_problem.hpp"
 #include "core/io/project_files.hpp"
+#include "core/model/enum_names.hpp"
 
 namespace gac::cli {
 
@@ -38,6 +39,7 @@ struct EvolveOptions {
   std::optional<int> generations;
   std::optional<int> population;
   std::optional<double> budget_seconds;  // wall clock of this session; the run stops after the generation that spends it
+  std::optional<std::string> optimiser;
   bool resume = false;
   bool quiet = false;
 };
@@ -55,7 +57,12 @@ void applyOverrides(const EvolveOptions& options, Project& project) {
   if (options.seed) ga.seed = *options.seed;
   if (options.threads) ga.threads = *options.threads;
   if (options.generations) ga.number_of_generations = *options.generations;
-  if (options.population) ga.number_of_individuals = *options.population;
+  if (options.optimiser) ga.optimiser = *parseOptimiserKind(*options.optimiser);
+  // --population sizes the optimiser that runs: the GA's individuals or CMA-ES's lambda.
+  if (options.population) {
+    if (ga.optimiser == OptimiserKind::Cmaes) ga.cmaes.population = *options.population;
+    else ga.number_of_individuals = *options.population;
+  }
 }
 
 // The project a new run starts from: PATH with the command line's overrides, its
@@ -194,10 +201,13 @@ void registerEvolveCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--seed", options->seed, "Master seed (overrides the project's)");
   command->add_option("--threads", options->threads, "Worker threads (0 = every core)")->check(CLI::NonNegativeNumber);
   command->add_option("--generations", options->generations, "Number of generations")->check(CLI::PositiveNumber);
-  command->add_option("--population", options->population, "Individuals per generation")->check(CLI::PositiveNumber);
+  command->add_option("--population", options->population,
+                      "Individuals per generation (cmaes: lambda, at least 2)")->check(CLI::PositiveNumber);
   command->add_option("--budget-seconds", options->budget_seconds,
                       "Stop after the generation during which this many seconds of wall clock have passed")
       ->check(CLI::PositiveNumber);
+  command->add_option("--optimiser", options->optimiser, "ga (the thesis' GA) or cmaes (overrides evolution.optimiser)")
+      ->check(CLI::IsMember({"ga", "cmaes"}));
   command->add_flag("--resume", options->resume, "Continue the run in --out from its generation file");
   command->add_flag("--quiet", options->quiet, "No progress output");
   command->callback([options, &context] { context.exit_code = runEvolve(*options); });
