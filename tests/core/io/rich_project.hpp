@@ -138,6 +138,8 @@ inline Project richProject() {
   ga.elite_similarity_threshold = 0.02;
   ga.gene_ranges = {{5.0, 40.0}, {0.5, 6.0}, {-90.0, 90.0}};
   ga.joint_gene_ranges = {{"Hip", {{0.0, 20.0}, {1.0, 2.0}, {0.0, 180.0}}}};
+  ga.optimiser = OptimiserKind::Cmaes;
+  ga.cmaes = {12, 0.125, false, 4};
 
   Scene& scene = project.scene;
   scene.gravity = {0.0, -9.0, 0.5};
