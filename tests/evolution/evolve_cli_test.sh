@@ -21,6 +21,8 @@ stable_generation() { grep -v -E '"seconds"' "$1"; }
 
 # log.csv without its last column (seconds).
 stable_log() { sed 's/,[^,]*$//' "$1"; }
+# A CMA-ES log.csv without its seconds column (the 8th, before sigma and restart).
+stable_cmaes_log() { cut -d, -f1-7,9- "$1"; }
 
 budget=(--seed 3 --population 24 --generations 8)
 
@@ -191,6 +193,60 @@ case "$case_name" in
     "$gac" evolve "$sample" --out "$work/run2" --budget-seconds -1 2>"$work/err" || status=$?
     [ "$status" = 2 ] || fail "a negative budget: exit code $status, not 2"
     ;;
+
+  cmaes-threads-agree)
+    # CMA-ES: a generation's lambda samples on 1 or 3 threads give the same bits.
+    cmaes=(--optimiser cmaes --seed 3 --population 6 --generations 6 --quiet)
+    "$gac" evolve "$sample" --out "$work/one" --threads 1 "${cmaes[@]}"
+    "$gac" evolve "$sample" --out "$work/three" --threads 3 "${cmaes[@]}"
+    diff <(stable_summary "$work/one/summary.json") <(stable_summary "$work/three/summary.json") ||
+      fail "1 and 3 threads give different CMA-ES runs"
+    diff <(stable_generation "$work/one/generation") <(stable_generation "$work/three/generation") ||
+      fail "1 and 3 threads give different CMA-ES states"
+    diff <(stable_cmaes_log "$work/one/log.csv") <(stable_cmaes_log "$work/three/log.csv") || fail "the logs differ"
+    head -1 "$work/one/log.csv" | grep -q ',seconds,sigma,restart$' || fail "log.csv has no sigma column"
+    grep -q '"optimiser": "cmaes"' "$work/one/generation" || fail "the generation file holds no CMA-ES state"
+    grep -q '"optimiser": "cmaes"' "$work/one/project.gac.json" || fail "the run's project does not say cmaes"
+    "$gac" replay "$work/one" >/dev/null || fail "replay of the CMA-ES run differs"
+    ;;
+
+  cmaes-resume)
+    # A CMA-ES run stopped after generation 3 (Ctrl-C's effect: everything written) and resumed
+    # with --resume equals the run that never stopped, bit for bit.
+    cmaes=(--optimiser cmaes --seed 4 --population 6 --quiet)
+    "$gac" evolve "$sample" --out "$work/unbroken" --threads 2 --generations 7 "${cmaes[@]}"
+    "$gac" evolve "$sample" --out "$work/stopped" --threads 2 --generations 3 "${cmaes[@]}"
+    "$gac" evolve "$sample" --out "$work/stopped" --resume --threads 1 --generations 7 --quiet 2>"$work/err"
+    diff <(stable_summary "$work/unbroken/summary.json") <(stable_summary "$work/stopped/summary.json") ||
+      fail "the resumed CMA-ES run differs from the unbroken one"
+    diff <(stable_generation "$work/unbroken/generation" | grep -v settings_hash) \
+         <(stable_generation "$work/stopped/generation" | grep -v settings_hash) || fail "the resumed CMA-ES state differs"
+    diff <(stable_cmaes_log "$work/unbroken/log.csv") <(stable_cmaes_log "$work/stopped/log.csv") || fail "the logs differ"
+    # A GA run cannot be continued as CMA-ES.
+    "$gac" evolve "$sample" --out "$work/ga" --quiet --seed 2 --population 10 --generations 2
+    status=0
+    "$gac" evolve "$sample" --out "$work/ga" --resume --optimiser cmaes --quiet 2>"$work/err" || status=$?
+    [ "$status" = 1 ] || fail "resuming a GA run as CMA-ES: exit code $status, not 1"
+    grep -q "made by the GA" "$work/err" || fail "no message about the optimiser: $(cat "$work/err")"
+    ;;
+
+  cmaes-bad-setting)
+    # A bad CMA-ES setting in the project: FILE:LINE and exit 1, nothing run.
+    sed 's/^    "scene_model_name": "",$/    "scene_model_name": "",\n    "optimiser": "cmaes",\n    "cmaes": {"initial_step_size": 2},/' \
+      "$sample/1dof.gac.json" >"$work/bad.gac.json"
+    line=$(grep -n '"cmaes": {"initial_step_size": 2}' "$work/bad.gac.json" | cut -d: -f1)
+    [ -n "$line" ] || fail "could not write the bad project"
+    status=0
+    "$gac" evolve "$work/bad.gac.json" --out "$work/run" --quiet 2>"$work/err" || status=$?
+    [ "$status" = 1 ] || fail "a bad CMA-ES setting: exit code $status, not 1"
+    grep -q "^$work/bad.gac.json:$line: /evolution/cmaes/initial_step_size: CMA-ES initial_step_size must lie in (0, 1]" \
+      "$work/err" || fail "no FILE:LINE message: $(cat "$work/err")"
+    [ ! -e "$work/run/generation" ] || fail "a run started"
+    status=0
+    "$gac" evolve "$sample" --out "$work/run2" --optimiser pso --quiet 2>/dev/null || status=$?
+    [ "$status" = 2 ] || fail "an unknown --optimiser is a usage error (2), got $status"
+    ;;
+
   *) fail "unknown case $case_name" ;;
 esac
 echo "ok: $case_name"

@@ -43,6 +43,30 @@ case $case_name in
     [[ $(wc -l <"$work/log.csv") == 31 ]] || fail "log has $(wc -l <"$work/log.csv") lines, want header + 30"
     [[ $(cut -d, -f1 "$work/log.csv" | tail -n +2 | tr '\n' ' ') == "$(seq -s ' ' 1 30) " ]] || fail "log generations"
     ;;
+  cmaes)
+    # CMA-ES on the analytic problems: reaches 1e-8, same bits on 1 and 3 threads, resumes exactly.
+    out=$("$gac" bench-ga --optimiser cmaes --problem ellipsoid --dim 10 --seed 2 --good-solution 1e-8 \
+          --generations 100000 --json) || fail "exit $?"
+    best=$(json_field best_fitness <<<"$out")
+    awk -v b="$best" 'BEGIN { exit !(b <= 1e-8) }' || fail "ellipsoid-10 best $best is not <= 1e-8: $out"
+    [[ $(json_field optimiser <<<"$out") == cmaes && $(json_field population <<<"$out") == 10 ]] || fail "fields: $out"
+    args=(bench-ga --optimiser cmaes --problem rastrigin --dim 6 --generations 300 --seed 5 --json)
+    one=$("$gac" "${args[@]}" --threads 1) || fail "one exit $?"
+    three=$("$gac" "${args[@]}" --threads 3) || fail "three exit $?"
+    [[ $(json_field population_hash <<<"$one") == $(json_field population_hash <<<"$three") ]] || fail "threads: $one / $three"
+    (( $(json_field restarts <<<"$one") >= 1 )) || fail "no IPOP restart in 300 generations of rastrigin-6: $one"
+    rm -f "$work"/*
+    "$gac" "${args[@]}" --generation-file "$work/gen.json" --log "$work/log.csv" --stop-after 120 >/dev/null || fail "first half"
+    resumed=$("$gac" "${args[@]}" --resume "$work/gen.json" --generation-file "$work/gen.json" --log "$work/log.csv") ||
+      fail "resume exit $?"
+    [[ $(json_field population_hash <<<"$resumed") == $(json_field population_hash <<<"$one") ]] || fail "resumed: $resumed"
+    [[ $(head -1 "$work/log.csv") == "generation,best,mean,worst,mutation_probability,diversity,evaluations,seconds,sigma,restart" ]] ||
+      fail "log header"
+    [[ $(wc -l <"$work/log.csv") == 301 ]] || fail "log has $(wc -l <"$work/log.csv") lines, want header + 300"
+    err=$("$gac" bench-ga --optimiser cmaes --sigma0 0 2>&1 >/dev/null); code=$?
+    [[ $code == 1 ]] || fail "sigma0 0 exit $code"
+    grep -q "command line:0: Optimiser/initial_step_size: must be in (0, 1]" <<<"$err" || fail "message: $err"
+    ;;
   bad-input)
     err=$("$gac" bench-ga --population 1 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "population 1 exit $code"
