@@ -1,5 +1,6 @@
 #include "editor/evolution/evolution_hooks.hpp"
 
+#include "core/model/enum_names.hpp"
 #include "editor/app/json_writer.hpp"
 #include "editor/evolution/evolution_workspace.hpp"
 #include "editor/evolution/run_actions.hpp"
@@ -91,6 +92,8 @@ void writeEvolutionDump(JsonWriter& json, const EditorState& state) {
     json.value("population_size", snapshot->population.size());
     json.value("settings_population", snapshot->settings.number_of_individuals);
     json.value("mutation_probability", snapshot->stats.mutation_probability);
+    json.value("optimiser", std::string(toString(snapshot->settings.optimiser)));
+    json.value("sigma", snapshot->stats.sigma);
     writeNumbers(json, "best_genome", snapshot->best_genome);
     if (snapshot->history) writeNumbers(json, "best_fitness_history", snapshot->history->best_fitness);
     std::vector<double> fitness;

@@ -1,5 +1,6 @@
-// The Evolution panel's plots: best and mean fitness and the mutation probability per
-// generation, and every gene of the best individual over the generations (thesis fig. 5.13).
+// The Evolution panel's plots: best and mean fitness and the mutation probability (CMA-ES: its
+// step size sigma) per generation, and every gene of the best individual over the generations
+// (thesis fig. 5.13).
 
 #include <imgui.h>
 
@@ -76,7 +77,12 @@ void drawEvolutionPlots(const EvolutionWorkspace& workspace) {
   fitnessScale(history, min, max);
   plotSeries("Best fitness", history.best_fitness, kBestColour, min, max);
   plotSeries("Mean fitness", history.mean_fitness, kMeanColour, min, max);
-  plotSeries("Mutation probability", history.mutation_probability, kMutationColour, 0.0f, 1.0f);
+  if (snapshot->settings.optimiser == OptimiserKind::Cmaes && !history.sigma.empty()) {
+    const double highest = *std::max_element(history.sigma.begin(), history.sigma.end());
+    plotSeries("Sigma", history.sigma, kMutationColour, 0.0f, static_cast<float>(highest > 0 ? highest * 1.05 : 1.0));
+  } else {
+    plotSeries("Mutation probability", history.mutation_probability, kMutationColour, 0.0f, 1.0f);
+  }
 
   if (!ImGui::CollapsingHeader("Genes of the best over generations", ImGuiTreeNodeFlags_DefaultOpen)) return;
   gui::recordLastItem("Genes of the best over generations");

@@ -147,8 +147,13 @@ void drawLiveNumbers(const EvolutionWorkspace& workspace) {
     std::snprintf(text, sizeof text, "%.5g", stats.mean);
     cell("Mean", text);
     cell("ETA", workspace.running() && rates.eta_seconds ? formatDuration(*rates.eta_seconds) : "-");
-    std::snprintf(text, sizeof text, "%.3f", stats.mutation_probability);
-    cell("Mutation p", text);
+    if (snapshot->settings.optimiser == OptimiserKind::Cmaes) {
+      std::snprintf(text, sizeof text, "%.4g (restart %d)", stats.sigma, stats.restart);
+      cell("Sigma", text);
+    } else {
+      std::snprintf(text, sizeof text, "%.3f", stats.mutation_probability);
+      cell("Mutation p", text);
+    }
     ImGui::EndTable();
   }
 }

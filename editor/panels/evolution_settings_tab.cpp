@@ -1,7 +1,8 @@
-// The Evolution panel's Settings tab: every GaSettings field and the gene ranges (global
-// and per joint). They are part of the document (undoable, saved); while an evolution runs,
-// GA changes reach it from the next generation on. Gene ranges and the seed shape the
-// problem itself and take effect at the next Start.
+// The Evolution panel's Settings tab: the optimiser (the thesis' GA or CMA-ES), every setting
+// of the chosen one and the gene ranges (global and per joint). They are part of the document
+// (undoable, saved); while an evolution runs, search changes reach it from the next generation
+// on (CMA-ES's population and step size at its next restart). The optimiser, gene ranges and
+// the seed shape the run itself and take effect at the next Start.
 
 #include <imgui.h>
 
@@ -38,13 +39,37 @@ bool editSinusoidRanges(SinusoidRanges& ranges) {
   return changed;
 }
 
+/// The optimiser combo (next Start) and, for CMA-ES, its settings; true when CMA-ES's changed.
+bool editOptimiser(GaSettings& ga, bool& kind_changed) {
+  gui::sectionTitle("Optimiser");
+  int kind = ga.optimiser == OptimiserKind::Cmaes ? 1 : 0;
+  kind_changed = ImGui::Combo("Optimiser", &kind, "Genetic algorithm (thesis)\0CMA-ES\0");
+  gui::recordLastItem("Optimiser");
+  if (kind_changed) ga.optimiser = kind == 1 ? OptimiserKind::Cmaes : OptimiserKind::Ga;
+  gui::helpMarker("The thesis' GA, or CMA-ES with IPOP restarts (docs/genetic-algorithm.md). Next Start.");
+  if (ga.optimiser != OptimiserKind::Cmaes) return false;
+  bool changed = gui::editInt("Population (lambda)", ga.cmaes.population, 0, 100000);
+  gui::recordLastItem("Population (lambda)");
+  gui::helpMarker("Samples per generation; 0 = 4 + floor(3 ln n) for n genes. Each restart doubles it.");
+  changed |= gui::editDouble("Initial step size", ga.cmaes.initial_step_size, 0.005f, 0.001, 1.0, "%.3f");
+  gui::helpMarker("sigma0 in gene units (every gene spans [0,1]).");
+  changed |= gui::checkbox("Restart when stalled (IPOP)", &ga.cmaes.restarts);
+  if (ga.cmaes.restarts) changed |= gui::editInt("Max restarts", ga.cmaes.max_restarts, 0, kMaxCmaesRestarts);
+  return changed;
+}
+
 bool editPopulation(GaSettings& ga, const Task& task) {
-  gui::sectionTitle("Population");
-  bool changed = gui::editInt("Individuals", ga.number_of_individuals, 2, 100000);
-  gui::recordLastItem("Individuals");
+  gui::sectionTitle(ga.optimiser == OptimiserKind::Cmaes ? "Run length" : "Population");
+  bool changed = false;
+  if (ga.optimiser == OptimiserKind::Ga) {
+    changed |= gui::editInt("Individuals", ga.number_of_individuals, 2, 100000);
+    gui::recordLastItem("Individuals");
+  }
   changed |= gui::editInt("Generations", ga.number_of_generations, 1, 1000000);
-  changed |= gui::editDouble("First generation factor", ga.first_generation_factor, 0.05f, 1.0, 100.0, "%.2f");
-  gui::helpMarker("The first, random generation is this many times larger.");
+  if (ga.optimiser == OptimiserKind::Ga) {
+    changed |= gui::editDouble("First generation factor", ga.first_generation_factor, 0.05f, 1.0, 100.0, "%.2f");
+    gui::helpMarker("The first, random generation is this many times larger.");
+  }
   changed |= gui::editDouble("Good solution value", ga.good_solution_value, 0.001f, 0.0, 0.0, "%.4f");
   gui::helpMarker("The run stops once the best fitness is at most this.");
   changed |= gui::editInt("Genotype dimension", ga.genotype_dimension, 0, 100000);
@@ -141,10 +166,14 @@ bool editGeneRanges(Project& project) {
 void drawEvolutionSettingsTab(EditorState& state, EvolutionWorkspace& workspace) {
   GaSettings& ga = state.project.evolution.ga;
   ImGui::PushItemWidth(-190.0f);
-  bool ga_changed = editPopulation(ga, state.project.task);
-  ga_changed |= editSelection(ga);
-  ga_changed |= editMutation(ga);
-  bool changed = ga_changed;
+  bool kind_changed = false;
+  bool ga_changed = editOptimiser(ga, kind_changed);
+  ga_changed |= editPopulation(ga, state.project.task);
+  if (ga.optimiser == OptimiserKind::Ga) {
+    ga_changed |= editSelection(ga);
+    ga_changed |= editMutation(ga);
+  }
+  bool changed = ga_changed || kind_changed;
   changed |= editRun(ga);
   changed |= editGeneRanges(state.project);
   ImGui::PopItemWidth();
