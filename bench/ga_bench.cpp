@@ -1,12 +1,14 @@
 // GA overhead per generation: one step() of a population with a near-free problem, so the
 // time is the algorithm's own (selection, breeding, sorting, statistics, pool dispatch),
-// to compare with evaluation costs (~119 ms per 5-s humanoid evaluation, TOOLCHAIN.md).
+// to compare with evaluation costs (~119 ms per 5-s humanoid evaluation, TOOLCHAIN.md);
+// and the same for CMA-ES (sampling, update, eigendecomposition every few generations).
 //   build/bin/ga_bench --benchmark_filter=Step
 
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "core/ga/cmaes_optimiser.hpp"
 #include "core/ga/genetic_algorithm.hpp"
 #include "core/io/generation_file.hpp"
 
@@ -57,6 +59,27 @@ BENCHMARK(BM_GaStep)
     ->Args({200, 45, 0, 1})
     ->Args({200, 45, 1, 1})
     ->Args({200, 45, 1, 2})
+    ->Unit(benchmark::kMicrosecond);
+
+/// Args: genes, lambda (0 = 4 + floor(3 ln n)). Without restarts, so lambda stays.
+void BM_CmaesStep(benchmark::State& state) {
+  NearFreeProblem problem(static_cast<std::size_t>(state.range(0)));
+  GaSettings settings;
+  settings.optimiser = OptimiserKind::Cmaes;
+  settings.number_of_generations = 1 << 30;
+  settings.good_solution_value = -1e300;
+  settings.cmaes.population = static_cast<int>(state.range(1));
+  settings.cmaes.restarts = false;
+  ga::CmaesOptimiser optimiser(problem, settings, 1);
+  optimiser.initialise();
+  for (auto _ : state) optimiser.step();
+  state.SetItemsProcessed(state.iterations() * static_cast<std::int64_t>(optimiser.population().individuals.size()));
+}
+BENCHMARK(BM_CmaesStep)
+    ->ArgNames({"genes", "lambda"})
+    ->Args({45, 0})
+    ->Args({45, 100})
+    ->Args({200, 0})
     ->Unit(benchmark::kMicrosecond);
 
 /// Writing the generation file (format + temp file + fsync + rename) for one generation.
