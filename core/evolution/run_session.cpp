@@ -77,6 +77,15 @@ Result<PreparedRun> prepareResumedRun(const RunDirectory& directory, const std::
     diagnostics.append(snapshot.diagnostics());
     if (!snapshot) return Result<PreparedRun>::failure(diagnostics);
     run.resume_from = std::move(snapshot).value();
+    // Checked before the project is saved back, so that a wrong --optimiser leaves the run as it was.
+    const bool cmaes_run = run.resume_from->cmaes.has_value();
+    if (cmaes_run != (run.project.evolution.ga.optimiser == OptimiserKind::Cmaes)) {
+      diagnostics.error({directory.generationFile().string(), 0, ""},
+                        std::string("the generation was made by ") + (cmaes_run ? "CMA-ES" : "the GA") +
+                            ", but the project asks for " + (cmaes_run ? "the GA" : "CMA-ES") +
+                            " (evolution.optimiser must match the run)");
+      return Result<PreparedRun>::failure(diagnostics);
+    }
     diagnostics.append(trimLogAfterGeneration(directory.log(), run.resume_from->population.generation));
   }
   return compileAndSave(std::move(run), diagnostics);

@@ -228,6 +228,9 @@ case "$case_name" in
     "$gac" evolve "$sample" --out "$work/ga" --resume --optimiser cmaes --quiet 2>"$work/err" || status=$?
     [ "$status" = 1 ] || fail "resuming a GA run as CMA-ES: exit code $status, not 1"
     grep -q "made by the GA" "$work/err" || fail "no message about the optimiser: $(cat "$work/err")"
+    # ... and the refused attempt left the run as it was: it still resumes as a GA run.
+    "$gac" evolve "$sample" --out "$work/ga" --resume --generations 3 --quiet || fail "the GA run no longer resumes"
+    [ "$(json_number "$work/ga/summary.json" generations)" = 3 ] || fail "the GA run did not continue"
     ;;
 
   cmaes-bad-setting)
