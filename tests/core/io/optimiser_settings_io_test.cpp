@@ -86,7 +86,7 @@ TEST(OptimiserSettings, TheGasDefaultsWriteNoOptimiserElement) {
 TEST(OptimiserSettings, BadJsonValuesNameFileAndLine) {
   const char* text = R"({
   "format_version": 1,
-  "structure": {"bodies": [{"name": "A"}]},
+  "structure": {"bodies": [{"name": "A", "position": [0, 2, 0]}]},
   "evolution": {
     "optimiser": "cmaes",
     "cmaes": {
