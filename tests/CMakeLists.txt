@@ -16,7 +16,13 @@ if(TARGET gac_editor)
     target_link_libraries(gac_editor_tests PRIVATE gac_editor GTest::gtest_main)
     target_compile_definitions(gac_editor_tests PRIVATE GAC_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     gac_set_warnings(gac_editor_tests)
-    gtest_discover_tests(gac_editor_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS "unit")
+    # The offscreen pictures render through Mesa's EGL driver, whose allocations
+    # LeakSanitizer reports from an unloaded module: leak checks off for those tests only.
+    gtest_discover_tests(gac_editor_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-AnimationPictures.*"
+                         PROPERTIES LABELS "unit")
+    gtest_discover_tests(gac_editor_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "AnimationPictures.*"
+                         PROPERTIES LABELS "unit"
+                         ENVIRONMENT "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
 endif()
 

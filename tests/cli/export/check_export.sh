@@ -15,6 +15,12 @@ mkdir -p "$work"
 rm -rf "${work:?}"/*
 fail() { echo "FAIL: $*"; exit 1; }
 skip() { echo "SKIP: $*"; exit 77; }
+# Offscreen rendering (filmstrip, video) goes through Mesa, whose EGL driver leaves
+# allocations LeakSanitizer reports from an unloaded module: leak checks off for those, as
+# for the editor's GUI scripts (tests/editor/gui/lib.sh).
+case "$case_name" in
+  filmstrip|video) export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0" ;;
+esac
 
 # A genome of `count` genes in [0,1], the same on every run.
 genome() { awk -v n="$1" -v s="$2" 'BEGIN { srand(s); printf "{\"genome\": ["; for (i = 0; i < n; i++) printf "%s%.6f", (i ? ", " : ""), rand(); print "]}" }'; }
