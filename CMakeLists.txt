@@ -15,7 +15,7 @@ option(GAC_BUILD_TESTS "Build the tests" ON)
 option(GAC_BUILD_BENCH "Build the benchmarks" ON)
 
 include(cmake/GacWarnings.cmake)
-include(cmake/GacDependencies.cmake)
+include(thirdparty/dependencies.cmake)
 
 add_subdirectory(core)
 if(GAC_BUILD_EDITOR)
