@@ -68,18 +68,6 @@ TEST(Controller, TimeStepLookup) {
   EXPECT_EQ(timeStepAt(model, 5.0), 1u);
 }
 
-/// Records the controlled joint's angle at every control tick.
-class AngleRecorder : public SimObserver {
- public:
-  bool onControlTick(const SimFrame& frame) override {
-    times.push_back(frame.time);
-    angles.push_back(frame.joint_angles[0]);
-    return true;
-  }
-  std::vector<double> times;
-  std::vector<double> angles;
-};
-
 // With nothing in the way (no gravity, no ground) the joint follows
 // theta(t) = a (sin(w t + p) - sin p) at every control tick, within 0.5 degrees.
 TEST(Controller, UnobstructedJointFollowsTheSine) {
@@ -93,7 +81,7 @@ TEST(Controller, UnobstructedJointFollowsTheSine) {
   const std::vector<double> genome{0.5, 0.5, 0.25};  // 30 degrees, 4 rad/s, 90 degrees
   const Sinusoid sine = decodeGenome(model.value(), genome).sinusoids[0];
   SimState state(model.value());
-  AngleRecorder recorder;
+  test::AngleRecorder recorder;
   const SimResult result = simulate(model.value(), genome, state, {}, &recorder);
   ASSERT_EQ(recorder.times.size(), 91u);  // t = 0 and 90 control intervals
   double worst = 0.0;

@@ -114,17 +114,6 @@ TEST(GaitController, BalanceSignalsReadPitchRollTheirRatesAndTheSpeedError) {
   EXPECT_NEAR(rolled[0], 0.0, 1e-12);
 }
 
-/// Records the controlled joint's angle at every control tick.
-struct AngleRecorder : SimObserver {
-  bool onControlTick(const SimFrame& frame) override {
-    times.push_back(frame.time);
-    angles.push_back(frame.joint_angles[0]);
-    return true;
-  }
-  std::vector<double> times;
-  std::vector<double> angles;
-};
-
 // With nothing in the way the joint keeps to its pattern, offset included, within 1 degree.
 TEST(GaitController, UnobstructedJointFollowsItsPattern) {
   Project project = test::twoBodyHinge();
@@ -140,7 +129,7 @@ TEST(GaitController, UnobstructedJointFollowsItsPattern) {
   const Sinusoid sine = decodeGenome(model.value(), genome).sinusoids[0];
   EXPECT_NEAR(degrees(sine.offset), 18.0, 1e-9);
   SimState state(model.value());
-  AngleRecorder recorder;
+  test::AngleRecorder recorder;
   simulate(model.value(), genome, state, {}, &recorder);
   double worst = 0.0;
   for (std::size_t k = 0; k < recorder.times.size(); ++k)

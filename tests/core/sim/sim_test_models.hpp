@@ -1,9 +1,11 @@
 #pragma once
-// Tiny projects written inline for the simulation tests.
+// Tiny projects written inline for the simulation tests, and an observer they share.
 
 #include <string>
+#include <vector>
 
 #include "core/model/project.hpp"
+#include "core/sim/simulate.hpp"
 
 namespace gac::sim::test {
 
@@ -75,5 +77,16 @@ inline Project walker() {
   project.task.time_steps = {1.0, 1.0};
   return project;
 }
+
+/// Records the first hinge's angle at every control tick.
+struct AngleRecorder : SimObserver {
+  bool onControlTick(const SimFrame& frame) override {
+    times.push_back(frame.time);
+    angles.push_back(frame.joint_angles[0]);
+    return true;
+  }
+  std::vector<double> times;
+  std::vector<double> angles;
+};
 
 }  // namespace gac::sim::test
