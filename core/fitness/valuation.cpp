@@ -224,7 +224,7 @@ Valuation ValuationRun::finish(const PoseSample& last, bool blew_up) {
     if (plan_.velocity_penalty_term)
       result_.terms[*plan_.velocity_penalty_term] = result_.velocity_violations * plan_.penalty_per_violation;
     if (plan_.fall_penalty_term)
-      result_.terms[*plan_.fall_penalty_term] = result_.fall_violations * plan_.penalty_per_violation;
+      result_.terms[*plan_.fall_penalty_term] = result_.fall_violations * plan_.fall_penalty_per_violation;
   }
   if (plan_.energy_term) result_.terms[*plan_.energy_term] = energy_ / plan_.standard_energy;
 

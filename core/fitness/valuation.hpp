@@ -10,7 +10,7 @@
 //    check (every penalty_check_interval, and once at the end) at which some limit is
 //    exceeded; Abort mode stops at the first violation and scores
 //    kAbortPenalty + (1 - survived fraction) * kAbortPenalty;
-//  - fall_penalty (tasks with a fall check): Additive mode adds penalty_per_violation for
+//  - fall_penalty (tasks with a fall check): Additive mode adds fall_penalty_per_violation for
 //    every check at which the character has fallen (an upright requirement fails, or a body
 //    that is not a foot touches the ground); with end_when_fallen the first fall ends the
 //    animation and every check left counts as fallen too (a fallen character stays down), so

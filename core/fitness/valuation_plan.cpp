@@ -180,6 +180,7 @@ class PlanBuilder {
 
   void addFallCheck() {
     plan_.end_when_fallen = task_.end_when_fallen;
+    plan_.fall_penalty_per_violation = task_.fall_penalty_per_violation;
     for (const auto& requirement : task_.upright) {
       auto body = resolve(requirement.body, false, requirement.source);
       if (!body) continue;

@@ -83,6 +83,7 @@ struct ValuationPlan {
   std::vector<UprightCheck> upright;            // the fall check (Task::upright)
   std::vector<std::uint8_t> may_touch_ground;   // per body when only feet may touch; else empty
   bool end_when_fallen = false;
+  double fall_penalty_per_violation = 1.0;
   // Indices of the fixed terms in term_names (velocity_penalty/energy only when present).
   std::size_t path_penalty_term = 0;
   std::optional<std::size_t> velocity_penalty_term;

@@ -452,6 +452,7 @@ void readTask(ObjectReader& fields, Task& task) {
   });
   fields.boolean("only_feet_touch_ground", task.only_feet_touch_ground);
   fields.boolean("end_when_fallen", task.end_when_fallen);
+  fields.number("fall_penalty_per_violation", task.fall_penalty_per_violation);
 }
 
 // --- evolution settings ---------------------------------------------------------------------

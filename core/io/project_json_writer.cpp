@@ -147,7 +147,8 @@ Json toJson(const Task& task) {
               {"penalty_per_violation", task.penalty_per_violation},
               {"upright", upright},
               {"only_feet_touch_ground", task.only_feet_touch_ground},
-              {"end_when_fallen", task.end_when_fallen}};
+              {"end_when_fallen", task.end_when_fallen},
+              {"fall_penalty_per_violation", task.fall_penalty_per_violation}};
 }
 
 Json toJson(const GaSettings& ga) {

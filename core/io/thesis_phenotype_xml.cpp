@@ -288,6 +288,8 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
     r.boolean("end_when_fallen", task.end_when_fallen, Need::Optional);
     r.file().record("/task/only_feet_touch_ground", r.at("only_feet_touch_ground"));
     r.file().record("/task/end_when_fallen", r.at("end_when_fallen"));
+    r.number("penalty_per_violation", task.fall_penalty_per_violation, Need::Optional);
+    r.file().record("/task/fall_penalty_per_violation", r.at("penalty_per_violation"));
     const auto bodies = r.children("Upright");
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       ElementReader body(r.file(), *bodies[i]);
@@ -381,6 +383,7 @@ void writePhenotypeXml(const Task& task, tinyxml2::XMLDocument& document) {
     XMLElement* check = addElement(*root, "Fall_check");
     check->SetAttribute("only_feet_touch_ground", xmlBool(task.only_feet_touch_ground));
     check->SetAttribute("end_when_fallen", xmlBool(task.end_when_fallen));
+    check->SetAttribute("penalty_per_violation", xmlNumber(task.fall_penalty_per_violation).c_str());
     for (const UprightRequirement& requirement : task.upright) {
       XMLElement* upright = addElement(*check, "Upright");
       upright->SetAttribute("body", requirement.body.c_str());

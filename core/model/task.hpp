@@ -107,9 +107,12 @@ struct Task {
   // requirement fails, or (only_feet_touch_ground) a body outside foot_bodies touches the
   // ground, is a fall: Abort mode aborts; Additive mode counts it in fall_penalty and, with
   // end_when_fallen, ends the animation there and counts every check left as failed too.
+  // Each fallen check adds fall_penalty_per_violation (its own weight: a walker that stands
+  // still must not outrank every walker that falls late).
   std::vector<UprightRequirement> upright;
   bool only_feet_touch_ground = false;
   bool end_when_fallen = false;
+  double fall_penalty_per_violation = 1.0;
 
   /// Whether the task has a fall check at all.
   bool checksFalls() const { return !upright.empty() || only_feet_touch_ground; }
@@ -129,7 +132,7 @@ struct Task {
            a.energy_weights == b.energy_weights && a.foot_bodies == b.foot_bodies && a.key_poses == b.key_poses && a.penalty_mode == b.penalty_mode &&
            a.penalty_check_interval == b.penalty_check_interval && a.penalty_per_violation == b.penalty_per_violation &&
            a.upright == b.upright && a.only_feet_touch_ground == b.only_feet_touch_ground &&
-           a.end_when_fallen == b.end_when_fallen;
+           a.end_when_fallen == b.end_when_fallen && a.fall_penalty_per_violation == b.fall_penalty_per_violation;
   }
 };
 

@@ -270,6 +270,7 @@ class ProjectValidator {
     checkFallCheck();
     positive(task.penalty_check_interval, "/task/penalty_check_interval", {}, "penalty check interval");
     nonNegative(task.penalty_per_violation, "/task/penalty_per_violation", {}, "penalty per violation");
+    nonNegative(task.fall_penalty_per_violation, "/task/fall_penalty_per_violation", {}, "fall penalty per violation");
   }
 
   void checkFallCheck() {

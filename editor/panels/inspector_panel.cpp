@@ -12,6 +12,7 @@
 #include "editor/gui/property_widgets.hpp"
 #include "editor/gui/widgets.hpp"
 #include "editor/panels/goal_inspector.hpp"
+#include "editor/panels/walking_inspector.hpp"
 #include "editor/panels/panels.hpp"
 #include "editor/validation_view.hpp"
 
@@ -300,6 +301,12 @@ void drawInspectorPanel(EditorState& state) {
   else if (!state.active_pose.active()) ImGui::TextDisabled("Select a body or joint to edit it.");
   ImGui::Spacing();
   if (ImGui::CollapsingHeader("Task and goals")) drawTaskInspector(state);
+  const bool controller_open = ImGui::CollapsingHeader("Controller");
+  gui::recordLastItem("Controller");
+  if (controller_open) drawControllerInspector(state);
+  const bool fall_check_open = ImGui::CollapsingHeader("Fall check");
+  gui::recordLastItem("Fall check");
+  if (fall_check_open) drawFallCheckInspector(state);
   if (ImGui::CollapsingHeader("Scene and physics")) drawSceneInspector(state);
   ImGui::PopItemWidth();
   ImGui::EndChild();

@@ -93,6 +93,20 @@ TEST(FallCheck, EndingWhenFallenScoresTheChecksLeftAndTheGoalWhereItFell) {
   EXPECT_LT(valueTrajectory(plan, walkThenFall(4.0, 60.0)).fitness, ended.fitness);
 }
 
+TEST(FallCheck, FallenChecksWeighTheirOwnPenaltyNotThePathOne) {
+  Task task = walkTask();
+  task.end_when_fallen = true;
+  task.penalty_per_violation = 5.0;
+  task.fall_penalty_per_violation = 0.02;
+  const ValuationPlan plan = planFor(task);
+  const Valuation fell = valueTrajectory(plan, walkThenFall(4.0, 60.0));
+  EXPECT_EQ(fell.fall_violations, 11);  // 4.0, 4.1, ..., 5.0
+  EXPECT_NEAR(termOf(plan, fell, "fall_penalty"), 11 * 0.02, 1e-12);
+  // Walking 4 units and falling then ranks ahead of standing still (error 1.0), as it should
+  // when a fall at the start costs what standing still costs.
+  EXPECT_LT(fell.fitness, 1.0);
+}
+
 TEST(FallCheck, OnlyFeetMayTouchTheGround) {
   Task task = walkTask();
   task.upright.clear();

@@ -104,6 +104,7 @@ inline Project richProject() {
   task.upright = {UprightRequirement{"Torso", 25.0, 1.5, {}}, UprightRequirement{"Head", 40.0, 0.0, {}}};
   task.only_feet_touch_ground = true;
   task.end_when_fallen = true;
+  task.fall_penalty_per_violation = 0.02;
 
   EvolutionSettings& evolution = project.evolution;
   evolution.show_rendering = true;

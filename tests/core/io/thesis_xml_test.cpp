@@ -217,7 +217,7 @@ TEST(ThesisXml, GaitControllerRoundTripsThroughJsonAndXml) {
   ASSERT_TRUE(phenotype.ok());
   EXPECT_NE(phenotype.value().find("<Controller kind=\"gait\""), std::string::npos);
   EXPECT_NE(phenotype.value().find("signals=\"roll speed_error\""), std::string::npos);
-  EXPECT_NE(phenotype.value().find("<Fall_check only_feet_touch_ground=\"true\" end_when_fallen=\"true\">"),
+  EXPECT_NE(phenotype.value().find("<Fall_check only_feet_touch_ground=\"true\" end_when_fallen=\"true\" penalty_per_violation=\"0.02\">"),
             std::string::npos);
 }
 
