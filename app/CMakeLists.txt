@@ -1,7 +1,7 @@
 # Executables: `gac` (CLI: core, and the renderer library for video and filmstrips) and `gac-editor`.
 file(GLOB_RECURSE GAC_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)
 add_executable(gac ${GAC_CLI_SOURCES})
-target_link_libraries(gac PRIVATE gac_core CLI11::CLI11)
+target_link_libraries(gac PRIVATE gac_core gac_mpi CLI11::CLI11)
 if(TARGET gac_render)
   target_link_libraries(gac PRIVATE gac_render)
   target_compile_definitions(gac PRIVATE GAC_WITH_RENDER=1)

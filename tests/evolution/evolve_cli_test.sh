@@ -10,19 +10,7 @@ trap 'rm -rf "$work"' EXIT
 
 fail() { echo "FAIL: $*" >&2; exit 1; }
 
-# Value of a top-level number member of our own pretty-printed JSON (one member per line).
-json_number() { sed -n "s/^  \"$2\": \([^,]*\),\{0,1\}$/\1/p" "$1"; }
-
-# summary.json without the members that depend on the machine's speed or the thread count.
-stable_summary() { grep -v -E '"(wall_seconds|evaluations_per_second|threads|interrupted)"' "$1"; }
-
-# The generation file without wall-clock seconds.
-stable_generation() { grep -v -E '"seconds"' "$1"; }
-
-# log.csv without its last column (seconds).
-stable_log() { sed 's/,[^,]*$//' "$1"; }
-# A CMA-ES log.csv without its seconds column (the 8th, before sigma and restart).
-stable_cmaes_log() { cut -d, -f1-7,9- "$1"; }
+source "$(dirname "$0")/run_files_lib.sh"
 
 budget=(--seed 3 --population 24 --generations 8)
 

@@ -1,6 +1,7 @@
 // `gac evolve PATH --out RUN_DIR`: evolves a project's animation headless, writing a
 // resumable run directory (see docs/file-formats.md, "Run directory"). Ctrl-C stops after
 // the generation in progress with everything written; --resume continues bit-identically.
+// With --mpi, under mpirun, rank 0 does all that and every rank evaluates (docs/mpi.md).
 
 #include <signal.h>
 
@@ -18,6 +19,8 @@
 #include "app/cli/command.hpp"
 #include "app/cli/commands/evolve_progress.hpp"
 #include "core/evolution/evolution_runner.hpp"
+#include "core/evolution/farmed_problem.hpp"
+#include "core/evolution/mpi/mpi_job.hpp"
 #include "core/evolution/run_directory.hpp"
 #include "core/evolution/run_results.hpp"
 #include "core/evolution/run_session.hpp"
@@ -42,6 +45,7 @@ struct EvolveOptions {
   std::optional<std::string> optimiser;
   bool resume = false;
   bool quiet = false;
+  bool mpi = false;
 };
 
 void printText(const std::string& text) {
@@ -91,6 +95,22 @@ sigset_t blockStopSignals() {
 }
 
 int runEvolve(const EvolveOptions& options) {
+  // Before any thread starts (MPI's own too), so that only the main loop below takes them.
+  const sigset_t stop_signals = blockStopSignals();
+  std::unique_ptr<evolution::mpi::Job> job;
+  if (options.mpi) {
+    try {
+      job = evolution::mpi::joinJob();
+    } catch (const std::exception& error) {
+      std::cerr << "gac evolve: --mpi: " << error.what() << "\n";
+      return 1;
+    }
+    if (job->rank() != 0) {
+      // The other ranks keep nothing: mpirun's SIGTERM may end them at once.
+      pthread_sigmask(SIG_UNBLOCK, &stop_signals, nullptr);
+      return job->serve(options.threads);
+    }
+  }
   const evolution::RunDirectory directory{options.run_dir};
   Result<evolution::PreparedRun> prepared = Result<evolution::PreparedRun>::failure({});
   if (options.resume) {
@@ -105,16 +125,32 @@ int runEvolve(const EvolveOptions& options) {
     });
   } else {
     std::optional<Project> project = loadNewProject(options);
-    if (!project) return 1;
-    prepared = evolution::prepareNewRun(std::move(*project), directory);
+    if (project) prepared = evolution::prepareNewRun(std::move(*project), directory);
   }
   printDiagnostics(prepared.diagnostics());
-  if (!prepared) return 1;
+  if (!prepared) {
+    if (job) job->dismiss();
+    return 1;
+  }
   const evolution::PreparedRun& run = prepared.value();
   const Project* project = &run.project;
   const fitness::AnimationProblem* problem = run.problem.get();
 
-  const int threads = evolution::resolvedThreadCount(project->evolution.ga.threads);
+  // Under MPI the other ranks' threads join this process's: one pool thread per slot.
+  int threads = evolution::resolvedThreadCount(project->evolution.ga.threads);
+  const ga::Problem* evaluated = problem;
+  std::unique_ptr<evolution::RemoteSlots> remote;
+  std::optional<evolution::FarmedProblem> farmed;
+  if (job) {
+    try {
+      remote = job->openFarm(run, *problem);
+    } catch (const std::exception& error) {
+      printText(std::string("gac evolve: --mpi: ") + error.what());
+      return 1;
+    }
+    evaluated = &farmed.emplace(*problem, static_cast<std::size_t>(threads), *remote);
+    threads = static_cast<int>(farmed->workerCount());
+  }
   ga::GenerationStats session_start;
   if (run.resume_from) {
     session_start.generation = run.resume_from->population.generation;
@@ -126,8 +162,7 @@ int runEvolve(const EvolveOptions& options) {
   evolution::RunnerOptions runner_options = evolution::runnerOptionsFor(run, threads);
   runner_options.observers = {&progress};
 
-  const sigset_t stop_signals = blockStopSignals();
-  evolution::EvolutionRunner runner(*problem, std::move(runner_options));
+  evolution::EvolutionRunner runner(*evaluated, std::move(runner_options));
   runner.start();
   const auto started = std::chrono::steady_clock::now();
   bool interrupted = false;
@@ -146,6 +181,14 @@ int runEvolve(const EvolveOptions& options) {
     timespec timeout{0, 100'000'000};  // 0.1 s
     const int signal = sigtimedwait(&stop_signals, nullptr, &timeout);
     if (signal != SIGINT && signal != SIGTERM) continue;
+    if (job && signal == SIGTERM) {
+      // mpirun's way to end the job: the generation in progress cannot finish.
+      std::cerr << "\ngac evolve: mpirun ended the job (a rank failed or was killed, or the job was interrupted; "
+                   "mpirun says which); "
+                << directory.root.string() << " keeps every complete generation (the latest reported: "
+                << status.generation << "): continue with --resume\n";
+      std::_Exit(1);
+    }
     if (interrupted) {
       // A second Ctrl-C: leave at once. The generation file is always whole, so the run
       // directory can still be resumed.
@@ -182,8 +225,10 @@ int runEvolve(const EvolveOptions& options) {
   if (!options.quiet) {
     std::printf("best fitness %.6g", summary->best_fitness);
     if (summary->final_error_percent) std::printf(", final error %.3g%%", *summary->final_error_percent);
-    std::printf(" after %d generations (%.1f evaluations/s on %d threads)\n", summary->generations,
+    std::printf(" after %d generations (%.1f evaluations/s on %d threads", summary->generations,
                 summary->evaluations_per_second, summary->threads);
+    if (job) std::printf(" in %d MPI processes", job->size());
+    std::printf(")\n");
     std::printf("run directory: %s (summary.json, best.genome.json, log.csv, generation)\n",
                 directory.root.string().c_str());
   }
@@ -199,7 +244,7 @@ void registerEvolveCommand(CLI::App& app, CommandContext& context) {
   command->add_option("--out", options->run_dir, "Run directory to write (or, with --resume, to continue)")
       ->required();
   command->add_option("--seed", options->seed, "Master seed (overrides the project's)");
-  command->add_option("--threads", options->threads, "Worker threads (0 = every core)")->check(CLI::NonNegativeNumber);
+  command->add_option("--threads", options->threads, "Worker threads (0 = every core); with --mpi, of each rank")->check(CLI::NonNegativeNumber);
   command->add_option("--generations", options->generations, "Number of generations")->check(CLI::PositiveNumber);
   command->add_option("--population", options->population,
                       "Individuals per generation (cmaes: lambda, at least 2)")->check(CLI::PositiveNumber);
@@ -210,6 +255,9 @@ void registerEvolveCommand(CLI::App& app, CommandContext& context) {
       ->check(CLI::IsMember({"ga", "cmaes"}));
   command->add_flag("--resume", options->resume, "Continue the run in --out from its generation file");
   command->add_flag("--quiet", options->quiet, "No progress output");
+  command->add_flag("--mpi", options->mpi,
+                    "Under mpirun: rank 0 evolves and writes --out, every rank evaluates on --threads threads "
+                    "(docs/mpi.md)");
   command->callback([options, &context] { context.exit_code = runEvolve(*options); });
 }
 
