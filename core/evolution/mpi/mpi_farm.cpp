@@ -1,5 +1,6 @@
 #include "core/evolution/mpi/mpi_farm.hpp"
 
+#include <algorithm>
 #include <stdexcept>
 #include <utility>
 
@@ -56,7 +57,12 @@ void MpiFarm::talk() {
     }
     lock.lock();
     if (active) wait.reset();
-    work_.wait_for(lock, wait.next(), [&] { return !queued_.empty() || closing_; });
+    const auto more_to_send = [&] { return !queued_.empty() || closing_; };
+    // Answers can only come while a task is out; otherwise sleep until there is one to send.
+    const bool awaiting = std::any_of(slots_.begin(), slots_.end(),
+                                      [](const Slot& slot) { return slot.state == SlotState::Sent; });
+    if (awaiting) work_.wait_for(lock, wait.next(), more_to_send);
+    else work_.wait(lock, more_to_send);
   }
   lock.unlock();
   for (int rank : ranks_) outbox.send(rank, FarmTag::Stop, {});

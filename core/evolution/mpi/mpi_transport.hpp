@@ -36,6 +36,7 @@ class Outbox {
   void send(int destination, FarmTag tag, MessageBytes bytes);
   /// Forgets the messages MPI has sent; true if any.
   bool progress();
+  bool empty() const { return messages_.empty(); }
   /// Waits (sleeping) until every message has gone.
   void drain();
 

@@ -4,6 +4,7 @@
 #include <deque>
 #include <exception>
 #include <mutex>
+#include <optional>
 #include <stdexcept>
 #include <thread>
 #include <utility>
@@ -46,10 +47,12 @@ class TaskQueue {
     }
     answered_.notify_one();
   }
-  // The answers so far, after waiting at most `timeout` for one.
-  std::deque<Answer> takeAnswers(std::chrono::microseconds timeout) {
+  // The answers so far, after waiting at most `timeout` for one (none: as long as it takes).
+  std::deque<Answer> takeAnswers(std::optional<std::chrono::microseconds> timeout) {
     std::unique_lock lock(mutex_);
-    answered_.wait_for(lock, timeout, [&] { return !answers_.empty(); });
+    const auto answered = [&] { return !answers_.empty(); };
+    if (timeout) answered_.wait_for(lock, *timeout, answered);
+    else answered_.wait(lock, answered);
     return std::exchange(answers_, {});
   }
   void close() {
@@ -90,6 +93,7 @@ void serveTasks(std::vector<std::unique_ptr<ga::ProblemContext>> contexts, const
 
   Outbox outbox;
   IdleWait wait;
+  std::size_t busy = 0;  // tasks taken and not answered yet
   bool stop = false;
   while (!stop) {
     bool active = false;
@@ -103,14 +107,20 @@ void serveTasks(std::vector<std::unique_ptr<ga::ProblemContext>> contexts, const
         if (incoming->tag != FarmTag::Task)
           throw std::runtime_error("unexpected message " + std::to_string(static_cast<int>(incoming->tag)));
         queue.push(decodeTask(incoming->bytes));
+        ++busy;
       } catch (const std::runtime_error& error) {
         // Not a slot's answer: rank 0 takes it as the end of the run.
         outbox.send(0, FarmTag::Failure, encodeFailure({FarmFailure::kSetupFailure, who + ": " + error.what()}));
       }
     }
     if (active) wait.reset();
-    for (Answer& answer : queue.takeAnswers(stop ? std::chrono::microseconds(0) : wait.next())) {
+    // With every thread busy rank 0 sends nothing before an answer: no need to poll.
+    std::optional<std::chrono::microseconds> timeout = wait.next();
+    if (stop) timeout = std::chrono::microseconds(0);
+    else if (busy == threads.size() && outbox.empty()) timeout.reset();
+    for (Answer& answer : queue.takeAnswers(timeout)) {
       outbox.send(0, answer.tag, std::move(answer.bytes));
+      --busy;
       wait.reset();
     }
     outbox.progress();
