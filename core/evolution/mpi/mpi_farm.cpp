@@ -43,8 +43,10 @@ void MpiFarm::talk() {
   std::unique_lock lock(mutex_);
   while (!closing_) {
     std::vector<std::pair<int, MessageBytes>> tasks;
+    const auto now = std::chrono::steady_clock::now();
     for (std::size_t slot : std::exchange(queued_, {})) {
       slots_[slot].state = SlotState::Sent;
+      slots_[slot].sent = now;
       tasks.emplace_back(slots_[slot].rank, std::move(slots_[slot].task));
     }
     lock.unlock();
@@ -57,6 +59,7 @@ void MpiFarm::talk() {
     }
     lock.lock();
     if (active) wait.reset();
+    if (answer_time_.count() > 0) wait.boundBy(answer_time_);
     const auto more_to_send = [&] { return !queued_.empty() || closing_; };
     // Answers can only come while a task is out; otherwise sleep until there is one to send.
     const bool awaiting = std::any_of(slots_.begin(), slots_.end(),
@@ -87,6 +90,8 @@ void MpiFarm::deliver(const Incoming& incoming) {
       throw std::runtime_error("an answer for slot " + std::to_string(slot) + ", which is not waiting for it");
     Slot& target = slots_[slot];
     target.state = SlotState::Answered;
+    const auto took = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - target.sent);
+    answer_time_ = answer_time_.count() == 0 ? took : (3 * answer_time_ + took) / 4;
     if (incoming.tag == FarmTag::Result) target.result = std::move(result.result);
     else target.error = std::move(failure.message);
   } catch (const std::runtime_error& error) {

@@ -3,6 +3,7 @@
 // One thread of its own does every MPI call: it sends each genome a pool thread hands over
 // to the slot's rank, and wakes that pool thread when the rank answers.
 
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <mutex>
@@ -34,6 +35,7 @@ class MpiFarm : public RemoteSlots {
   struct Slot {
     int rank = 0;
     SlotState state = SlotState::Idle;
+    std::chrono::steady_clock::time_point sent;
     MessageBytes task;
     ga::FitnessResult result;
     std::string error;  // when answered with a failure
@@ -51,6 +53,7 @@ class MpiFarm : public RemoteSlots {
   std::vector<std::size_t> queued_;   // slots whose task waits to be sent
   std::string failure_;               // set once the farm cannot go on: every evaluation throws it
   bool closing_ = false;
+  std::chrono::microseconds answer_time_{0};  // running mean of a task's round trip (0: none yet)
   std::thread thread_;
 };
 

@@ -46,9 +46,13 @@ void Outbox::drain() {
   }
 }
 
+void IdleWait::boundBy(std::chrono::microseconds answer_time) {
+  longest_ = std::clamp(answer_time / 64, kShortest, kLongestEver);
+}
+
 std::chrono::microseconds IdleWait::next() {
-  const std::chrono::microseconds now = next_;
-  next_ = std::min(next_ * 2, kLongest);
+  const std::chrono::microseconds now = std::min(next_, longest_);
+  next_ = std::min(next_ * 2, longest_);
   return now;
 }
 

@@ -54,9 +54,14 @@ class Outbox {
 class IdleWait {
  public:
   static constexpr std::chrono::microseconds kShortest{16};
-  static constexpr std::chrono::microseconds kLongest{512};
+  static constexpr std::chrono::microseconds kLongest{512};  // unless told otherwise
+  static constexpr std::chrono::microseconds kLongestEver{8000};
 
   void reset() { next_ = kShortest; }
+  /// The bound for a wait on answers that take about `answer_time`: a 64th of it (so an
+  /// answer waits on average 1/128 of its time to be noticed, for about 64 polls), within
+  /// [kShortest, kLongestEver].
+  void boundBy(std::chrono::microseconds answer_time);
   /// The next sleep, and the one after it twice as long.
   std::chrono::microseconds next();
   /// Sleeps for next().
@@ -64,6 +69,7 @@ class IdleWait {
 
  private:
   std::chrono::microseconds next_ = kShortest;
+  std::chrono::microseconds longest_ = kLongest;
 };
 
 /// Waits for the next message from `source`, polling with IdleWait.

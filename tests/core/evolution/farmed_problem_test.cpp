@@ -57,14 +57,20 @@ TEST(FarmedProblem, SpreadsEvaluationsOverRemoteSlotsWithTheSameResultAsOneThrea
   const ga::AnalyticProblem rastrigin(ga::rastriginFunction, 12);
   for (OptimiserKind optimiser : {OptimiserKind::Ga, OptimiserKind::Cmaes}) {
     const std::uint64_t alone = runHash(rastrigin, optimiser, 1);
-    for (std::size_t local : {1U, 2U}) {
+    // Without local threads every evaluation is remote; with them, who evaluates what
+    // depends on the scheduler, and the result must not.
+    for (std::size_t local : {0U, 2U}) {
       InProcessSlots remote(rastrigin, 3);
       const FarmedProblem farmed(rastrigin, local, remote);
       ASSERT_EQ(farmed.workerCount(), local + 3);
-      EXPECT_EQ(runHash(farmed, optimiser, static_cast<int>(farmed.workerCount())), alone);
+      const auto algorithm = ga::makeOptimiser(farmed, settingsFor(optimiser), static_cast<int>(farmed.workerCount()));
+      algorithm->run();
+      EXPECT_EQ(ga::populationHash(algorithm->population()), alone);
       int remote_evaluations = 0;
       for (int count : remote.evaluations) remote_evaluations += count;
-      EXPECT_GT(remote_evaluations, 0) << "no remote slot was used";
+      if (local == 0) {
+        EXPECT_EQ(static_cast<std::uint64_t>(remote_evaluations), algorithm->stats().evaluations);
+      }
     }
   }
 }
@@ -93,8 +99,8 @@ TEST(FarmedProblem, ARemoteFailureFailsTheGeneration) {
   const ga::AnalyticProblem sphere(ga::sphereFunction, 3);
   InProcessSlots remote(sphere, 2);
   remote.fail_above = 0.5;  // about half of the random genomes
-  const FarmedProblem farmed(sphere, 1, remote);
-  const auto algorithm = ga::makeOptimiser(farmed, settingsFor(OptimiserKind::Ga), 3);
+  const FarmedProblem farmed(sphere, 0, remote);  // every evaluation remote
+  const auto algorithm = ga::makeOptimiser(farmed, settingsFor(OptimiserKind::Ga), 2);
   EXPECT_THROW(algorithm->initialise(), std::runtime_error);
 }
 
