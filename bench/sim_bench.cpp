@@ -79,7 +79,7 @@ void evaluation(benchmark::State& bench, const std::string& sample) {
 // ---- the bare loop ------------------------------------------------------------------
 
 btVector3 bt(const Vec3& v) { return btVector3(btScalar(v.x), btScalar(v.y), btScalar(v.z)); }
-btQuaternion bt(const sim::Quat& q) { return btQuaternion(btScalar(q.x), btScalar(q.y), btScalar(q.z), btScalar(q.w)); }
+btQuaternion bt(const Quat& q) { return btQuaternion(btScalar(q.x), btScalar(q.y), btScalar(q.z), btScalar(q.w)); }
 
 struct PairFilter : btOverlapFilterCallback {
   explicit PairFilter(const sim::Model& m) : model(m) {}

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::evolution {
 
@@ -13,14 +13,13 @@ std::optional<int> uprightBodyFor(const sim::Model& model, const fitness::Valuat
   return model.findBody("torso");
 }
 
-double tiltDegrees(const sim::Quat& orientation) {
+double tiltDegrees(const Quat& orientation) {
   const double norm = std::sqrt(orientation.x * orientation.x + orientation.y * orientation.y +
                                 orientation.z * orientation.z + orientation.w * orientation.w);
   if (!std::isfinite(norm) || norm == 0.0) return std::numeric_limits<double>::quiet_NaN();
-  const sim::Quat unit{orientation.x / norm, orientation.y / norm, orientation.z / norm, orientation.w / norm};
-  const Vec3 up = sim::rotate(unit, Vec3{0.0, 1.0, 0.0});
+  const Vec3 up = upAxis({orientation.x / norm, orientation.y / norm, orientation.z / norm, orientation.w / norm});
   // atan2 rather than acos: exact near 0 as well.
-  return sim::degrees(std::atan2(std::sqrt(up.x * up.x + up.z * up.z), up.y));
+  return degrees(std::atan2(std::sqrt(up.x * up.x + up.z * up.z), up.y));
 }
 
 double worstTiltDegrees(const sim::Trajectory& trajectory, int body) {

@@ -16,7 +16,7 @@ std::optional<int> uprightBodyFor(const sim::Model& model, const fitness::Valuat
 
 /// The angle (degrees, 0..180) between the body's local +Y axis rotated to world by
 /// `orientation` and world +Y; NaN when the orientation is not finite.
-double tiltDegrees(const sim::Quat& orientation);
+double tiltDegrees(const Quat& orientation);
 
 /// The largest tilt of `body` over every frame of `trajectory`; NaN when some frame's
 /// orientation is not finite (a blow-up), 0 for an empty trajectory.

@@ -7,16 +7,12 @@
 #include "core/export/body_tree.hpp"
 #include "core/export/euler_angles.hpp"
 #include "core/io/atomic_write.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::exports {
 
 namespace {
 
-using sim::Quat;
-using sim::operator+;
-using sim::operator-;
-using sim::operator*;
 
 /// One BVH joint: the body it moves and where its origin sits on that body.
 struct BvhJoint {
@@ -61,12 +57,12 @@ int characterGroup(const sim::Model& model) {
 Vec3 originInBody(const sim::Model& model, const BodyTreeNode& node) {
   if (node.joint != ParentJoint::Hinge) return {};
   const sim::ModelBody& body = model.bodies[static_cast<std::size_t>(node.body)];
-  return sim::rotate(sim::conjugate(body.orientation), model.hinges[static_cast<std::size_t>(node.hinge)].anchor - body.position);
+  return rotate(conjugate(body.orientation), model.hinges[static_cast<std::size_t>(node.hinge)].anchor - body.position);
 }
 
 Vec3 worldOrigin(const sim::SimFrame& frame, const BvhJoint& joint) {
   const auto b = static_cast<std::size_t>(joint.body);
-  return frame.positions[b] + sim::rotate(frame.orientations[b], joint.origin_in_body);
+  return frame.positions[b] + rotate(frame.orientations[b], joint.origin_in_body);
 }
 
 class BvhWriter {
@@ -119,7 +115,7 @@ class BvhWriter {
   /// A body's turn since the start pose (the rest pose has every joint at zero).
   Quat turn(const sim::SimFrame& frame, const sim::SimFrame& start, const BvhJoint& joint) const {
     const auto b = static_cast<std::size_t>(joint.body);
-    return frame.orientations[b] * sim::conjugate(start.orientations[b]);
+    return frame.orientations[b] * conjugate(start.orientations[b]);
   }
 
   void writeJoint(int index, const sim::SimFrame& start, int depth) {
@@ -142,7 +138,7 @@ class BvhWriter {
     if (joint.children.empty()) {
       const sim::ModelBody& body = model_.bodies[static_cast<std::size_t>(joint.body)];
       Vec3 end = start.positions[static_cast<std::size_t>(joint.body)] - origin;
-      if (sim::length(end) < 1e-6)  // the body's origin is the joint's: point along the body instead
+      if (length(end) < 1e-6)  // the body's origin is the joint's: point along the body instead
         end = Vec3{0.0, body.shape == BodyShape::Sphere ? body.radius : body.half_extents.y, 0.0};
       text += indent + "  End Site\n" + indent + "  {\n" + indent + "    OFFSET " + triple(scale_ * end) + "\n" + indent +
               "  }\n";
@@ -163,7 +159,7 @@ class BvhWriter {
       rotation(turn(frame, start, joint));
     } else if (joint.kind == ParentJoint::Hinge) {
       const BvhJoint& parent = joints_[static_cast<std::size_t>(joint.parent)];
-      rotation(sim::conjugate(turn(frame, start, parent)) * turn(frame, start, joint));
+      rotation(conjugate(turn(frame, start, parent)) * turn(frame, start, joint));
     }
     for (int child : joint.children) writeMotion(child, frame, start, previous, line);
   }

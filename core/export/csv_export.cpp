@@ -1,7 +1,7 @@
 #include "core/export/csv_export.hpp"
 
 #include "core/io/atomic_write.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 #include "core/util/number_format.hpp"
 
 namespace gac::exports {
@@ -26,10 +26,10 @@ std::string formatAnimationCsv(const sim::Model& model, const sim::Trajectory& t
   text += ",com_x,com_y,com_z\n";
   for (const sim::SimFrame& frame : trajectory.frames) {
     text += formatNumber(frame.time);
-    for (double angle : frame.joint_angles) text += "," + formatNumber(sim::degrees(angle));
+    for (double angle : frame.joint_angles) text += "," + formatNumber(degrees(angle));
     for (std::size_t b = 0; b < frame.positions.size(); ++b) {
       const Vec3& p = frame.positions[b];
-      const sim::Quat& q = frame.orientations[b];
+      const Quat& q = frame.orientations[b];
       for (double v : {p.x * unit_scale, p.y * unit_scale, p.z * unit_scale}) text += "," + formatNumber(v);
       for (double v : {q.x, q.y, q.z, q.w}) text += "," + formatNumber(v);
     }

@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::exports {
 
@@ -16,14 +16,14 @@ double nearestTurn(double angle, double reference) {
 
 }  // namespace
 
-EulerZxy eulerZxyFromQuat(const sim::Quat& unnormalised, const EulerZxy& near) {
+EulerZxy eulerZxyFromQuat(const Quat& unnormalised, const EulerZxy& near) {
   // Normalised first: simulated (float) quaternions are off unit length by up to ~1e-7,
   // which near x = +-90 degrees would push sin x past 1 and clamp away a real angle.
   const double norm = std::sqrt(unnormalised.x * unnormalised.x + unnormalised.y * unnormalised.y +
                                 unnormalised.z * unnormalised.z + unnormalised.w * unnormalised.w);
-  const sim::Quat q = norm > 0.0 ? sim::Quat{unnormalised.x / norm, unnormalised.y / norm, unnormalised.z / norm,
+  const Quat q = norm > 0.0 ? Quat{unnormalised.x / norm, unnormalised.y / norm, unnormalised.z / norm,
                                              unnormalised.w / norm}
-                                 : sim::Quat{};
+                                 : Quat{};
   // Rotation matrix entries m[row][column] of the unit quaternion.
   const double xx = q.x * q.x, yy = q.y * q.y, zz = q.z * q.z;
   const double xy = q.x * q.y, xz = q.x * q.z, yz = q.y * q.z;
@@ -37,14 +37,14 @@ EulerZxy eulerZxyFromQuat(const sim::Quat& unnormalised, const EulerZxy& near) {
   // atan2 of sin x and cos x (from the other entries of the row and column) stays exact
   // near +-90 degrees, where asin alone loses half the digits.
   const double cx = std::hypot(m01, m11);
-  angles.x = sim::degrees(std::atan2(sx, cx));
+  angles.x = degrees(std::atan2(sx, cx));
   if (cx > 1e-12) {
-    angles.z = sim::degrees(std::atan2(-m01, m11));
-    angles.y = sim::degrees(std::atan2(-m20, m22));
+    angles.z = degrees(std::atan2(-m01, m11));
+    angles.y = degrees(std::atan2(-m20, m22));
   } else {
     // Gimbal lock: Rz(z) Rx(+-90) Ry(y) depends on z + y (x = +90) or z - y (x = -90) only;
     // y keeps its previous value and z takes the rest.
-    const double combined = sim::degrees(std::atan2(m10, m00));
+    const double combined = degrees(std::atan2(m10, m00));
     angles.y = near.y;
     angles.z = sx > 0 ? combined - near.y : combined + near.y;
   }
@@ -61,10 +61,10 @@ EulerZxy eulerZxyFromQuat(const sim::Quat& unnormalised, const EulerZxy& near) {
   return distance(second) < distance(first) ? second : first;
 }
 
-sim::Quat quatFromEulerZxy(const EulerZxy& angles) {
-  return sim::quatFromAxisAngle({0, 0, 1}, sim::radians(angles.z)) *
-         sim::quatFromAxisAngle({1, 0, 0}, sim::radians(angles.x)) *
-         sim::quatFromAxisAngle({0, 1, 0}, sim::radians(angles.y));
+Quat quatFromEulerZxy(const EulerZxy& angles) {
+  return quatFromAxisAngle({0, 0, 1}, radians(angles.z)) *
+         quatFromAxisAngle({1, 0, 0}, radians(angles.x)) *
+         quatFromAxisAngle({0, 1, 0}, radians(angles.y));
 }
 
 }  // namespace gac::exports

@@ -14,9 +14,9 @@ struct EulerZxy {
 
 /// The angles of unit quaternion `q`: of the two solutions (x in [-90, 90] or beyond), moved
 /// by whole turns, the one nearest `near` (the previous frame's), so that curves do not jump.
-EulerZxy eulerZxyFromQuat(const sim::Quat& q, const EulerZxy& near = {});
+EulerZxy eulerZxyFromQuat(const Quat& q, const EulerZxy& near = {});
 
 /// The quaternion of the rotation Rz(z) Rx(x) Ry(y).
-sim::Quat quatFromEulerZxy(const EulerZxy& angles);
+Quat quatFromEulerZxy(const EulerZxy& angles);
 
 }  // namespace gac::exports

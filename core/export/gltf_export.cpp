@@ -10,7 +10,7 @@
 #include "core/export/shape_meshes.hpp"
 #include "core/export/tiny_gltf_setup.hpp"
 #include "core/io/atomic_write.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::exports {
 
@@ -162,7 +162,7 @@ std::vector<std::size_t> increasingFrames(const sim::Trajectory& trajectory) {
   return kept;
 }
 
-sim::Quat normalisedQuat(sim::Quat q) {
+Quat normalisedQuat(Quat q) {
   const double n = std::sqrt(q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w);
   if (!(n > 0.0)) return {};
   return {q.x / n, q.y / n, q.z / n, q.w / n};
@@ -181,12 +181,12 @@ void addAnimation(tinygltf::Model& gltf, BufferWriter& buffer, const sim::Model&
     if (model.bodies[b].is_static) continue;
     std::vector<float> translations;
     std::vector<float> rotations;
-    sim::Quat previous;
+    Quat previous;
     for (std::size_t k = 0; k < frames.size(); ++k) {
       const sim::SimFrame& frame = trajectory.frames[frames[k]];
       const Vec3& p = frame.positions[b];
       for (double v : {p.x, p.y, p.z}) translations.push_back(static_cast<float>(v * options.unit_scale));
-      sim::Quat q = normalisedQuat(frame.orientations[b]);
+      Quat q = normalisedQuat(frame.orientations[b]);
       // q and -q are the same rotation; keep neighbours in one hemisphere so that
       // interpolation takes the short way.
       if (k > 0 && q.x * previous.x + q.y * previous.y + q.z * previous.z + q.w * previous.w < 0.0)
@@ -269,7 +269,7 @@ std::string formatGltf(const Structure& structure, const sim::Model& model, cons
     node.name = body.name;
     node.mesh = addMesh(gltf, buffer, body.name, mesh, options.unit_scale, material);
     const Vec3 p = first ? first->positions[b] : body.position;
-    const sim::Quat q = normalisedQuat(first ? first->orientations[b] : body.orientation);
+    const Quat q = normalisedQuat(first ? first->orientations[b] : body.orientation);
     node.translation = {p.x * options.unit_scale, p.y * options.unit_scale, p.z * options.unit_scale};
     node.rotation = {q.x, q.y, q.z, q.w};
     node.extras = bodyExtras(structure, model, tree[b], options.unit_scale);

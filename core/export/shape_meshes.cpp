@@ -2,11 +2,11 @@
 
 #include <cmath>
 
+#include "core/util/vec_math.hpp"
+
 namespace gac::exports {
 
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void addVertex(TriangleMesh& mesh, double x, double y, double z, double nx, double ny, double nz) {
   mesh.positions.insert(mesh.positions.end(), {static_cast<float>(x), static_cast<float>(y), static_cast<float>(z)});

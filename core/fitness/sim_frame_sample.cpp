@@ -10,11 +10,7 @@ void fillPoseSample(const sim::SimFrame& frame, PoseSample& sample) {
   sample.com_velocity = frame.com_velocity;
   sample.kinetic_energy.assign(frame.kinetic_energy.begin(), frame.kinetic_energy.end());
   sample.body_up_axes.resize(frame.orientations.size());
-  for (std::size_t b = 0; b < frame.orientations.size(); ++b) {
-    const sim::Quat& q = frame.orientations[b];  // q (0, 1, 0) q*, the second column of its matrix
-    sample.body_up_axes[b] = {2.0 * (q.x * q.y - q.w * q.z), 1.0 - 2.0 * (q.x * q.x + q.z * q.z),
-                              2.0 * (q.y * q.z + q.w * q.x)};
-  }
+  for (std::size_t b = 0; b < frame.orientations.size(); ++b) sample.body_up_axes[b] = upAxis(frame.orientations[b]);
   sample.ground_contact.assign(frame.ground_contact.begin(), frame.ground_contact.end());
 }
 

@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "core/fitness/tolerance_box.hpp"
-#include "core/fitness/vec3_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::fitness {
 
@@ -24,7 +24,7 @@ Vec3 bodyVelocity(const PoseSample& sample, std::size_t body) {
 }
 
 Vec3 targetCentre(const PositionTarget& target, const PoseSample& start) {
-  return target.absolute ? target.target : add(bodyPosition(start, target.body), target.target);
+  return target.absolute ? target.target : bodyPosition(start, target.body) + target.target;
 }
 
 double weightedKineticEnergy(const ValuationPlan& plan, const PoseSample& sample) {
@@ -170,7 +170,7 @@ int ValuationRun::checksAfter(double time) const {
 bool ValuationRun::positionLimitsExceeded(const PoseSample& sample, bool regular_axes, bool end_axes) const {
   for (std::size_t i = 0; i < plan_.path_limits.size(); ++i) {
     const PathLimit& limit = plan_.path_limits[i];
-    const Vec3 offset = subtract(bodyPosition(sample, limit.body), paths_[i].at(sample.time));
+    const Vec3 offset = bodyPosition(sample, limit.body) - paths_[i].at(sample.time);
     for (int axis = 0; axis < 3; ++axis) {
       const bool checked = (regular_axes && component(limit.during_motion, axis)) ||
                            (end_axes && component(limit.at_end, axis));
@@ -186,7 +186,7 @@ bool ValuationRun::velocityLimitsExceeded(const PoseSample& sample, bool regular
   for (const auto& target : plan_.velocity_targets) {
     // The desired velocity moves linearly from the start's to the goal's, like the path.
     const Vec3 desired = lerp(bodyVelocity(start_, target.body), target.velocity, fraction);
-    const Vec3 difference = subtract(bodyVelocity(sample, target.body), desired);
+    const Vec3 difference = bodyVelocity(sample, target.body) - desired;
     for (int axis = 0; axis < 3; ++axis) {
       const double max_difference = component(target.max_difference, axis);
       if (max_difference > 0.0 && std::abs(component(difference, axis)) > max_difference) return true;
@@ -217,7 +217,7 @@ Valuation ValuationRun::finish(const PoseSample& last, bool blew_up) {
   for (std::size_t i = 0; i < plan_.velocity_targets.size(); ++i) {
     const VelocityTarget& target = plan_.velocity_targets[i];
     result_.terms[plan_.targets.size() + i] =
-        length(subtract(bodyVelocity(end, target.body), target.velocity)) / plan_.standard_velocity;
+        length(bodyVelocity(end, target.body) - target.velocity) / plan_.standard_velocity;
   }
   if (!result_.aborted) {
     result_.terms[plan_.path_penalty_term] = result_.path_violations * plan_.penalty_per_violation;
@@ -259,7 +259,7 @@ std::optional<double> finalErrorPercent(const ValuationPlan& plan, const PoseSam
     any = true;
     const Vec3 centre = targetCentre(target, start);
     error += length(distanceOutsideBox(bodyPosition(last, target.body), centre, target.tolerance, target.use));
-    distance += length(maskAxes(subtract(centre, bodyPosition(start, target.body)), target.use));
+    distance += length(maskAxes(centre - bodyPosition(start, target.body), target.use));
   }
   if (!any) return std::nullopt;
   if (distance <= 0.0) distance = plan.standard_distance;

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "core/fitness/vec3_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::fitness {
 

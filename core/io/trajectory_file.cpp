@@ -14,7 +14,7 @@ constexpr const char* kFormat = "gac-trajectory";
 constexpr double kDegreesPerRadian = 57.295779513082320876798;
 
 nlohmann::ordered_json vec(const Vec3& v) { return nlohmann::ordered_json::array({v.x, v.y, v.z}); }
-nlohmann::ordered_json quat(const sim::Quat& q) { return nlohmann::ordered_json::array({q.x, q.y, q.z, q.w}); }
+nlohmann::ordered_json quat(const Quat& q) { return nlohmann::ordered_json::array({q.x, q.y, q.z, q.w}); }
 
 }  // namespace
 
@@ -32,7 +32,7 @@ std::string formatTrajectory(const sim::Trajectory& trajectory) {
     entry["positions"] = nlohmann::ordered_json::array();
     for (const Vec3& p : frame.positions) entry["positions"].push_back(vec(p));
     entry["orientations"] = nlohmann::ordered_json::array();
-    for (const sim::Quat& q : frame.orientations) entry["orientations"].push_back(quat(q));
+    for (const Quat& q : frame.orientations) entry["orientations"].push_back(quat(q));
     entry["com"] = vec(frame.com);
     entry["joint_angles_deg"] = nlohmann::ordered_json::array();
     for (double angle : frame.joint_angles) entry["joint_angles_deg"].push_back(angle * kDegreesPerRadian);

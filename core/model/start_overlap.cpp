@@ -9,29 +9,20 @@ namespace gac {
 
 namespace {
 
-Vec3 plus(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-Vec3 minus(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-Vec3 scaled(Vec3 a, double s) { return {a.x * s, a.y * s, a.z * s}; }
-double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-Vec3 cross(Vec3 a, Vec3 b) { return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x}; }
-double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
-double component(Vec3 v, int i) { return i == 0 ? v.x : (i == 1 ? v.y : v.z); }
-bool finite(Vec3 v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
-
 /// `v` turned by `angle` radians about the unit `axis` (Rodrigues' formula).
 Vec3 rotated(Vec3 v, Vec3 axis, double angle) {
   const double c = std::cos(angle), s = std::sin(angle);
-  return plus(plus(scaled(v, c), scaled(cross(axis, v), s)), scaled(axis, dot(axis, v) * (1.0 - c)));
+  return v * c + cross(axis, v) * s + axis * (dot(axis, v) * (1.0 - c));
 }
 
 /// Separating-axis test of two oriented boxes: the smallest overlap over the 15 candidate axes.
 double boxBoxDepth(const PlacedShape& a, const PlacedShape& b) {
-  const Vec3 offset = minus(b.centre, a.centre);
+  const Vec3 offset = b.centre - a.centre;
   double depth = std::numeric_limits<double>::infinity();
   auto test = [&](Vec3 axis) {
-    const double length = norm(axis);
+    const double length = gac::length(axis);
     if (length < 1e-9) return;  // parallel edges: the face axes cover them
-    axis = scaled(axis, 1.0 / length);
+    axis = axis * (1.0 / length);
     depth = std::min(depth, halfExtentAlong(a, axis) + halfExtentAlong(b, axis) - std::abs(dot(offset, axis)));
   };
   for (int i = 0; i < 3; ++i) test(a.axes[i]), test(b.axes[i]);
@@ -41,7 +32,7 @@ double boxBoxDepth(const PlacedShape& a, const PlacedShape& b) {
 }
 
 double sphereBoxDepth(const PlacedShape& sphere, const PlacedShape& box) {
-  const Vec3 offset = minus(sphere.centre, box.centre);
+  const Vec3 offset = sphere.centre - box.centre;
   double outside_squared = 0.0;
   double inside = std::numeric_limits<double>::infinity();  // distance to the nearest face when inside
   for (int i = 0; i < 3; ++i) {
@@ -55,10 +46,10 @@ double sphereBoxDepth(const PlacedShape& sphere, const PlacedShape& box) {
 }
 
 bool usable(const Body& body) {
-  if (!finite(body.position) || !finite(body.orientation.axis) || !std::isfinite(body.orientation.angle_deg)) return false;
+  if (!isFinite(body.position) || !isFinite(body.orientation.axis) || !std::isfinite(body.orientation.angle_deg)) return false;
   if (body.shape == BodyShape::Sphere) return body.radius > 0.0 && std::isfinite(body.radius);
   const Vec3 h = body.half_extents;
-  return finite(h) && h.x > 0.0 && h.y > 0.0 && h.z > 0.0;
+  return isFinite(h) && h.x > 0.0 && h.y > 0.0 && h.z > 0.0;
 }
 
 /// Which bodies the joints connect: a union-find over body indices.
@@ -84,13 +75,13 @@ std::vector<std::size_t> connectedGroups(const Structure& structure) {
 PlacedShape placedShape(const Body& body, Vec3 offset) {
   PlacedShape placed;
   placed.shape = body.shape;
-  placed.centre = plus(body.position, offset);
+  placed.centre = body.position + offset;
   placed.half_extents = body.half_extents;
   placed.radius = body.radius;
-  const double length = norm(body.orientation.axis);
+  const double length = gac::length(body.orientation.axis);
   if (body.orientation.angle_deg != 0.0 && length > 1e-12) {
-    const Vec3 axis = scaled(body.orientation.axis, 1.0 / length);
-    const double angle = body.orientation.angle_deg * (3.14159265358979323846 / 180.0);
+    const Vec3 axis = body.orientation.axis * (1.0 / length);
+    const double angle = radians(body.orientation.angle_deg);
     for (Vec3& a : placed.axes) a = rotated(a, axis, angle);
   }
   return placed;
@@ -107,7 +98,7 @@ double lowestPoint(const PlacedShape& shape) { return shape.centre.y - halfExten
 
 double penetrationDepth(const PlacedShape& a, const PlacedShape& b) {
   if (a.shape == BodyShape::Sphere && b.shape == BodyShape::Sphere)
-    return a.radius + b.radius - norm(minus(b.centre, a.centre));
+    return a.radius + b.radius - length(b.centre - a.centre);
   if (a.shape == BodyShape::Sphere) return sphereBoxDepth(a, b);
   if (b.shape == BodyShape::Sphere) return sphereBoxDepth(b, a);
   return boxBoxDepth(a, b);

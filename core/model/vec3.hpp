@@ -1,15 +1,9 @@
 #pragma once
-// Small value types shared by the project model.
+// Small value types shared by the project model (Vec3 and its math: core/util/vec_math.hpp).
+
+#include "core/util/vec_math.hpp"
 
 namespace gac {
-
-/// A 3-vector in world or local units (Y up, forward +Z).
-struct Vec3 {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;
-  friend bool operator==(const Vec3&, const Vec3&) = default;
-};
 
 /// A rotation as an angle (degrees) about an axis (need not be unit length).
 struct AngleAxis {
@@ -25,6 +19,13 @@ struct AxisFlags {
   bool z = true;
   friend bool operator==(const AxisFlags&, const AxisFlags&) = default;
 };
+
+/// The components of v on the axes `use` selects; the others are zero.
+inline Vec3 maskAxes(const Vec3& v, const AxisFlags& use) {
+  return {use.x ? v.x : 0.0, use.y ? v.y : 0.0, use.z ? v.z : 0.0};
+}
+/// Switch `axis` (0 = x, 1 = y, 2 = z).
+inline bool component(const AxisFlags& f, int axis) { return axis == 0 ? f.x : axis == 1 ? f.y : f.z; }
 
 /// An RGB colour, components in [0,1].
 struct Colour {

@@ -10,7 +10,7 @@
 
 #include "core/model/enum_names.hpp"
 #include "core/model/genome_layout.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 #include "core/sim/shape_overlap.hpp"
 
 namespace gac::sim {

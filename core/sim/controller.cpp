@@ -63,13 +63,10 @@ double gaitPatternAngle(const Sinusoid& s, double t, double ramp_seconds) {
 }
 
 std::array<double, 5> balanceSignals(const SimFrame& frame, int body, double forward_speed) {
-  const Quat& q = frame.orientations[body];
-  const double up_x = 2.0 * (q.x * q.y - q.w * q.z);
-  const double up_y = 1.0 - 2.0 * (q.x * q.x + q.z * q.z);
-  const double up_z = 2.0 * (q.y * q.z + q.w * q.x);
+  const Vec3 up = upAxis(frame.orientations[body]);
   const Vec3& omega = frame.angular_velocities[body];
   // Turning about +X tips the up axis toward +Z; turning about -Z tips it toward +X.
-  return {std::atan2(up_z, up_y), omega.x, frame.com_velocity.z - forward_speed, std::atan2(up_x, up_y), -omega.z};
+  return {std::atan2(up.z, up.y), omega.x, frame.com_velocity.z - forward_speed, std::atan2(up.x, up.y), -omega.z};
 }
 
 std::size_t timeStepAt(const Model& model, double t) {

@@ -19,15 +19,6 @@
 
 namespace gac::sim {
 
-/// A unit rotation quaternion (x, y, z vector part, w scalar part).
-struct Quat {
-  double x = 0.0;
-  double y = 0.0;
-  double z = 0.0;
-  double w = 1.0;
-  friend bool operator==(const Quat&, const Quat&) = default;
-};
-
 struct ModelBody {
   std::string name;
   BodyShape shape = BodyShape::Box;

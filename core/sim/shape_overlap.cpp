@@ -4,7 +4,7 @@
 #include <array>
 #include <cmath>
 
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::sim {
 

@@ -7,7 +7,7 @@
 #include <utility>
 
 #include "core/sim/controller.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::sim {
 

@@ -93,8 +93,7 @@ bool StructureDebugSession::loadEnvironment(const std::string& path, std::string
 std::vector<BodyPlacement> StructureDebugSession::placements() const {
   std::vector<BodyPlacement> out(frame_.positions.size());
   for (std::size_t i = 0; i < out.size(); ++i) {
-    const sim::Quat& q = frame_.orientations[i];
-    out[i] = {frame_.positions[i], Quat{q.w, q.x, q.y, q.z}};
+    out[i] = {frame_.positions[i], frame_.orientations[i]};
   }
   return out;
 }

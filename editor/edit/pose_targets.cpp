@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "editor/edit/structure_edits.hpp"
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 
 namespace gac::editor {
 

@@ -7,7 +7,7 @@
 #include <string_view>
 
 #include "core/model/start_overlap.hpp"
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 
 namespace gac::editor {
 
@@ -171,11 +171,11 @@ Vec3 meetingPoint(const Body& a, const Body& b) {
     const PlacedShape& sphere = a.shape == BodyShape::Sphere ? pa : pb;
     const PlacedShape& other = a.shape == BodyShape::Sphere ? pb : pa;
     const Vec3 on_other = other.shape == BodyShape::Sphere
-                              ? other.centre + normalize(sphere.centre - other.centre) * other.radius
+                              ? other.centre + normalised(sphere.centre - other.centre) * other.radius
                               : closest_on_box(other, sphere.centre);
     const Vec3 towards = on_other - sphere.centre;
     if (length(towards) < 1e-12) return sphere.centre;  // its centre is inside the box
-    return (on_other + sphere.centre + normalize(towards) * sphere.radius) * 0.5;
+    return (on_other + sphere.centre + normalised(towards) * sphere.radius) * 0.5;
   }
   // Two boxes at an angle: the nearest points (a point both share when they overlap), by
   // projecting onto one box and then the other until the points settle.

@@ -7,16 +7,14 @@ namespace gac::editor {
 
 namespace {
 
-Vec3 lerp(Vec3 a, Vec3 b, double t) { return {a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t, a.z + (b.z - a.z) * t}; }
-
-Quat nlerp(const sim::Quat& a, const sim::Quat& b, double t) {
+Quat nlerp(const Quat& a, const Quat& b, double t) {
   // Take the shorter way round: q and -q are the same rotation.
   double sign = a.w * b.w + a.x * b.x + a.y * b.y + a.z * b.z < 0.0 ? -1.0 : 1.0;
-  Quat q{a.w + (sign * b.w - a.w) * t, a.x + (sign * b.x - a.x) * t, a.y + (sign * b.y - a.y) * t,
-         a.z + (sign * b.z - a.z) * t};
+  Quat q{a.x + (sign * b.x - a.x) * t, a.y + (sign * b.y - a.y) * t, a.z + (sign * b.z - a.z) * t,
+         a.w + (sign * b.w - a.w) * t};
   double length = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   if (length <= 0.0) return {};
-  return {q.w / length, q.x / length, q.y / length, q.z / length};
+  return {q.x / length, q.y / length, q.z / length, q.w / length};
 }
 
 }  // namespace

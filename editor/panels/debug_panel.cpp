@@ -10,7 +10,7 @@
 #include "editor/debug/structure_debug.hpp"
 #include "editor/editor_actions.hpp"
 #include "editor/gui/widgets.hpp"
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 #include "editor/panels/panels.hpp"
 
 namespace gac::editor {

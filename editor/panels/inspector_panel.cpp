@@ -122,7 +122,7 @@ void drawHingeInspector(EditorState& state, std::size_t index) {
   // The axis first: it decides how the joint moves, and a new hinge is pitch until told otherwise.
   ImGui::AlignTextToFramePadding();
   ImGui::TextUnformatted("Turns about");
-  const Vec3 unit = normalize(h.axis);
+  const Vec3 unit = normalised(h.axis);
   for (HingeAxis choice : {HingeAxis::Pitch, HingeAxis::Yaw, HingeAxis::Roll}) {
     static const char* const kNames[] = {"Pitch (X)", "Yaw (Y)", "Roll (Z)"};
     ImGui::SameLine();

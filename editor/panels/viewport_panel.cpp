@@ -101,7 +101,7 @@ GizmoTarget currentGizmoTarget(EditorState& state, const Structure& shown) {
 /// Points of the rotate ring about `axis` (screen space); false if mostly behind the eye.
 std::vector<ImVec2> ringPoints(const ViewContext& view, const GizmoTarget& gizmo, int axis, double radius) {
   Vec3 normal = gizmo.axes[axis];
-  Vec3 u = normalize(cross(normal, std::abs(normal.y) < 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0}));
+  Vec3 u = normalised(cross(normal, std::abs(normal.y) < 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0}));
   Vec3 v = cross(normal, u);
   std::vector<ImVec2> points;
   for (int i = 0; i <= 48; ++i) {
@@ -196,12 +196,12 @@ struct HingeFrame {
 
 HingeFrame hingeFrame(const Structure& structure, const HingeJoint& hinge) {
   HingeFrame frame;
-  frame.axis = normalize(hinge.axis);
+  frame.axis = normalised(hinge.axis);
   Vec3 towards_child{0, -1, 0};
   if (auto child = structure.findBody(hinge.body1)) towards_child = structure.bodies[*child].position - hinge.anchor;
   Vec3 zero = towards_child - frame.axis * dot(towards_child, frame.axis);
-  frame.zero = length(zero) > 1e-6 ? normalize(zero)
-                                   : normalize(cross(frame.axis, std::abs(frame.axis.y) < 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0}));
+  frame.zero = length(zero) > 1e-6 ? normalised(zero)
+                                   : normalised(cross(frame.axis, std::abs(frame.axis.y) < 0.9 ? Vec3{0, 1, 0} : Vec3{1, 0, 0}));
   frame.side = cross(frame.axis, frame.zero);
   return frame;
 }
@@ -214,7 +214,7 @@ std::optional<std::size_t> hoveredHinge(const ViewContext& view) {
   std::optional<std::size_t> best;
   double best_distance = 6.0;
   for (std::size_t i = 0; i < hinges.size(); ++i) {
-    const Vec3 axis = normalize(hinges[i].axis);
+    const Vec3 axis = normalised(hinges[i].axis);
     ImVec2 a, b, c;
     if (!view.toScreen(hinges[i].anchor, c)) continue;
     double distance = std::hypot(c.x - view.mouse_x, c.y - view.mouse_y) - 3.0;  // the dot counts first
@@ -227,7 +227,7 @@ std::optional<std::size_t> hoveredHinge(const ViewContext& view) {
 
 /// What a hinge is, in a line: for hover tooltips and labels.
 std::string hingeSummary(const HingeJoint& hinge) {
-  const Vec3 unit = normalize(hinge.axis);
+  const Vec3 unit = normalised(hinge.axis);
   const char* axis = unit == Vec3{1, 0, 0} ? "pitch (X)" : unit == Vec3{0, 1, 0} ? "yaw (Y)" : unit == Vec3{0, 0, 1} ? "roll (Z)" : "a custom axis";
   char limits[64];
   if (hinge.isLimited()) std::snprintf(limits, sizeof limits, "%.0f..%.0f deg", hinge.limit_low_deg, hinge.limit_high_deg);

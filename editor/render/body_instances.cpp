@@ -22,8 +22,7 @@ std::vector<BodyPlacement> framePlacements(const sim::SimFrame& frame) {
   std::vector<BodyPlacement> placements;
   placements.reserve(frame.positions.size());
   for (std::size_t b = 0; b < frame.positions.size(); ++b) {
-    const sim::Quat& q = frame.orientations[b];
-    placements.push_back({frame.positions[b], Quat{q.w, q.x, q.y, q.z}});
+    placements.push_back({frame.positions[b], frame.orientations[b]});
   }
   return placements;
 }

@@ -6,7 +6,7 @@
 
 #include "core/model/structure.hpp"
 #include "core/sim/sim_frame.hpp"
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 #include "editor/render/render_list.hpp"
 
 namespace gac::editor {

@@ -11,10 +11,10 @@ constexpr double kFarPlane = 2000.0;
 
 Vec3 OrbitCamera::forward() const {
   double yaw = radians(yaw_deg), pitch = radians(pitch_deg);
-  return normalize({-std::sin(yaw) * std::cos(pitch), -std::sin(pitch), -std::cos(yaw) * std::cos(pitch)});
+  return normalised({-std::sin(yaw) * std::cos(pitch), -std::sin(pitch), -std::cos(yaw) * std::cos(pitch)});
 }
 
-Vec3 OrbitCamera::right() const { return normalize(cross(forward(), {0.0, 1.0, 0.0})); }
+Vec3 OrbitCamera::right() const { return normalised(cross(forward(), {0.0, 1.0, 0.0})); }
 Vec3 OrbitCamera::up() const { return cross(right(), forward()); }
 Vec3 OrbitCamera::eye() const { return target - forward() * distance; }
 Mat4 OrbitCamera::view() const { return lookAt(eye(), target, {0.0, 1.0, 0.0}); }
@@ -36,8 +36,8 @@ void OrbitCamera::pan(double dx_pixels, double dy_pixels, double viewport_height
 void OrbitCamera::zoom(double steps) { distance = std::clamp(distance * std::pow(0.88, steps), 0.5, 1000.0); }
 
 void OrbitCamera::moveOnGround(double forward_units, double right_units) {
-  Vec3 flat_forward = normalize(Vec3{forward().x, 0.0, forward().z});
-  Vec3 flat_right = normalize(Vec3{right().x, 0.0, right().z});
+  Vec3 flat_forward = normalised(Vec3{forward().x, 0.0, forward().z});
+  Vec3 flat_right = normalised(Vec3{right().x, 0.0, right().z});
   target = target + flat_forward * forward_units + flat_right * right_units;
 }
 
@@ -52,7 +52,7 @@ Ray OrbitCamera::rayThroughPixel(const PixelRect& rect, double px, double py) co
   double tan_half = std::tan(radians(fov_y_deg) / 2.0);
   double aspect = rect.width / rect.height;
   Vec3 direction = forward() + right() * (ndc_x * tan_half * aspect) + up() * (ndc_y * tan_half);
-  return {eye(), normalize(direction)};
+  return {eye(), normalised(direction)};
 }
 
 bool OrbitCamera::project(const PixelRect& rect, Vec3 p, double& px, double& py) const {

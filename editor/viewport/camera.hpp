@@ -3,7 +3,7 @@
 // and pitch above the ground plane. Stored in the document as EditorView.
 
 #include "core/model/project.hpp"
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 
 namespace gac::editor {
 

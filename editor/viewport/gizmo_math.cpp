@@ -7,8 +7,8 @@
 namespace gac::editor {
 
 std::optional<double> axisParameterUnderRay(const Ray& ray, Vec3 origin, Vec3 axis, Vec3 view_forward) {
-  axis = normalize(axis);
-  Vec3 normal = normalize(cross(axis, cross(view_forward, axis)));
+  axis = normalised(axis);
+  Vec3 normal = normalised(cross(axis, cross(view_forward, axis)));
   if (length(normal) == 0.0) return std::nullopt;  // looking straight down the axis
   double denominator = dot(ray.direction, normal);
   if (std::abs(denominator) < 1e-9) return std::nullopt;
@@ -23,18 +23,18 @@ std::optional<Vec3> pointOnViewPlane(const Ray& ray, Vec3 point, Vec3 view_forwa
 }
 
 std::optional<Vec3> directionInRotationPlane(const Ray& ray, Vec3 centre, Vec3 axis) {
-  axis = normalize(axis);
+  axis = normalised(axis);
   double denominator = dot(ray.direction, axis);
   if (std::abs(denominator) < 1e-6) return std::nullopt;
   double t = dot(centre - ray.origin, axis) / denominator;
   Vec3 offset = ray.at(t) - centre;
   offset = offset - axis * dot(offset, axis);
   if (length(offset) < 1e-9) return std::nullopt;
-  return normalize(offset);
+  return normalised(offset);
 }
 
 double signedAngle(Vec3 from, Vec3 to, Vec3 axis) {
-  return std::atan2(dot(normalize(axis), cross(from, to)), dot(from, to));
+  return std::atan2(dot(normalised(axis), cross(from, to)), dot(from, to));
 }
 
 double distanceToSegment(double px, double py, double ax, double ay, double bx, double by) {

@@ -5,7 +5,7 @@
 
 #include <optional>
 
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 
 namespace gac::editor {
 

@@ -4,7 +4,7 @@
 #include <optional>
 
 #include "core/model/structure.hpp"
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 
 namespace gac::editor {
 

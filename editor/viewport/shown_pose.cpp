@@ -2,7 +2,7 @@
 
 #include "editor/debug/structure_debug.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 
 namespace gac::editor {
 

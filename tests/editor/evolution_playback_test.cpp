@@ -21,11 +21,11 @@ Structure twoBodies() {
   return structure;
 }
 
-sim::SimFrame frameAt(double time, Vec3 a, Vec3 b, sim::Quat qb = {}) {
+sim::SimFrame frameAt(double time, Vec3 a, Vec3 b, Quat qb = {}) {
   sim::SimFrame frame;
   frame.time = time;
   frame.positions = {a, b};
-  frame.orientations = {sim::Quat{}, qb};
+  frame.orientations = {Quat{}, qb};
   return frame;
 }
 
@@ -48,7 +48,7 @@ TEST(TrajectoryPlayback, OrientationsStayUnitQuaternionsHalfway) {
   sim::Trajectory trajectory;
   trajectory.body_names = {"a", "b"};
   const double s = std::sqrt(0.5);
-  trajectory.frames = {frameAt(0.0, {}, {}), frameAt(1.0, {}, {}, sim::Quat{0.0, s, 0.0, s})};  // 90 deg about y
+  trajectory.frames = {frameAt(0.0, {}, {}), frameAt(1.0, {}, {}, Quat{0.0, s, 0.0, s})};  // 90 deg about y
   auto placements = sampleTrajectory(trajectory, twoBodies(), 0.5);
   ASSERT_EQ(placements.size(), 2u);
   const Quat q = placements[1].orientation;

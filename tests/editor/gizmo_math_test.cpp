@@ -12,7 +12,7 @@ TEST(GizmoMath, AxisDragFollowsTheRayAlongTheAxis) {
   ASSERT_TRUE(t);
   EXPECT_NEAR(*t, 2.5, 1e-9);
   // An oblique view still projects onto the axis.
-  Vec3 forward = normalize(Vec3{0, -1, -1});
+  Vec3 forward = normalised(Vec3{0, -1, -1});
   Ray oblique{Vec3{-1.0, 5, 5}, forward};
   auto s = axisParameterUnderRay(oblique, {0, 0, 0}, {1, 0, 0}, forward);
   ASSERT_TRUE(s);

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "editor/edit/structure_edits.hpp"
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 
 namespace gac::editor {
 namespace {

@@ -1,6 +1,6 @@
 #include "editor/edit/structure_edits.hpp"
 
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 
 #include <gtest/gtest.h>
 

@@ -15,7 +15,7 @@
 #include "core/io/atomic_write.hpp"
 #include "core/io/project_files.hpp"
 #include "core/sim/compile.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::evolution {
 namespace {
@@ -73,21 +73,21 @@ std::vector<std::uint64_t> loggedEvaluations(const fs::path& log) {
 }
 
 TEST(StudyUpright, TiltOfKnownOrientations) {
-  EXPECT_DOUBLE_EQ(tiltDegrees(sim::Quat{}), 0.0);
-  EXPECT_NEAR(tiltDegrees(sim::quatFromAxisAngle({1, 0, 0}, sim::radians(40))), 40.0, 1e-9);
-  EXPECT_NEAR(tiltDegrees(sim::quatFromAxisAngle({0, 0, 1}, sim::radians(-75))), 75.0, 1e-9);
-  EXPECT_NEAR(tiltDegrees(sim::quatFromAxisAngle({1, 0, 0}, sim::radians(180))), 180.0, 1e-9);
+  EXPECT_DOUBLE_EQ(tiltDegrees(Quat{}), 0.0);
+  EXPECT_NEAR(tiltDegrees(quatFromAxisAngle({1, 0, 0}, radians(40))), 40.0, 1e-9);
+  EXPECT_NEAR(tiltDegrees(quatFromAxisAngle({0, 0, 1}, radians(-75))), 75.0, 1e-9);
+  EXPECT_NEAR(tiltDegrees(quatFromAxisAngle({1, 0, 0}, radians(180))), 180.0, 1e-9);
   // Turning about the vertical tilts nothing, whatever the tilt before it.
-  EXPECT_NEAR(tiltDegrees(sim::quatFromAxisAngle({0, 1, 0}, sim::radians(120))), 0.0, 1e-9);
-  EXPECT_NEAR(tiltDegrees(sim::quatFromAxisAngle({0, 1, 0}, sim::radians(120)) *
-                          sim::quatFromAxisAngle({1, 0, 0}, sim::radians(40))),
+  EXPECT_NEAR(tiltDegrees(quatFromAxisAngle({0, 1, 0}, radians(120))), 0.0, 1e-9);
+  EXPECT_NEAR(tiltDegrees(quatFromAxisAngle({0, 1, 0}, radians(120)) *
+                          quatFromAxisAngle({1, 0, 0}, radians(40))),
               40.0, 1e-9);
-  EXPECT_TRUE(std::isnan(tiltDegrees(sim::Quat{NAN, 0, 0, 1})));
+  EXPECT_TRUE(std::isnan(tiltDegrees(Quat{NAN, 0, 0, 1})));
 
   sim::Trajectory trajectory;
   for (double degrees : {0.0, 12.0, 40.0, 25.0}) {
     sim::SimFrame frame;
-    frame.orientations = {sim::Quat{}, sim::quatFromAxisAngle({0, 0, 1}, sim::radians(degrees))};
+    frame.orientations = {Quat{}, quatFromAxisAngle({0, 0, 1}, radians(degrees))};
     trajectory.frames.push_back(frame);
   }
   EXPECT_NEAR(worstTiltDegrees(trajectory, 1), 40.0, 1e-9);

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 #include "tests/core/export/bvh_reader.hpp"
 #include "tests/core/export/export_test_helpers.hpp"
 #include "tests/core/sim/sim_test_models.hpp"
@@ -12,9 +12,6 @@
 namespace gac::exports {
 namespace {
 
-using sim::operator+;
-using sim::operator-;
-using sim::operator*;
 using test::forwardKinematics;
 using test::parseBvh;
 
@@ -24,14 +21,14 @@ Vec3 jointOriginInBody(const sim::Model& model, int b) {
   for (const sim::ModelGroup& group : model.groups)
     for (const sim::ModelLink& link : group.links)
       if (link.body == b && link.hinge >= 0)
-        return sim::rotate(sim::conjugate(body.orientation), model.hinges[static_cast<std::size_t>(link.hinge)].anchor - body.position);
+        return rotate(conjugate(body.orientation), model.hinges[static_cast<std::size_t>(link.hinge)].anchor - body.position);
   return {};
 }
 
 /// The angle (radians) of the turn from `a` to `b`; atan2 stays exact for tiny turns
 /// (acos of a dot product does not, with float quaternions a little off unit length).
-double angleBetween(const sim::Quat& a, const sim::Quat& b) {
-  const sim::Quat d = sim::conjugate(a) * b;
+double angleBetween(const Quat& a, const Quat& b) {
+  const Quat d = conjugate(a) * b;
   return 2.0 * std::atan2(std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z), std::abs(d.w));
 }
 
@@ -60,12 +57,12 @@ void checkRoundTrip(const test::RecordedAnimation& animation, double unit_scale)
       if (j < 0) continue;
       const test::JointPose& pose = poses[static_cast<std::size_t>(j)];
       const Vec3 origin = (1.0 / unit_scale) * pose.origin;
-      const Vec3 expected_origin = frame.positions[b] + sim::rotate(frame.orientations[b], jointOriginInBody(model, static_cast<int>(b)));
-      worst_origin = std::max(worst_origin, sim::length(origin - expected_origin));
+      const Vec3 expected_origin = frame.positions[b] + rotate(frame.orientations[b], jointOriginInBody(model, static_cast<int>(b)));
+      worst_origin = std::max(worst_origin, length(origin - expected_origin));
       // The body frame hangs rigidly off its joint: where it was at the start, turned.
       const Vec3 rest_origin = (1.0 / unit_scale) * rest[static_cast<std::size_t>(j)].origin;
-      const Vec3 body = origin + sim::rotate(pose.rotation, start.positions[b] - rest_origin);
-      worst_body = std::max(worst_body, sim::length(body - frame.positions[b]));
+      const Vec3 body = origin + rotate(pose.rotation, start.positions[b] - rest_origin);
+      worst_body = std::max(worst_body, length(body - frame.positions[b]));
       worst_angle = std::max(worst_angle, angleBetween(pose.rotation * start.orientations[b], frame.orientations[b]));
     }
   }

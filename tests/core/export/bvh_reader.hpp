@@ -12,7 +12,7 @@
 
 #include "core/model/vec3.hpp"
 #include "core/sim/model.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::exports::test {
 
@@ -107,18 +107,17 @@ inline BvhData parseBvh(const std::string& text) {
 
 struct JointPose {
   Vec3 origin;
-  sim::Quat rotation;
+  Quat rotation;
 };
 
 /// Every joint's world pose in frame `f`.
 inline std::vector<JointPose> forwardKinematics(const BvhData& data, int f) {
-  using sim::operator+;
   std::vector<JointPose> poses(data.joints.size());
   const std::vector<double>& values = data.frames[static_cast<std::size_t>(f)];
   for (std::size_t j = 0; j < data.joints.size(); ++j) {
     const BvhJoint& joint = data.joints[j];
     Vec3 translation = joint.offset;
-    sim::Quat local;
+    Quat local;
     for (std::size_t c = 0; c < joint.channels.size(); ++c) {
       const double v = values[static_cast<std::size_t>(joint.first_channel) + c];
       const std::string& channel = joint.channels[c];
@@ -127,14 +126,14 @@ inline std::vector<JointPose> forwardKinematics(const BvhData& data, int f) {
       else if (channel == "Zposition") translation.z += v;
       else {
         const Vec3 axis = channel == "Xrotation" ? Vec3{1, 0, 0} : channel == "Yrotation" ? Vec3{0, 1, 0} : Vec3{0, 0, 1};
-        local = local * sim::quatFromAxisAngle(axis, sim::radians(v));
+        local = local * quatFromAxisAngle(axis, radians(v));
       }
     }
     if (joint.parent < 0) {
       poses[j] = {translation, local};
     } else {
       const JointPose& parent = poses[static_cast<std::size_t>(joint.parent)];
-      poses[j] = {parent.origin + sim::rotate(parent.rotation, translation), parent.rotation * local};
+      poses[j] = {parent.origin + rotate(parent.rotation, translation), parent.rotation * local};
     }
   }
   return poses;

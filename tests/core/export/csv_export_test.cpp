@@ -4,7 +4,7 @@
 
 #include <sstream>
 
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 #include "core/util/number_format.hpp"
 #include "tests/core/export/export_test_helpers.hpp"
 #include "tests/core/sim/sim_test_models.hpp"
@@ -48,7 +48,7 @@ TEST(CsvExport, OneRowPerFrameWithEveryAngleAndPose) {
     // Every number reads back exactly.
     EXPECT_EQ(*parseNumber(row[0]), frame.time);
     for (std::size_t h = 0; h < model.hinges.size(); ++h)
-      EXPECT_EQ(*parseNumber(row[1 + h]), sim::degrees(frame.joint_angles[h]));
+      EXPECT_EQ(*parseNumber(row[1 + h]), degrees(frame.joint_angles[h]));
     for (std::size_t b = 0; b < model.bodies.size(); ++b) {
       const std::size_t at = 1 + model.hinges.size() + 7 * b;
       EXPECT_EQ(*parseNumber(row[at]), frame.positions[b].x);

@@ -118,7 +118,7 @@ TEST(GltfExport, AnimationSamplesEveryFrameOfEveryBody) {
         EXPECT_NEAR(value[2], trajectory.frames[f].positions[b].z, 1e-5);
       } else {
         ASSERT_EQ(channel.target_path, "rotation");
-        const sim::Quat& q = trajectory.frames[f].orientations[b];
+        const Quat& q = trajectory.frames[f].orientations[b];
         const double dot = value[0] * q.x + value[1] * q.y + value[2] * q.z + value[3] * q.w;
         EXPECT_NEAR(std::abs(dot), 1.0, 1e-5);  // the same rotation (either sign)
       }

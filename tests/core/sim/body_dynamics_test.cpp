@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/sim/compile.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 #include "core/sim/simulate.hpp"
 #include "tests/core/sim/sim_test_models.hpp"
 

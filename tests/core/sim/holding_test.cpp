@@ -9,7 +9,7 @@
 
 #include "core/io/project_files.hpp"
 #include "core/sim/compile.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 #include "core/sim/simulate.hpp"
 
 namespace gac::sim {

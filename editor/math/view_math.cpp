@@ -1,4 +1,4 @@
-#include "editor/math/vec_math.hpp"
+#include "editor/math/view_math.hpp"
 
 #include <algorithm>
 #include <utility>
@@ -6,34 +6,19 @@
 namespace gac::editor {
 
 Quat quatFromAngleAxis(const AngleAxis& rotation) {
-  Vec3 axis = normalize(rotation.axis);
+  const Vec3 axis = normalised(rotation.axis);
   if (length(axis) == 0.0) return {};
-  double half = radians(rotation.angle_deg) * 0.5;
-  double s = std::sin(half);
-  return {std::cos(half), axis.x * s, axis.y * s, axis.z * s};
+  return quatFromAxisAngle(axis, radians(rotation.angle_deg));
 }
 
 AngleAxis angleAxisFromQuat(Quat q) {
   double norm = std::sqrt(q.w * q.w + q.x * q.x + q.y * q.y + q.z * q.z);
   if (norm == 0.0) return {};
-  q = {q.w / norm, q.x / norm, q.y / norm, q.z / norm};
-  if (q.w < 0.0) q = {-q.w, -q.x, -q.y, -q.z};  // the short way round
+  q = {q.x / norm, q.y / norm, q.z / norm, q.w / norm};
+  if (q.w < 0.0) q = {-q.x, -q.y, -q.z, -q.w};  // the short way round
   double s = std::sqrt(std::max(0.0, 1.0 - q.w * q.w));
   if (s < 1e-9) return {0.0, {0.0, 1.0, 0.0}};
   return {degrees(2.0 * std::acos(std::min(1.0, q.w))), {q.x / s, q.y / s, q.z / s}};
-}
-
-Quat operator*(const Quat& a, const Quat& b) {
-  return {a.w * b.w - a.x * b.x - a.y * b.y - a.z * b.z, a.w * b.x + a.x * b.w + a.y * b.z - a.z * b.y,
-          a.w * b.y - a.x * b.z + a.y * b.w + a.z * b.x, a.w * b.z + a.x * b.y - a.y * b.x + a.z * b.w};
-}
-
-Quat conjugate(const Quat& q) { return {q.w, -q.x, -q.y, -q.z}; }
-
-Vec3 rotate(const Quat& q, Vec3 v) {
-  Quat p{0.0, v.x, v.y, v.z};
-  Quat r = q * p * conjugate(q);
-  return {r.x, r.y, r.z};
 }
 
 std::array<float, 16> Mat4::toFloats() const {
@@ -94,8 +79,8 @@ Mat4 rotation(const Quat& q) {
 }
 
 Mat4 lookAt(Vec3 eye, Vec3 target, Vec3 up) {
-  Vec3 f = normalize(target - eye);
-  Vec3 s = normalize(cross(f, up));
+  Vec3 f = normalised(target - eye);
+  Vec3 s = normalised(cross(f, up));
   Vec3 u = cross(s, f);
   Mat4 r;
   r.at(0, 0) = s.x, r.at(0, 1) = s.y, r.at(0, 2) = s.z, r.at(0, 3) = -dot(s, eye);
