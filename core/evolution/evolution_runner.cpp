@@ -5,7 +5,7 @@
 #include <utility>
 
 #include "core/evolution/thread_priority.hpp"
-#include "core/ga/csv_log.hpp"
+#include "core/io/csv_log.hpp"
 #include "core/ga/optimiser.hpp"
 #include "core/io/generation_file.hpp"
 
@@ -186,7 +186,7 @@ void EvolutionRunner::threadMain() {
     // Made here so that the worker threads inherit this thread's priority.
     const std::unique_ptr<ga::Optimiser> optimiser = ga::makeOptimiser(problem_, options_.settings, options_.threads);
     ga::Optimiser& algorithm = *optimiser;
-    std::optional<ga::CsvLogObserver> log;
+    std::optional<io::CsvLogObserver> log;
     std::optional<io::GenerationFileObserver> generation_file;
     if (options_.log_file) algorithm.addObserver(log.emplace(*options_.log_file, options_.settings.optimiser));
     if (options_.generation_file) algorithm.addObserver(generation_file.emplace(*options_.generation_file, algorithm));

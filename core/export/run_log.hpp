@@ -1,5 +1,5 @@
 #pragma once
-// Reading a run directory's log.csv (written by core/ga/csv_log.hpp) for plots.
+// Reading a run directory's log.csv (written by core/io/csv_log.hpp) for plots.
 
 #include <filesystem>
 #include <string_view>

@@ -6,7 +6,7 @@
 #include <vector>
 
 #include "core/ga/population.hpp"
-#include "core/ga/random.hpp"
+#include "core/util/random.hpp"
 #include "core/model/evolution_settings.hpp"
 
 namespace gac::ga {

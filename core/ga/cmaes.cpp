@@ -7,7 +7,7 @@
 
 #include <Eigen/Dense>
 
-#include "core/ga/random.hpp"
+#include "core/util/random.hpp"
 
 namespace gac::ga {
 

@@ -5,7 +5,8 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/ga/hashing.hpp"
+#include "core/ga/settings_hash.hpp"
+#include "core/util/hashing.hpp"
 #include "core/ga/settings_validation.hpp"
 
 namespace gac::ga {

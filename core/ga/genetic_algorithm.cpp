@@ -6,9 +6,10 @@
 #include <string>
 
 #include "core/ga/breeding.hpp"
-#include "core/ga/hashing.hpp"
+#include "core/ga/settings_hash.hpp"
+#include "core/util/hashing.hpp"
 #include "core/ga/mutation_probability.hpp"
-#include "core/ga/random.hpp"
+#include "core/util/random.hpp"
 #include "core/ga/selection.hpp"
 #include "core/ga/settings_validation.hpp"
 

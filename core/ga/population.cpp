@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "core/ga/hashing.hpp"
+#include "core/util/hashing.hpp"
 
 namespace gac::ga {
 

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "core/ga/population.hpp"
-#include "core/ga/random.hpp"
+#include "core/util/random.hpp"
 
 namespace gac::ga {
 

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/ga/optimiser.hpp"
-#include "core/ga/hashing.hpp"
+#include "core/util/hashing.hpp"
 #include "core/io/atomic_write.hpp"
 #include "core/io/json_locations.hpp"
 
@@ -286,7 +286,7 @@ std::string formatGenerationFile(const ga::GenerationSnapshot& snapshot) {
       << "  \"generation\": " << snapshot.population.generation << ",\n"
       << "  \"dimension\": " << snapshot.dimension << ",\n"
       << "  \"seed\": " << snapshot.seed << ",\n"
-      << "  \"settings_hash\": \"" << ga::toHex(snapshot.settings_hash) << "\",\n"
+      << "  \"settings_hash\": \"" << toHex(snapshot.settings_hash) << "\",\n"
       << "  \"evaluations\": " << snapshot.evaluations << ",\n"
       << "  \"seconds\": " << doubleToJson(snapshot.seconds).dump() << ",\n"
       << "  \"term_names\": " << json(snapshot.term_names).dump() << ",\n"

@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/ga/hashing.hpp"
+#include "core/util/hashing.hpp"
 #include "core/io/atomic_write.hpp"
 #include "core/io/run_files.hpp"
 
@@ -10,7 +10,7 @@ namespace gac::io {
 
 std::string formatSimulationReport(const SimulationReport& report) {
   nlohmann::ordered_json json;
-  json["state_hash"] = ga::toHex(report.state_hash);
+  json["state_hash"] = toHex(report.state_hash);
   json["final_positions"] = nlohmann::ordered_json::object();
   for (const auto& [name, p] : report.final_positions) json["final_positions"][name] = {p.x, p.y, p.z};
   json["max_joint_limit_violation_deg"] = report.max_joint_limit_violation_deg;

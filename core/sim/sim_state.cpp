@@ -5,6 +5,7 @@
 
 #include "core/sim/bullet_world.hpp"
 #include "core/sim/contact_cache.hpp"
+#include "core/util/hashing.hpp"
 
 namespace gac::sim {
 
@@ -186,16 +187,9 @@ EnvironmentState SimState::captureState() const {
 }
 
 std::uint64_t SimState::stateHash() const {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  auto mix = [&hash](const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      hash ^= bytes[i];
-      hash *= 0x100000001b3ULL;
-    }
-  };
-  auto mixScalars = [&mix](const btScalar* values, int count) { mix(values, sizeof(btScalar) * count); };
-  mix(&world_->steps, sizeof(world_->steps));
+  Fnv1a64 hash;
+  auto mixScalars = [&hash](const btScalar* values, int count) { hash.addBytes(values, sizeof(btScalar) * count); };
+  hash.addBytes(&world_->steps, sizeof(world_->steps));
   for (const auto& multibody : world_->multibodies) {
     const btVector3& position = multibody->getBasePos();
     const btQuaternion& rotation = multibody->getWorldToBaseRot();
@@ -207,7 +201,7 @@ std::uint64_t SimState::stateHash() const {
     for (int link = 0; link < multibody->getNumLinks(); ++link)
       if (multibody->getLink(link).m_posVarCount > 0) mixScalars(multibody->getJointPosMultiDof(link), 1);
   }
-  return hash;
+  return hash.value();
 }
 
 }  // namespace gac::sim

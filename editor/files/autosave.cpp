@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "core/ga/hashing.hpp"
+#include "core/util/hashing.hpp"
 #include "core/io/project_files.hpp"
 
 namespace gac::editor {
@@ -13,9 +13,9 @@ namespace fs = std::filesystem;
 
 /// A stable name for a path (std::hash may differ between builds).
 std::string pathHash(const std::string& text) {
-  ga::Fnv1a64 hash;
+  Fnv1a64 hash;
   hash.add(text);
-  return ga::toHex(hash.value());
+  return toHex(hash.value());
 }
 
 /// "3dof" for ".../3dof.gac.json".

@@ -15,10 +15,10 @@
 
 #include "app/cli/command.hpp"
 #include "core/ga/analytic_problems.hpp"
-#include "core/ga/csv_log.hpp"
+#include "core/io/csv_log.hpp"
 #include "core/ga/genetic_algorithm.hpp"
 #include "core/ga/optimiser.hpp"
-#include "core/ga/hashing.hpp"
+#include "core/util/hashing.hpp"
 #include "core/ga/settings_validation.hpp"
 #include "core/io/generation_file.hpp"
 #include "core/model/enum_names.hpp"
@@ -108,7 +108,7 @@ int runSingle(const BenchGaOptions& options, GaSettings settings) {
   const std::unique_ptr<ga::Optimiser> optimiser = ga::makeOptimiser(*problem, settings, options.threads);
   ga::Optimiser& algorithm = *optimiser;
 
-  std::optional<ga::CsvLogObserver> log;
+  std::optional<io::CsvLogObserver> log;
   if (!options.log_path.empty()) {
     log.emplace(options.log_path, settings.optimiser);
     if (log->diagnostics().hasErrors()) {
@@ -154,13 +154,13 @@ int runSingle(const BenchGaOptions& options, GaSettings settings) {
                 << ", \"restarts\": " << algorithm.snapshot().cmaes->restart
                 << ", \"population\": " << population.individuals.size();
     std::cout << ", \"best_genome\": [" << genome.str() << "]"
-              << ", \"population_hash\": \"" << ga::toHex(ga::populationHash(population)) << "\"}\n";
+              << ", \"population_hash\": \"" << toHex(ga::populationHash(population)) << "\"}\n";
   } else if (cmaes) {
     std::cout << options.problem << "-" << options.dimension << " (cmaes): best "
               << formatNumber(best.result.fitness) << " at generation " << population.generation << ", "
               << algorithm.stats().evaluations << " evaluations, sigma " << formatNumber(algorithm.stats().sigma)
               << ", " << algorithm.snapshot().cmaes->restart << " restarts, " << algorithm.stats().seconds
-              << " s, population hash " << ga::toHex(ga::populationHash(population)) << "\n";
+              << " s, population hash " << toHex(ga::populationHash(population)) << "\n";
   } else {
     std::cout << options.problem << "-" << options.dimension << " ("
               << nameOf(kSelections, settings.selection) << ", "
@@ -169,7 +169,7 @@ int runSingle(const BenchGaOptions& options, GaSettings settings) {
               << formatNumber(best.result.fitness) << " at generation " << population.generation
               << ", " << algorithm.stats().evaluations << " evaluations, "
               << algorithm.stats().seconds << " s, population hash "
-              << ga::toHex(ga::populationHash(population)) << "\n";
+              << toHex(ga::populationHash(population)) << "\n";
   }
   return 0;
 }

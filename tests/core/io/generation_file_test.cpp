@@ -10,7 +10,7 @@
 
 #include "core/ga/analytic_problems.hpp"
 #include "core/ga/genetic_algorithm.hpp"
-#include "core/ga/hashing.hpp"
+#include "core/util/hashing.hpp"
 
 namespace gac::io {
 namespace {

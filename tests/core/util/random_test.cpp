@@ -1,4 +1,4 @@
-#include "core/ga/random.hpp"
+#include "core/util/random.hpp"
 
 #include <gtest/gtest.h>
 

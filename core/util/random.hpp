@@ -1,5 +1,5 @@
 #pragma once
-// Reproducible randomness for the genetic algorithm. Every draw comes from an engine
+// Reproducible randomness (the optimisers, random genomes). Every draw comes from an engine
 // seeded by mixing (master seed, generation, individual, purpose), so a run is the same
 // on any thread count and in any evaluation order, and a resumed run needs no engine state.
 // Doubles are made from raw engine bits by us (not std::uniform_real_distribution,
@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <span>
 
-namespace gac::ga {
+namespace gac {
 
 /// What a stream of random numbers is used for; part of the seed derivation so that
 /// different uses never share a stream.
@@ -45,6 +45,9 @@ class SplitMix64 {
   std::uint64_t state_;
 };
 
+/// Uniform in [0, 1) from 64 random bits: their top 53 times 2^-53.
+double unitInterval(std::uint64_t bits);
+
 /// A stream of random numbers: SplitMix64 plus portable conversions to doubles and indices.
 class RandomStream {
  public:
@@ -52,7 +55,7 @@ class RandomStream {
   RandomStream(std::uint64_t seed, std::uint64_t generation, std::uint64_t individual,
                RandomPurpose purpose);
 
-  /// Uniform in [0, 1): the top 53 bits of one engine output times 2^-53.
+  /// Uniform in [0, 1): unitInterval of one engine output.
   double uniform01();
   /// Uniform in [low, high) (for low < high).
   double uniform(double low, double high);
@@ -68,4 +71,4 @@ class RandomStream {
 /// std::log and std::sqrt are correctly rounded the same way).
 void fillStandardNormal(RandomStream& random, std::span<double> out);
 
-}  // namespace gac::ga
+}  // namespace gac

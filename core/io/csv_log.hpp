@@ -11,20 +11,20 @@
 #include "core/model/evolution_settings.hpp"
 #include "core/util/diagnostics.hpp"
 
-namespace gac::ga {
+namespace gac::io {
 
 /// The CSV header line (without newline).
 std::string csvLogHeader(OptimiserKind optimiser = OptimiserKind::Ga);
 /// One CSV line (without newline); doubles in the shortest text that reads back exactly.
-std::string csvLogLine(const GenerationStats& stats, OptimiserKind optimiser = OptimiserKind::Ga);
+std::string csvLogLine(const ga::GenerationStats& stats, OptimiserKind optimiser = OptimiserKind::Ga);
 
 /// Appends one line per generation to a CSV file, flushed at once so a crash loses at most
 /// the line being written. A new or empty file gets the header first; an existing log (a
 /// resumed run) is continued.
-class CsvLogObserver : public GenerationObserver {
+class CsvLogObserver : public ga::GenerationObserver {
  public:
   explicit CsvLogObserver(std::filesystem::path path, OptimiserKind optimiser = OptimiserKind::Ga);
-  void onGeneration(const GenerationStats& stats, const Population& population) override;
+  void onGeneration(const ga::GenerationStats& stats, const ga::Population& population) override;
   /// Problems opening or writing the file so far (the run goes on without the log).
   const Diagnostics& diagnostics() const { return diagnostics_; }
 
@@ -35,4 +35,4 @@ class CsvLogObserver : public GenerationObserver {
   Diagnostics diagnostics_;
 };
 
-}  // namespace gac::ga
+}  // namespace gac::io

@@ -1,26 +1,10 @@
-#include "core/ga/hashing.hpp"
+#include "core/ga/settings_hash.hpp"
 
-#include <bit>
-#include <string>
+#include <string_view>
+
+#include "core/util/hashing.hpp"
 
 namespace gac::ga {
-
-void Fnv1a64::add(std::uint64_t value) {
-  for (int byte = 0; byte < 8; ++byte) {
-    state_ ^= (value >> (8 * byte)) & 0xffU;
-    state_ *= 0x100000001b3ULL;
-  }
-}
-
-void Fnv1a64::add(double value) { add(std::bit_cast<std::uint64_t>(value)); }
-
-void Fnv1a64::add(std::string_view text) {
-  add(static_cast<std::uint64_t>(text.size()));
-  for (char c : text) {
-    state_ ^= static_cast<unsigned char>(c);
-    state_ *= 0x100000001b3ULL;
-  }
-}
 
 namespace {
 
@@ -71,16 +55,6 @@ std::uint64_t settingsHash(const GaSettings& s) {
     hash.add(static_cast<std::uint64_t>(static_cast<std::int64_t>(s.cmaes.max_restarts)));
   }
   return hash.value();
-}
-
-std::string toHex(std::uint64_t value) {
-  static constexpr char digits[] = "0123456789abcdef";
-  std::string text(16, '0');
-  for (int i = 15; i >= 0; --i) {
-    text[static_cast<std::size_t>(i)] = digits[value & 0xfU];
-    value >>= 4;
-  }
-  return text;
 }
 
 }  // namespace gac::ga

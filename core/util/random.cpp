@@ -1,8 +1,8 @@
-#include "core/ga/random.hpp"
+#include "core/util/random.hpp"
 
 #include <cmath>
 
-namespace gac::ga {
+namespace gac {
 
 namespace {
 
@@ -37,10 +37,12 @@ RandomStream::RandomStream(std::uint64_t seed, std::uint64_t generation, std::ui
                            RandomPurpose purpose)
     : engine_(deriveSeed(seed, generation, individual, purpose)) {}
 
-double RandomStream::uniform01() {
+double unitInterval(std::uint64_t bits) {
   constexpr double two_to_minus_53 = 1.0 / 9007199254740992.0;
-  return static_cast<double>(engine_() >> 11) * two_to_minus_53;
+  return static_cast<double>(bits >> 11) * two_to_minus_53;
 }
+
+double RandomStream::uniform01() { return unitInterval(engine_()); }
 
 double RandomStream::uniform(double low, double high) { return low + (high - low) * uniform01(); }
 
@@ -66,4 +68,4 @@ void fillStandardNormal(RandomStream& random, std::span<double> out) {
   }
 }
 
-}  // namespace gac::ga
+}  // namespace gac

@@ -1,10 +1,10 @@
-#include "core/ga/csv_log.hpp"
+#include "core/io/csv_log.hpp"
 
 #include "core/util/number_format.hpp"
 
 #include <system_error>
 
-namespace gac::ga {
+namespace gac::io {
 
 std::string csvLogHeader(OptimiserKind optimiser) {
   std::string header = "generation,best,mean,worst,mutation_probability,diversity,evaluations,seconds";
@@ -12,7 +12,7 @@ std::string csvLogHeader(OptimiserKind optimiser) {
   return header;
 }
 
-std::string csvLogLine(const GenerationStats& s, OptimiserKind optimiser) {
+std::string csvLogLine(const ga::GenerationStats& s, OptimiserKind optimiser) {
   std::string line = std::to_string(s.generation) + ',' + formatNumber(s.best) + ',' + formatNumber(s.mean) +
                      ',' + formatNumber(s.worst) + ',' + formatNumber(s.mutation_probability) + ',' +
                      formatNumber(s.diversity) + ',' + std::to_string(s.evaluations) + ',' +
@@ -34,10 +34,10 @@ CsvLogObserver::CsvLogObserver(std::filesystem::path path, OptimiserKind optimis
   if (needs_header) stream_ << csvLogHeader(optimiser_) << '\n' << std::flush;
 }
 
-void CsvLogObserver::onGeneration(const GenerationStats& stats, const Population&) {
+void CsvLogObserver::onGeneration(const ga::GenerationStats& stats, const ga::Population&) {
   if (!stream_) return;
   stream_ << csvLogLine(stats, optimiser_) << '\n' << std::flush;
   if (!stream_) diagnostics_.error({path_.string(), 0, ""}, "writing the log file failed");
 }
 
-}  // namespace gac::ga
+}  // namespace gac::io

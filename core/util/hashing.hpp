@@ -1,18 +1,19 @@
 #pragma once
 // Stable 64-bit hashes (FNV-1a over a fixed little-endian encoding) for checking that two
-// runs or two settings are bit-identical.
+// runs, two states or two settings are bit-identical; their 16-digit hex text.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
 
-#include "core/model/evolution_settings.hpp"
-
-namespace gac::ga {
+namespace gac {
 
 /// FNV-1a 64: feed values in order, read value().
 class Fnv1a64 {
  public:
+  /// Adds `size` raw bytes in memory order (the exact bits of in-memory values).
+  void addBytes(const void* data, std::size_t size);
   /// Adds the eight bytes of value, least significant first.
   void add(std::uint64_t value);
   /// Adds the exact bits of value.
@@ -22,15 +23,14 @@ class Fnv1a64 {
   std::uint64_t value() const { return state_; }
 
  private:
+  void addByte(unsigned char byte) {
+    state_ ^= byte;
+    state_ *= 0x100000001b3ULL;
+  }
   std::uint64_t state_ = 0xcbf29ce484222325ULL;
 };
-
-/// Hash of every setting that shapes the search: all of GaSettings except `threads`
-/// (results never depend on it), `load_generation` and `generation_file`; `optimiser` and
-/// `cmaes` only for a CMA-ES run (a GA run's hash is unchanged by them).
-std::uint64_t settingsHash(const GaSettings& settings);
 
 /// value as 16 lower-case hex digits.
 std::string toHex(std::uint64_t value);
 
-}  // namespace gac::ga
+}  // namespace gac
