@@ -50,15 +50,15 @@ nlohmann::ordered_json pointJson(const sim::ContactPointState& p) {
 }
 
 /// A contact's body: a name, or null for the ground (stored as the empty name).
-void readBodyOrGround(JsonDocumentReader& reader, const nlohmann::json& entry, const std::string& at, const char* key,
+void readBodyOrGround(JsonDocumentReader& reader, const Json& entry, const std::string& at, const char* key,
                       std::string& out) {
-  const nlohmann::json* value = reader.member(entry, at, key);
+  const Json* value = reader.member(entry, at, key);
   if (!value || value->is_null()) return;
   if (reader.string(*value, at + "/" + key, out) && out.empty())
     reader.error(at + "/" + key, "must be a body name, or null for the ground");
 }
 
-sim::ContactPointState readPoint(JsonDocumentReader& reader, const nlohmann::json& entry, const std::string& at) {
+sim::ContactPointState readPoint(JsonDocumentReader& reader, const Json& entry, const std::string& at) {
   sim::ContactPointState p;
   auto listOf = [&](const auto& f) {
     if (const auto* v = reader.member(entry, at, f.key)) reader.numbers(*v, at + "/" + f.key, p.*f.field);
@@ -114,21 +114,21 @@ Result<sim::EnvironmentState> parseEnvironmentState(std::string_view text, const
   int version = 0;
   if (!reader.ok() || !reader.checkFormat(kFormat, kOldestReadableVersion, kEnvironmentStateFormatVersion, version))
     return Failure::failure(reader.diagnostics());
-  const nlohmann::json& root = reader.root();
+  const Json& root = reader.root();
   sim::EnvironmentState state;
   reader.numberMember(root, "", "time", state.time);
-  auto list = [&](const char* key) -> const nlohmann::json* {
-    const nlohmann::json* items = reader.member(root, "", key);
+  auto list = [&](const char* key) -> const Json* {
+    const Json* items = reader.member(root, "", key);
     if (items && !items->is_array()) {
       reader.error(std::string("/") + key, "must be a list");
       return nullptr;
     }
     return items;
   };
-  if (const nlohmann::json* bodies = list("bodies"))
+  if (const Json* bodies = list("bodies"))
     for (std::size_t i = 0; i < bodies->size(); ++i) {
       const std::string at = "/bodies/" + std::to_string(i);
-      const nlohmann::json& entry = (*bodies)[i];
+      const Json& entry = (*bodies)[i];
       sim::BodyState body;
       if (const auto* name = reader.member(entry, at, "name")) reader.string(*name, at + "/name", body.name);
       if (const auto* v = reader.member(entry, at, "com_position")) reader.numbers(*v, at + "/com_position", body.com_position);
@@ -139,10 +139,10 @@ Result<sim::EnvironmentState> parseEnvironmentState(std::string_view text, const
         reader.numbers(*v, at + "/angular_velocity_rad_per_s", body.angular_velocity);
       state.bodies.push_back(std::move(body));
     }
-  if (const nlohmann::json* joints = list("joints"))
+  if (const Json* joints = list("joints"))
     for (std::size_t i = 0; i < joints->size(); ++i) {
       const std::string at = "/joints/" + std::to_string(i);
-      const nlohmann::json& entry = (*joints)[i];
+      const Json& entry = (*joints)[i];
       sim::JointState joint;
       if (const auto* name = reader.member(entry, at, "name")) reader.string(*name, at + "/name", joint.name);
       reader.numberMember(entry, at, "angle_rad", joint.angle);
@@ -152,14 +152,14 @@ Result<sim::EnvironmentState> parseEnvironmentState(std::string_view text, const
       state.joints.push_back(std::move(joint));
     }
   if (version >= 2)
-    if (const nlohmann::json* contacts = list("contacts"))
+    if (const Json* contacts = list("contacts"))
       for (std::size_t i = 0; i < contacts->size(); ++i) {
         const std::string at = "/contacts/" + std::to_string(i);
-        const nlohmann::json& entry = (*contacts)[i];
+        const Json& entry = (*contacts)[i];
         sim::ContactState contact;
         readBodyOrGround(reader, entry, at, "body_a", contact.body_a);
         readBodyOrGround(reader, entry, at, "body_b", contact.body_b);
-        const nlohmann::json* points = reader.member(entry, at, "points");
+        const Json* points = reader.member(entry, at, "points");
         if (points && (!points->is_array() || points->empty() || points->size() > sim::kMaxContactPoints))
           reader.error(at + "/points", "must be a list of 1 to " + std::to_string(sim::kMaxContactPoints) + " points");
         else if (points)

@@ -10,7 +10,7 @@
 #include "core/ga/optimiser.hpp"
 #include "core/util/hashing.hpp"
 #include "core/io/atomic_write.hpp"
-#include "core/io/json_locations.hpp"
+#include "core/io/json_reading.hpp"
 
 namespace gac::io {
 
@@ -83,101 +83,17 @@ std::string cmaesStateToText(const ga::CmaesState& state) {
   return out.str();
 }
 
-/// Reads one JSON document's fields, collecting every problem with its JSON pointer and
-/// the line of that value (or of its nearest located ancestor).
-class Reader {
- public:
-  Reader(const std::string& file, JsonLocations locations)
-      : file_(file), locations_(std::move(locations)) {}
-
-  void error(const std::string& pointer, const std::string& message) {
-    diagnostics_.error({file_, lineOf(pointer), pointer}, message);
-  }
-  Diagnostics& diagnostics() { return diagnostics_; }
-
-  const json* member(const json& object, const std::string& pointer, const char* key) {
-    const auto found = object.find(key);
-    if (found == object.end()) {
-      error(pointer, std::string("missing \"") + key + "\"");
-      return nullptr;
-    }
-    return &*found;
-  }
-
-  bool readDouble(const json& value, const std::string& pointer, double& out) {
-    if (value.is_number()) {
-      out = value.get<double>();
-      return true;
-    }
-    if (value.is_string()) {
-      const auto& text = value.get_ref<const std::string&>();
-      if (text == "inf") out = std::numeric_limits<double>::infinity();
-      else if (text == "-inf") out = -std::numeric_limits<double>::infinity();
-      else if (text == "nan") out = std::numeric_limits<double>::quiet_NaN();
-      else {
-        error(pointer, "expected a number, \"inf\", \"-inf\" or \"nan\", got \"" + text + "\"");
-        return false;
-      }
-      return true;
-    }
-    error(pointer, "expected a number");
-    return false;
-  }
-
-  template <typename Integer>
-  bool readInteger(const json& object, const std::string& pointer, const char* key, Integer& out) {
-    const json* value = member(object, pointer, key);
-    if (value == nullptr) return false;
-    const std::string at = pointer + "/" + key;
-    if (!value->is_number_integer()) {
-      error(at, "expected an integer");
-      return false;
-    }
-    if (std::is_unsigned_v<Integer> && value->is_number_integer() && !value->is_number_unsigned()) {
-      error(at, "must not be negative");
-      return false;
-    }
-    out = value->get<Integer>();
-    return true;
-  }
-
-  bool readDoubleArray(const json& value, const std::string& pointer, std::vector<double>& out) {
-    if (!value.is_array()) {
-      error(pointer, "expected an array of numbers");
-      return false;
-    }
-    out.resize(value.size());
-    for (std::size_t i = 0; i < value.size(); ++i)
-      if (!readDouble(value[i], pointer + "/" + std::to_string(i), out[i])) return false;
-    return true;
-  }
-
- private:
-  int lineOf(std::string pointer) const {
-    for (;;) {
-      if (const auto found = locations_.lines.find(pointer); found != locations_.lines.end())
-        return found->second;
-      if (pointer.empty()) return 0;
-      pointer.erase(pointer.rfind('/'));
-    }
-  }
-
-  const std::string& file_;
-  JsonLocations locations_;
-  Diagnostics diagnostics_;
-};
-
 /// One individual {"fitness", "terms", "genome"} of `dimension` genes in [0,1].
-ga::Individual readIndividual(Reader& reader, const json& entry, const std::string& pointer, std::size_t dimension) {
+ga::Individual readIndividual(JsonDocumentReader& reader, const Json& entry, const std::string& pointer, std::size_t dimension) {
   ga::Individual individual;
   if (!entry.is_object()) {
     reader.error(pointer, "expected an object");
     return individual;
   }
-  const json* fitness = reader.member(entry, pointer, "fitness");
-  const json* genome = reader.member(entry, pointer, "genome");
-  if (fitness) reader.readDouble(*fitness, pointer + "/fitness", individual.result.fitness);
-  if (genome && reader.readDoubleArray(*genome, pointer + "/genome", individual.genome)) {
+  const Json* fitness = reader.member(entry, pointer, "fitness");
+  const Json* genome = reader.member(entry, pointer, "genome");
+  if (fitness) reader.numberOrSpecial(*fitness, pointer + "/fitness", individual.result.fitness);
+  if (genome && reader.numberList(*genome, pointer + "/genome", individual.genome, true)) {
     if (individual.genome.size() != dimension)
       reader.error(pointer + "/genome", "has " + std::to_string(individual.genome.size()) +
                                             " genes, \"dimension\" says " + std::to_string(dimension));
@@ -188,11 +104,11 @@ ga::Individual readIndividual(Reader& reader, const json& entry, const std::stri
       }
   }
   if (const auto terms = entry.find("terms"); terms != entry.end())
-    reader.readDoubleArray(*terms, pointer + "/terms", individual.result.terms);
+    reader.numberList(*terms, pointer + "/terms", individual.result.terms, true);
   return individual;
 }
 
-void readIndividuals(Reader& reader, const json& individuals, ga::GenerationSnapshot& snapshot) {
+void readIndividuals(JsonDocumentReader& reader, const Json& individuals, ga::GenerationSnapshot& snapshot) {
   if (!individuals.is_array()) {
     reader.error("/individuals", "expected an array");
     return;
@@ -209,33 +125,33 @@ void readIndividuals(Reader& reader, const json& individuals, ga::GenerationSnap
 }
 
 /// The "cmaes" member (format_version 2): CMA-ES's search state for `dimension` genes.
-ga::CmaesState readCmaesState(Reader& reader, const json& object, std::size_t dimension) {
+ga::CmaesState readCmaesState(JsonDocumentReader& reader, const Json& object, std::size_t dimension) {
   const std::string at = "/cmaes";
   ga::CmaesState state;
   if (!object.is_object()) {
     reader.error(at, "expected an object");
     return state;
   }
-  reader.readInteger(object, at, "restart", state.restart);
-  reader.readInteger(object, at, "population", state.population);
-  reader.readInteger(object, at, "iteration", state.iteration);
-  reader.readInteger(object, at, "eigen_iteration", state.eigen_iteration);
-  reader.readInteger(object, at, "stale_iterations", state.stale_iterations);
-  reader.readInteger(object, at, "best_generation", state.best_generation);
+  reader.integerMember(object, at, "restart", state.restart);
+  reader.integerMember(object, at, "population", state.population);
+  reader.integerMember(object, at, "iteration", state.iteration);
+  reader.integerMember(object, at, "eigen_iteration", state.eigen_iteration);
+  reader.integerMember(object, at, "stale_iterations", state.stale_iterations);
+  reader.integerMember(object, at, "best_generation", state.best_generation);
   auto number = [&](const char* key, double& out) {
-    if (const json* value = reader.member(object, at, key)) reader.readDouble(*value, at + "/" + key, out);
+    if (const Json* value = reader.member(object, at, key)) reader.numberOrSpecial(*value, at + "/" + key, out);
   };
   number("sigma", state.sigma);
   number("restart_best", state.restart_best);
   number("latest_spread", state.latest_spread);
   auto vector = [&](const char* key, std::vector<double>& out, std::size_t size) {
-    const json* value = reader.member(object, at, key);
-    if (!value || !reader.readDoubleArray(*value, at + "/" + key, out)) return;
+    const Json* value = reader.member(object, at, key);
+    if (!value || !reader.numberList(*value, at + "/" + key, out, true)) return;
     if (size != 0 && out.size() != size)
       reader.error(at + "/" + key, "has " + std::to_string(out.size()) + " numbers, want " + std::to_string(size));
   };
   auto matrix = [&](const char* key, std::vector<double>& out) {
-    const json* value = reader.member(object, at, key);
+    const Json* value = reader.member(object, at, key);
     if (!value) return;
     if (!value->is_array() || value->size() != dimension) {
       reader.error(at + "/" + key, "expected " + std::to_string(dimension) + " rows");
@@ -245,7 +161,7 @@ ga::CmaesState readCmaesState(Reader& reader, const json& object, std::size_t di
     for (std::size_t row = 0; row < dimension; ++row) {
       std::vector<double> entries;
       const std::string pointer = at + "/" + key + "/" + std::to_string(row);
-      if (!reader.readDoubleArray((*value)[row], pointer, entries)) return;
+      if (!reader.numberList((*value)[row], pointer, entries, true)) return;
       if (entries.size() != dimension) {
         reader.error(pointer, "expected " + std::to_string(dimension) + " numbers");
         return;
@@ -260,15 +176,15 @@ ga::CmaesState readCmaesState(Reader& reader, const json& object, std::size_t di
   matrix("axes", state.axes);
   vector("axis_lengths", state.axis_lengths, dimension);
   vector("recent_best", state.recent_best, 0);
-  if (const json* reason = reader.member(object, at, "last_restart_reason")) {
+  if (const Json* reason = reader.member(object, at, "last_restart_reason")) {
     if (reason->is_string()) state.last_restart_reason = reason->get<std::string>();
     else reader.error(at + "/last_restart_reason", "expected a string");
   }
-  if (const json* converged = reader.member(object, at, "converged")) {
+  if (const Json* converged = reader.member(object, at, "converged")) {
     if (converged->is_boolean()) state.converged = converged->get<bool>();
     else reader.error(at + "/converged", "expected true or false");
   }
-  if (const json* best = reader.member(object, at, "best"))
+  if (const Json* best = reader.member(object, at, "best"))
     state.best = readIndividual(reader, *best, at + "/best", dimension);
   return state;
 }
@@ -304,47 +220,37 @@ std::string formatGenerationFile(const ga::GenerationSnapshot& snapshot) {
 }
 
 Result<ga::GenerationSnapshot> parseGenerationFile(std::string_view text, const std::string& file) {
-  json document;
-  try {
-    document = json::parse(text);
-  } catch (const json::parse_error& e) {
-    Diagnostics diagnostics;
-    diagnostics.error({file, lineOfOffset(text, e.byte), ""}, std::string("not valid JSON: ") + e.what());
-    return Result<ga::GenerationSnapshot>::failure(std::move(diagnostics));
-  }
-  Reader reader(file, locateJsonValues(text));
-  if (!document.is_object()) {
-    reader.error("", "expected a JSON object");
-    return Result<ga::GenerationSnapshot>::failure(std::move(reader.diagnostics()));
-  }
+  JsonDocumentReader reader(text, file);
+  if (!reader.ok()) return Result<ga::GenerationSnapshot>::failure(std::move(reader.diagnostics()));
+  const Json& document = reader.root();
   ga::GenerationSnapshot snapshot;
-  if (const json* format = reader.member(document, "", "format");
+  if (const Json* format = reader.member(document, "", "format");
       format && !(format->is_string() && format->get<std::string>() == kFormatName))
     reader.error("/format", std::string("expected \"") + kFormatName + "\" (not a generation file)");
   int version = 0;
-  if (reader.readInteger(document, "", "format_version", version) &&
+  if (reader.integerMember(document, "", "format_version", version) &&
       (version < 1 || version > kGenerationFileVersion))
     reader.error("/format_version", "version " + std::to_string(version) +
                                         " is not supported (newest: " +
                                         std::to_string(kGenerationFileVersion) + ")");
-  if (reader.readInteger(document, "", "generation", snapshot.population.generation) &&
+  if (reader.integerMember(document, "", "generation", snapshot.population.generation) &&
       snapshot.population.generation < 1)
     reader.error("/generation", "must be at least 1");
-  reader.readInteger(document, "", "dimension", snapshot.dimension);
-  reader.readInteger(document, "", "seed", snapshot.seed);
-  reader.readInteger(document, "", "evaluations", snapshot.evaluations);
-  if (const json* hash = reader.member(document, "", "settings_hash")) {
+  reader.integerMember(document, "", "dimension", snapshot.dimension);
+  reader.integerMember(document, "", "seed", snapshot.seed);
+  reader.integerMember(document, "", "evaluations", snapshot.evaluations);
+  if (const Json* hash = reader.member(document, "", "settings_hash")) {
     const bool valid = hash->is_string() && hash->get<std::string>().size() == 16 &&
                        hash->get<std::string>().find_first_not_of("0123456789abcdef") ==
                            std::string::npos;
     if (valid) snapshot.settings_hash = std::stoull(hash->get<std::string>(), nullptr, 16);
     else reader.error("/settings_hash", "expected 16 lower-case hex digits");
   }
-  if (const json* seconds = reader.member(document, "", "seconds"))
-    reader.readDouble(*seconds, "/seconds", snapshot.seconds);
+  if (const Json* seconds = reader.member(document, "", "seconds"))
+    reader.numberOrSpecial(*seconds, "/seconds", snapshot.seconds);
   if (const auto names = document.find("term_names"); names != document.end()) {
     if (names->is_array() && std::all_of(names->begin(), names->end(),
-                                         [](const json& n) { return n.is_string(); }))
+                                         [](const Json& n) { return n.is_string(); }))
       snapshot.term_names = names->get<std::vector<std::string>>();
     else reader.error("/term_names", "expected an array of strings");
   }
@@ -353,20 +259,20 @@ Result<ga::GenerationSnapshot> parseGenerationFile(std::string_view text, const 
     else
       for (std::size_t i = 0; i < locks->size(); ++i) {
         const std::string pointer = "/locked_genes/" + std::to_string(i);
-        const json& entry = (*locks)[i];
+        const Json& entry = (*locks)[i];
         if (!entry.is_object()) {
           reader.error(pointer, "expected an object {\"index\", \"value\"}");
           continue;
         }
         ga::LockedGene lock;
-        reader.readInteger(entry, pointer, "index", lock.index);
-        if (const json* value = reader.member(entry, pointer, "value"))
-          reader.readDouble(*value, pointer + "/value", lock.value);
+        reader.integerMember(entry, pointer, "index", lock.index);
+        if (const Json* value = reader.member(entry, pointer, "value"))
+          reader.numberOrSpecial(*value, pointer + "/value", lock.value);
         if (lock.index >= snapshot.dimension) reader.error(pointer + "/index", "is not a gene index");
         snapshot.locked_genes.push_back(lock);
       }
   }
-  if (const json* individuals = reader.member(document, "", "individuals"))
+  if (const Json* individuals = reader.member(document, "", "individuals"))
     readIndividuals(reader, *individuals, snapshot);
   if (const auto cmaes = document.find("cmaes"); cmaes != document.end()) {
     if (version < 2) reader.error("/cmaes", "a CMA-ES state needs format_version 2");

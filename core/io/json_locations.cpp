@@ -176,4 +176,11 @@ int lineOfOffset(std::string_view text, std::size_t offset) {
   return 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(offset), '\n'));
 }
 
+int JsonLocations::lineOf(const std::string& pointer) const {
+  for (std::string probe = pointer;; probe.erase(probe.rfind('/'))) {
+    if (auto found = lines.find(probe); found != lines.end()) return found->second;
+    if (probe.empty()) return 0;
+  }
+}
+
 }  // namespace gac::io

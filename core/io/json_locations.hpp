@@ -13,6 +13,9 @@ struct JsonLocations {
   std::map<std::string, int> lines;         // JSON pointer ("" = root) -> line its value starts on
   std::vector<std::string> duplicate_keys;  // pointers of keys that appear twice in one object
   bool too_deep = false;                    // nesting passed the limit; scanning stopped there
+
+  /// The line of the value at `pointer`, else of its nearest located ancestor; 0 if none.
+  int lineOf(const std::string& pointer) const;
 };
 
 /// Lines of every value in `text`, which must already have parsed as JSON; stops (and sets

@@ -8,8 +8,8 @@ namespace gac::io {
 
 JsonDocumentReader::JsonDocumentReader(std::string_view text, std::string file) : file_(std::move(file)) {
   try {
-    root_ = nlohmann::json::parse(text.begin(), text.end());
-  } catch (const nlohmann::json::parse_error& e) {
+    root_ = Json::parse(text.begin(), text.end());
+  } catch (const Json::parse_error& e) {
     diagnostics_.error({file_, lineOfOffset(text, e.byte == 0 ? 0 : e.byte - 1), ""},
                        std::string("not valid JSON: ") + e.what());
     return;
@@ -22,18 +22,11 @@ JsonDocumentReader::JsonDocumentReader(std::string_view text, std::string file) 
   }
 }
 
-int JsonDocumentReader::lineOf(const std::string& pointer) const {
-  for (std::string probe = pointer;; probe.erase(probe.rfind('/'))) {
-    if (auto found = locations_.lines.find(probe); found != locations_.lines.end()) return found->second;
-    if (probe.empty()) return 0;
-  }
-}
-
 void JsonDocumentReader::error(const std::string& pointer, const std::string& message) {
-  diagnostics_.error({file_, lineOf(pointer), pointer.empty() ? "/" : pointer}, message);
+  diagnostics_.error({file_, locations_.lineOf(pointer), pointer.empty() ? "/" : pointer}, message);
 }
 
-const nlohmann::json* JsonDocumentReader::member(const nlohmann::json& object, const std::string& pointer,
+const Json* JsonDocumentReader::member(const Json& object, const std::string& pointer,
                                                  const char* key) {
   if (!object.is_object()) {
     error(pointer, "must be a JSON object");
@@ -47,7 +40,7 @@ const nlohmann::json* JsonDocumentReader::member(const nlohmann::json& object, c
   return &*found;
 }
 
-bool JsonDocumentReader::number(const nlohmann::json& value, const std::string& pointer, double& out) {
+bool JsonDocumentReader::number(const Json& value, const std::string& pointer, double& out) {
   if (!value.is_number() || !std::isfinite(value.get<double>())) {
     error(pointer, "must be a finite number");
     return false;
@@ -56,7 +49,7 @@ bool JsonDocumentReader::number(const nlohmann::json& value, const std::string& 
   return true;
 }
 
-bool JsonDocumentReader::string(const nlohmann::json& value, const std::string& pointer, std::string& out) {
+bool JsonDocumentReader::string(const Json& value, const std::string& pointer, std::string& out) {
   if (!value.is_string()) {
     error(pointer, "must be a string");
     return false;
@@ -65,26 +58,50 @@ bool JsonDocumentReader::string(const nlohmann::json& value, const std::string& 
   return true;
 }
 
-bool JsonDocumentReader::numberMember(const nlohmann::json& object, const std::string& pointer, const char* key,
+bool JsonDocumentReader::numberMember(const Json& object, const std::string& pointer, const char* key,
                                       double& out) {
-  const nlohmann::json* value = member(object, pointer, key);
+  const Json* value = member(object, pointer, key);
   return value && number(*value, pointer + "/" + key, out);
 }
 
-bool JsonDocumentReader::integer(const nlohmann::json& value, const std::string& pointer, int& out) {
-  if (!value.is_number_integer() || value.get<std::int64_t>() < std::numeric_limits<int>::min() ||
-      value.get<std::int64_t>() > std::numeric_limits<int>::max()) {
-    error(pointer, "must be a whole number");
+bool JsonDocumentReader::numberOrSpecial(const Json& value, const std::string& pointer, double& out) {
+  if (value.is_number()) {
+    out = value.get<double>();
+    return true;
+  }
+  const std::string text = value.is_string() ? value.get<std::string>() : std::string();
+  if (text == "inf") out = std::numeric_limits<double>::infinity();
+  else if (text == "-inf") out = -std::numeric_limits<double>::infinity();
+  else if (text == "nan") out = std::numeric_limits<double>::quiet_NaN();
+  else {
+    error(pointer, "must be a number, \"inf\", \"-inf\" or \"nan\"");
     return false;
   }
-  out = static_cast<int>(value.get<std::int64_t>());
   return true;
 }
 
-bool JsonDocumentReader::integerMember(const nlohmann::json& object, const std::string& pointer, const char* key,
-                                       int& out) {
-  const nlohmann::json* value = member(object, pointer, key);
-  return value && integer(*value, pointer + "/" + key, out);
+bool JsonDocumentReader::numberList(const Json& value, const std::string& pointer, std::vector<double>& out,
+                                    bool special) {
+  if (!value.is_array()) {
+    error(pointer, "must be a list of numbers");
+    return false;
+  }
+  out.resize(value.size());
+  bool ok = true;
+  for (std::size_t i = 0; i < value.size(); ++i) {
+    const std::string at = pointer + "/" + std::to_string(i);
+    ok = (special ? numberOrSpecial(value[i], at, out[i]) : number(value[i], at, out[i])) && ok;
+  }
+  return ok;
+}
+
+bool JsonDocumentReader::boolean(const Json& value, const std::string& pointer, bool& out) {
+  if (!value.is_boolean()) {
+    error(pointer, "must be true or false");
+    return false;
+  }
+  out = value.get<bool>();
+  return true;
 }
 
 bool JsonDocumentReader::checkFormat(const std::string& format, int version) {
@@ -93,7 +110,7 @@ bool JsonDocumentReader::checkFormat(const std::string& format, int version) {
 }
 
 bool JsonDocumentReader::checkFormat(const std::string& format, int oldest, int newest, int& found) {
-  const nlohmann::json* name = member(root_, "", "format");
+  const Json* name = member(root_, "", "format");
   if (!name) return false;
   if (!name->is_string() || name->get<std::string>() != format) {
     error("/format", "must be \"" + format + "\" (is this the right kind of file?)");

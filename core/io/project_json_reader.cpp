@@ -26,15 +26,7 @@ class JsonContext {
       : file_(std::move(file)), locations_(locations), diagnostics_(diagnostics) {}
 
   SourceRef at(const std::string& pointer) const {
-    int line = 0;
-    for (std::string probe = pointer;; probe.erase(probe.rfind('/'))) {
-      if (auto found = locations_.lines.find(probe); found != locations_.lines.end()) {
-        line = found->second;
-        break;
-      }
-      if (probe.empty()) break;
-    }
-    return SourceRef{file_, line, pointer.empty() ? "/" : pointer};
+    return SourceRef{file_, locations_.lineOf(pointer), pointer.empty() ? "/" : pointer};
   }
   void error(const std::string& pointer, std::string message) { diagnostics_.error(at(pointer), std::move(message)); }
   void warning(const std::string& pointer, std::string message) { diagnostics_.warning(at(pointer), std::move(message)); }

@@ -5,19 +5,14 @@
 #include <nlohmann/json.hpp>
 
 #include "core/io/atomic_write.hpp"
+#include "core/io/json_reading.hpp"
+#include "core/util/json_pointer.hpp"
 
 namespace gac::io {
 
 namespace {
 
 using ordered_json = nlohmann::ordered_json;
-
-int lineOf(std::string_view text, std::size_t byte) {
-  int line = 1;
-  for (std::size_t i = 0; i < byte && i < text.size(); ++i)
-    if (text[i] == '\n') ++line;
-  return line;
-}
 
 ordered_json termsObject(const std::vector<std::string>& names, const std::vector<double>& values) {
   ordered_json terms = ordered_json::object();
@@ -29,78 +24,26 @@ ordered_json optionalNumber(const std::optional<double>& value) {
   return value ? ordered_json(*value) : ordered_json(nullptr);
 }
 
-// Reads typed members of a JSON object, collecting a diagnostic for each one missing or wrong.
-class MemberReader {
+/// Every member of a run file is required but the booleans, which older files lack.
+class RunFileReader {
  public:
-  MemberReader(const ordered_json& object, const std::string& file, Diagnostics& diagnostics)
-      : object_(object), file_(file), diagnostics_(diagnostics) {}
-
-  const ordered_json* find(const char* key, bool required = true) {
-    auto found = object_.find(key);
-    if (found == object_.end()) {
-      if (required) diagnostics_.error({file_, 0, std::string("/") + key}, "missing member");
-      return nullptr;
-    }
-    return &*found;
+  explicit RunFileReader(JsonDocumentReader& reader) : reader_(reader) {}
+  void number(const char* key, double& out) { reader_.numberMember(reader_.root(), "", key, out); }
+  template <typename Integer>
+  void integer(const char* key, Integer& out) {
+    reader_.integerMember(reader_.root(), "", key, out);
   }
-
-  template <typename T>
-  void number(const char* key, T& out) {
-    const ordered_json* value = find(key);
-    if (!value) return;
-    if (!value->is_number()) {
-      diagnostics_.error({file_, 0, std::string("/") + key}, "must be a number");
-      return;
-    }
-    out = value->get<T>();
-  }
-
-  void boolean(const char* key, bool& out) {
-    const ordered_json* value = find(key, false);
-    if (!value) return;
-    if (!value->is_boolean()) {
-      diagnostics_.error({file_, 0, std::string("/") + key}, "must be true or false");
-      return;
-    }
-    out = value->get<bool>();
-  }
-
   void numbers(const char* key, std::vector<double>& out) {
-    const ordered_json* value = find(key);
-    if (!value) return;
-    if (!value->is_array()) {
-      diagnostics_.error({file_, 0, std::string("/") + key}, "must be a list of numbers");
-      return;
-    }
-    for (std::size_t i = 0; i < value->size(); ++i) {
-      if (!(*value)[i].is_number()) {
-        diagnostics_.error({file_, 0, std::string("/") + key + "/" + std::to_string(i)}, "must be a number");
-        continue;
-      }
-      out.push_back((*value)[i].get<double>());
-    }
+    if (const Json* value = reader_.member(reader_.root(), "", key)) reader_.numberList(*value, std::string("/") + key, out);
+  }
+  void optionalBoolean(const char* key, bool& out) {
+    if (const auto found = reader_.root().find(key); found != reader_.root().end())
+      reader_.boolean(*found, std::string("/") + key, out);
   }
 
  private:
-  const ordered_json& object_;
-  const std::string& file_;
-  Diagnostics& diagnostics_;
+  JsonDocumentReader& reader_;
 };
-
-Result<ordered_json> parseObject(std::string_view text, const std::string& file) {
-  Diagnostics diagnostics;
-  try {
-    ordered_json document = ordered_json::parse(text.begin(), text.end());
-    if (!document.is_object()) {
-      diagnostics.error({file, 1, ""}, "must be a JSON object");
-      return Result<ordered_json>::failure(diagnostics);
-    }
-    return Result<ordered_json>(std::move(document));
-  } catch (const ordered_json::parse_error& error) {
-    diagnostics.error({file, lineOf(text, error.byte), ""}, std::string("not valid JSON: ") + error.what());
-    return Result<ordered_json>::failure(diagnostics);
-  }
-}
 
 }  // namespace
 
@@ -122,39 +65,36 @@ std::string formatRunSummary(const RunSummary& summary) {
 }
 
 Result<RunSummary> parseRunSummary(std::string_view text, const std::string& file) {
-  auto document = parseObject(text, file);
-  if (!document) return Result<RunSummary>::failure(document.diagnostics());
-  const ordered_json& json = document.value();
-  Diagnostics diagnostics;
-  MemberReader reader(json, file, diagnostics);
+  JsonDocumentReader document(text, file);
+  if (!document.ok()) return Result<RunSummary>::failure(document.diagnostics());
+  const Json& json = document.root();
+  RunFileReader reader(document);
   RunSummary summary;
-  reader.number("seed", summary.seed);
-  reader.number("generations", summary.generations);
-  reader.number("evaluations", summary.evaluations);
+  reader.integer("seed", summary.seed);
+  reader.integer("generations", summary.generations);
+  reader.integer("evaluations", summary.evaluations);
   reader.number("best_fitness", summary.best_fitness);
   reader.numbers("best_genome", summary.best_genome);
-  if (const ordered_json* terms = reader.find("best_terms")) {
-    if (!terms->is_object()) diagnostics.error({file, 0, "/best_terms"}, "must be an object of numbers");
+  if (const auto terms = json.find("best_terms"); terms != json.end()) {
+    if (!terms->is_object()) document.error("/best_terms", "must be an object of numbers");
     else
       for (const auto& [name, value] : terms->items()) {
-        if (!value.is_number()) {
-          diagnostics.error({file, 0, "/best_terms/" + name}, "must be a number");
-          continue;
-        }
+        double term = 0.0;
+        if (!document.number(value, "/best_terms/" + jsonPointerToken(name), term)) continue;
         summary.term_names.push_back(name);
-        summary.best_terms.push_back(value.get<double>());
+        summary.best_terms.push_back(term);
       }
   }
-  if (const ordered_json* error = reader.find("final_error_percent")) {
-    if (error->is_number()) summary.final_error_percent = error->get<double>();
-    else if (!error->is_null()) diagnostics.error({file, 0, "/final_error_percent"}, "must be a number or null");
+  if (const auto error = json.find("final_error_percent"); error != json.end() && !error->is_null()) {
+    double percent = 0.0;
+    if (document.number(*error, "/final_error_percent", percent)) summary.final_error_percent = percent;
   }
-  reader.boolean("blew_up", summary.blew_up);
+  reader.optionalBoolean("blew_up", summary.blew_up);
   reader.number("wall_seconds", summary.wall_seconds);
   reader.number("evaluations_per_second", summary.evaluations_per_second);
-  reader.number("threads", summary.threads);
-  reader.boolean("interrupted", summary.interrupted);
-  if (diagnostics.hasErrors()) return Result<RunSummary>::failure(diagnostics);
+  reader.integer("threads", summary.threads);
+  reader.optionalBoolean("interrupted", summary.interrupted);
+  if (document.diagnostics().hasErrors()) return Result<RunSummary>::failure(document.diagnostics());
   return Result<RunSummary>(std::move(summary));
 }
 
@@ -175,16 +115,13 @@ std::string formatGenomeFile(std::span<const double> genome) {
 }
 
 Result<std::vector<double>> parseGenomeFile(std::string_view text, const std::string& file) {
-  auto document = parseObject(text, file);
-  if (!document) return Result<std::vector<double>>::failure(document.diagnostics());
-  Diagnostics diagnostics;
+  JsonDocumentReader document(text, file);
+  if (!document.ok()) return Result<std::vector<double>>::failure(document.diagnostics());
   std::vector<double> genome;
-  MemberReader(document.value(), file, diagnostics).numbers("genome", genome);
+  RunFileReader(document).numbers("genome", genome);
   for (std::size_t i = 0; i < genome.size(); ++i)
-    if (!(genome[i] >= 0.0 && genome[i] <= 1.0))
-      diagnostics.error({file, lineOf(text, text.find("genome")), "/genome/" + std::to_string(i)},
-                        "gene must be in [0, 1]");
-  if (diagnostics.hasErrors()) return Result<std::vector<double>>::failure(diagnostics);
+    if (!(genome[i] >= 0.0 && genome[i] <= 1.0)) document.error("/genome/" + std::to_string(i), "gene must be in [0, 1]");
+  if (document.diagnostics().hasErrors()) return Result<std::vector<double>>::failure(document.diagnostics());
   return Result<std::vector<double>>(std::move(genome));
 }
 

@@ -47,11 +47,11 @@ Result<sim::Trajectory> parseTrajectory(std::string_view text, const std::string
   JsonDocumentReader reader(text, file);
   using Failure = Result<sim::Trajectory>;
   if (!reader.ok() || !reader.checkFormat(kFormat, kTrajectoryFormatVersion)) return Failure::failure(reader.diagnostics());
-  const nlohmann::json& root = reader.root();
+  const Json& root = reader.root();
   sim::Trajectory trajectory;
   reader.numberMember(root, "", "rate", trajectory.rate);
   auto names = [&](const char* key, std::vector<std::string>& out) {
-    const nlohmann::json* list = reader.member(root, "", key);
+    const Json* list = reader.member(root, "", key);
     if (!list) return;
     if (!list->is_array()) return reader.error(std::string("/") + key, "must be a list of names");
     for (std::size_t i = 0; i < list->size(); ++i) {
@@ -62,16 +62,16 @@ Result<sim::Trajectory> parseTrajectory(std::string_view text, const std::string
   };
   names("bodies", trajectory.body_names);
   names("joints", trajectory.joint_names);
-  const nlohmann::json* frames = reader.member(root, "", "frames");
+  const Json* frames = reader.member(root, "", "frames");
   if (frames && !frames->is_array()) reader.error("/frames", "must be a list");
   else if (frames)
     for (std::size_t f = 0; f < frames->size(); ++f) {
       const std::string at = "/frames/" + std::to_string(f);
-      const nlohmann::json& entry = (*frames)[f];
+      const Json& entry = (*frames)[f];
       sim::SimFrame frame;
       reader.numberMember(entry, at, "time", frame.time);
       auto perBody = [&](const char* key, std::size_t count, auto&& store) {
-        const nlohmann::json* list = reader.member(entry, at, key);
+        const Json* list = reader.member(entry, at, key);
         if (!list) return;
         if (!list->is_array() || list->size() != count)
           return reader.error(at + "/" + key, "must have one entry per " + std::string(count == trajectory.body_names.size() ? "body" : "joint"));
@@ -79,27 +79,27 @@ Result<sim::Trajectory> parseTrajectory(std::string_view text, const std::string
       };
       const std::size_t bodies = trajectory.body_names.size();
       const std::size_t joints = trajectory.joint_names.size();
-      perBody("positions", bodies, [&](const nlohmann::json& v, const std::string& p) {
+      perBody("positions", bodies, [&](const Json& v, const std::string& p) {
         std::array<double, 3> a{};
         reader.numbers(v, p, a);
         frame.positions.push_back({a[0], a[1], a[2]});
       });
-      perBody("orientations", bodies, [&](const nlohmann::json& v, const std::string& p) {
+      perBody("orientations", bodies, [&](const Json& v, const std::string& p) {
         std::array<double, 4> a{};
         reader.numbers(v, p, a);
         frame.orientations.push_back({a[0], a[1], a[2], a[3]});
       });
-      perBody("kinetic_energy", bodies, [&](const nlohmann::json& v, const std::string& p) {
+      perBody("kinetic_energy", bodies, [&](const Json& v, const std::string& p) {
         double e = 0;
         reader.number(v, p, e);
         frame.kinetic_energy.push_back(e);
       });
-      perBody("joint_angles_deg", joints, [&](const nlohmann::json& v, const std::string& p) {
+      perBody("joint_angles_deg", joints, [&](const Json& v, const std::string& p) {
         double angle = 0;
         reader.number(v, p, angle);
         frame.joint_angles.push_back(angle / kDegreesPerRadian);
       });
-      if (const nlohmann::json* com = reader.member(entry, at, "com")) {
+      if (const Json* com = reader.member(entry, at, "com")) {
         std::array<double, 3> a{};
         reader.numbers(*com, at + "/com", a);
         frame.com = {a[0], a[1], a[2]};

@@ -74,7 +74,7 @@ case $case_name in
     echo '{"format": "gac-generation", "format_version": 1}' >"$work/broken.json"
     err=$("$gac" bench-ga --resume "$work/broken.json" 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "broken resume exit $code"
-    grep -q "broken.json:1: missing \"individuals\"" <<<"$err" || fail "message: $err"
+    grep -q "broken.json:1: /: missing member \"individuals\"" <<<"$err" || fail "message: $err"
     "$gac" bench-ga --dim 3 --generations 2 --generation-file "$work/three.json" >/dev/null || fail "dim 3"
     err=$("$gac" bench-ga --dim 4 --resume "$work/three.json" 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "wrong dimension exit $code"

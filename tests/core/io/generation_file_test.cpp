@@ -167,17 +167,17 @@ TEST(GenerationFile, EveryStructuralProblemIsReportedWithItsElement) {
   EXPECT_NE(errors.find("gen.json:3: /format_version: version 9 is not supported"), std::string::npos) << errors;
   EXPECT_NE(errors.find("gen.json:6: /seed: must not be negative"), std::string::npos) << errors;
   EXPECT_NE(errors.find("gen.json:13: /individuals/0/genome/0: a gene must be in [0,1]"), std::string::npos) << errors;
-  EXPECT_NE(errors.find("gen.json:14: /individuals/1/fitness: expected a number"), std::string::npos) << errors;
+  EXPECT_NE(errors.find("gen.json:14: /individuals/1/fitness: must be a number, \"inf\", \"-inf\" or \"nan\""), std::string::npos) << errors;
 }
 
 TEST(GenerationFile, MissingFieldsAndWrongDimension) {
   const std::string errors = errorsOf(
       R"({"format": "gac-generation", "format_version": 1, "generation": 2, "dimension": 3,
           "seed": 1, "evaluations": 5, "seconds": 0, "individuals": [{"fitness": 1, "genome": [0.5]}]})");
-  EXPECT_NE(errors.find(": missing \"settings_hash\""), std::string::npos) << errors;
+  EXPECT_NE(errors.find("/: missing member \"settings_hash\""), std::string::npos) << errors;
   EXPECT_NE(errors.find("/individuals/0/genome: has 1 genes, \"dimension\" says 3"), std::string::npos) << errors;
   EXPECT_NE(errorsOf(R"({"format": "gac-project"})").find("not a generation file"), std::string::npos);
-  EXPECT_NE(errorsOf("[1, 2]").find("expected a JSON object"), std::string::npos);
+  EXPECT_NE(errorsOf("[1, 2]").find("must be a JSON object"), std::string::npos);
 }
 
 TEST(GenerationFile, LoadingIntoAnAlgorithmNamesTheFileInEveryProblem) {

@@ -44,8 +44,8 @@ TEST(RunFiles, BadSummaryNamesFileLineAndMember) {
   EXPECT_THAT(broken.diagnostics().toString(), HasSubstr("run/summary.json:3"));
   auto missing = parseRunSummary("{\"seed\": \"x\"}", "summary.json");
   ASSERT_FALSE(missing.ok());
-  EXPECT_THAT(missing.diagnostics().toString(), HasSubstr("/seed: must be a number"));
-  EXPECT_THAT(missing.diagnostics().toString(), HasSubstr("/best_genome: missing member"));
+  EXPECT_THAT(missing.diagnostics().toString(), HasSubstr("/seed: must be a whole number"));
+  EXPECT_THAT(missing.diagnostics().toString(), HasSubstr("/: missing member \"best_genome\""));
 }
 
 TEST(RunFiles, GenomeFileRoundTripsAndChecksGenes) {
