@@ -60,6 +60,37 @@ TEST(EditorOptions, ParsesAndRejects) {
   EXPECT_FALSE(parseEditorOptions({"a", "b"}, error));
 }
 
+TEST(EditorOptions, ChecksValuesAndSizes) {
+  std::string error;
+  auto options = parseEditorOptions({"--size", "1024x768", "--autosave-seconds", "2.5", "--headless"}, error);
+  ASSERT_TRUE(options) << error;
+  EXPECT_EQ(options->width, 1024);
+  EXPECT_EQ(options->height, 768);
+  EXPECT_EQ(options->autosave_seconds, 2.5);
+  EXPECT_TRUE(options->headless);
+  EXPECT_FALSE(options->frames.has_value());
+  EXPECT_FALSE(parseEditorOptions({"--size", "100x100"}, error));
+  EXPECT_NE(error.find("--size"), std::string::npos) << error;
+  EXPECT_NE(error.find("320x240"), std::string::npos) << error;
+  EXPECT_FALSE(parseEditorOptions({"--size", "800by600"}, error));
+  EXPECT_FALSE(parseEditorOptions({"--autosave-seconds", "-1"}, error));
+  EXPECT_NE(error.find("--autosave-seconds"), std::string::npos) << error;
+  EXPECT_FALSE(parseEditorOptions({"--frames", "many"}, error));
+}
+
+TEST(EditorOptions, HelpComesFromTheParser) {
+  std::string error;
+  for (const char* flag : {"--help", "-h"}) {
+    auto options = parseEditorOptions({flag}, error);
+    ASSERT_TRUE(options) << error;
+    EXPECT_TRUE(options->show_help) << flag;
+  }
+  const std::string usage = editorUsage();
+  for (const char* text : {"gac-editor", "PATH", "--frames", "--script", "--screenshot", "--dump-state", "--frame-stats",
+                           "--size", "--headless", "--config-dir", "--autosave-seconds", "--help", "Exit codes"})
+    EXPECT_NE(usage.find(text), std::string::npos) << text << "\n" << usage;
+}
+
 TEST(ValidationView, ProblemsMapToTheirElements) {
   EXPECT_EQ(placeOfProblem("/structure/bodies/2/mass"), (ProblemPlace{ProblemSubject::Body, 2}));
   EXPECT_EQ(placeOfProblem("/structure/hinges/0"), (ProblemPlace{ProblemSubject::Hinge, 0}));
