@@ -23,11 +23,11 @@ frames 45
 screenshot $WORK/run.png
 SCRIPT
 expect_success "$WORK/cmaes.gac.json" --script "$WORK/run.txt" --dump-state "$WORK/dump.json"
-expect_json "$WORK/dump.json" '.optimiser == "cmaes" and .sigma > 0 and .sigma < 1'
-expect_json "$WORK/dump.json" '.generation >= 3 and .population_size == 4 and .evaluations == 4 * .generation'
-expect_json "$WORK/dump.json" '.evolution_state == "paused" and (.best_fitness | type) == "number"'
+expect_true "$WORK/dump.json" '.optimiser == "cmaes" and .sigma > 0 and .sigma < 1'
+expect_true "$WORK/dump.json" '.generation >= 3 and .population_size == 4 and .evaluations == 4 * .generation'
+expect_true "$WORK/dump.json" '.evolution_state == "paused" and (.best_fitness | type) == "number"'
 # The run directory is gac evolve's, with CMA-ES's state and the sigma column.
-run="$(json "$WORK/dump.json" .run_directory)"
+run="$(json_value "$WORK/dump.json" .run_directory)"
 grep -q '"optimiser": "cmaes"' "$run/generation" || fail "the run's generation file holds no CMA-ES state"
 head -1 "$run/log.csv" | grep -q ',sigma,restart$' || fail "log.csv has no sigma column"
 echo "ok"

@@ -14,20 +14,20 @@ run_editor "$WORK/tiny.gac.json" --script "$WORK/pause.txt" --dump-state "$WORK/
 [ "$EXIT_CODE" -eq 3 ] || { [ "$EXIT_CODE" -eq 5 ] && grep -q "xvfb-run: error: problem while cleaning up" "$WORK/stderr.txt"; } ||
   fail "waiting while paused gave exit code $EXIT_CODE, expected 3"
 grep -q "pause.txt:7: wait_until generation 1000: timed out after 3 s" "$WORK/stderr.txt" || fail "the timeout does not say so"
-expect_json "$WORK/paused.json" '.evolution_state == "paused" and .evolution_running'
-paused_at="$(json "$WORK/paused.json" .generation)"
-expect_json "$WORK/paused.json" "(.best_fitness_history | length) == $paused_at"
+expect_true "$WORK/paused.json" '.evolution_state == "paused" and .evolution_running'
+paused_at="$(json_value "$WORK/paused.json" .generation)"
+expect_true "$WORK/paused.json" "(.best_fitness_history | length) == $paused_at"
 
 # Resumed: later generations come.
 printf '%s\nclick Pause\nframes 20\nclick Resume\nwait_until generation 4 timeout 60\n' "$start" >"$WORK/resume.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/resume.txt" --dump-state "$WORK/resumed.json"
-expect_json "$WORK/resumed.json" '.evolution_state == "running" and .generation >= 4'
+expect_true "$WORK/resumed.json" '.evolution_state == "running" and .generation >= 4'
 
 # Stopped: the run ends after its generation in progress; Start is possible again.
 printf '%s\nclick Stop\nframes 90\n' "$start" >"$WORK/stop.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/stop.txt" --dump-state "$WORK/stopped.json" --screenshot "$WORK/stopped.png"
-expect_json "$WORK/stopped.json" '.evolution_state == "finished" and (.evolution_running | not)'
-expect_json "$WORK/stopped.json" '.generation >= 1 and (.best_fitness | type) == "number"'
+expect_true "$WORK/stopped.json" '.evolution_state == "finished" and (.evolution_running | not)'
+expect_true "$WORK/stopped.json" '.generation >= 1 and (.best_fitness | type) == "number"'
 # Stopped, the best individual's animation still plays.
-expect_json "$WORK/stopped.json" '(.shown_bodies | length) == 2'
+expect_true "$WORK/stopped.json" '(.shown_bodies | length) == 2'
 echo "ok"

@@ -11,17 +11,14 @@ tiny_sample() {
       | .evolution.ga.selection_rate = 0.2 | .evolution.ga.threads = 0' "$SOURCE_DIR/samples/1dof/1dof.gac.json" >"$1"
 }
 
-# json DUMP FILTER: a jq filter over a --dump-state file, raw output.
-json() {
-  jq -r "$2" "$1"
-}
-
-# expect_json DUMP FILTER: the filter must yield true.
-expect_json() {
-  [ "$(jq -r "$2" "$1")" = "true" ] || fail "$2 is not true in $1: $(jq -c "$2" "$1" 2>&1 | head -c 300)"
-}
-
 # differing_pixels A B X0 Y0 X1 Y1: how many pixels of that region differ between two PNGs.
 differing_pixels() {
   "$PNG_DIFF" "$@" || fail "png_diff $* failed"
+}
+
+# paused_on_genes_lines: script lines that start an evolution, wait for generation 1, pause
+# it and open the Genes tab.
+paused_on_genes_lines() {
+  printf '%s\n' "click Evolution" "click Start evolution" "click_at 1050 78" "wait_until generation 1 timeout 60" \
+    "click Pause" "click Genes" "frames 2"
 }

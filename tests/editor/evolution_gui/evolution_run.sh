@@ -4,15 +4,11 @@
 # from reaching the good-solution value (best fitness is near 0.077 here, the default stop is
 # 0.05) while a slow build (ASan) draws the frames that follow.
 source "$(dirname "$0")/evolution_lib.sh"
-cat >"$WORK/build.txt" <<SCRIPT
-click Add box
-click Add sphere
-click Box1
-ctrl+click Sphere1
-click Add hinge
+{ two_body_hinge_lines; cat <<SCRIPT
 click Final pose
 frames 1
 SCRIPT
+} >"$WORK/build.txt"
 expect_success --script "$WORK/build.txt" --dump-state "$WORK/built.json"
 read -r sx sy <<<"$(body_screen "$WORK/built.json" Sphere1)"
 { cat "$WORK/build.txt"; cat <<SCRIPT
@@ -36,16 +32,16 @@ screenshot $WORK/later.png
 SCRIPT
 } >"$WORK/evolve.txt"
 expect_success --script "$WORK/evolve.txt" --dump-state "$WORK/dump.json"
-expect_dump "$WORK/dump.json" position_goal_count 1
-expect_json "$WORK/dump.json" '.generation >= 2'
-expect_json "$WORK/dump.json" '(.best_fitness | type) == "number"'
-expect_json "$WORK/dump.json" '.evolution_running and .evolution_state == "paused"'
+expect_json "$WORK/dump.json" .position_goal_count 1
+expect_true "$WORK/dump.json" '.generation >= 2'
+expect_true "$WORK/dump.json" '(.best_fitness | type) == "number"'
+expect_true "$WORK/dump.json" '.evolution_running and .evolution_state == "paused"'
 # The Settings tab's edit reached the document and the run.
-expect_json "$WORK/dump.json" '.settings_population == 8 and .population_size == 8'
-expect_json "$WORK/dump.json" '(.best_genome | length) == 3 and .shown_genome == .best_genome'
-expect_json "$WORK/dump.json" '(.best_fitness_history | length) == .generation'
+expect_true "$WORK/dump.json" '.settings_population == 8 and .population_size == 8'
+expect_true "$WORK/dump.json" '(.best_genome | length) == 3 and .shown_genome == .best_genome'
+expect_true "$WORK/dump.json" '(.best_fitness_history | length) == .generation'
 # The viewport plays the best individual's 5-s animation: both bodies have a place in it.
-expect_json "$WORK/dump.json" '(.shown_bodies | length) == 2 and .playback_duration > 4.9'
+expect_true "$WORK/dump.json" '(.shown_bodies | length) == 2 and .playback_duration > 4.9'
 # The plots have points: the best fitness line is green, the mean line blue.
 probe "$WORK/later.png" 840 512 1258 576 --colour 102 209 128 40 0.002
 probe "$WORK/later.png" 840 582 1258 645 --colour 92 153 242 40 0.002

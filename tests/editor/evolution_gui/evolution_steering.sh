@@ -3,35 +3,22 @@
 # generations, a clicked population row is played.
 source "$(dirname "$0")/evolution_lib.sh"
 tiny_sample "$WORK/tiny.gac.json"
-cat >"$WORK/inject.txt" <<SCRIPT
-click Evolution
-click Start evolution
-click_at 1050 78
-wait_until generation 1 timeout 60
-click Pause
-click Genes
-frames 2
+{ paused_on_genes_lines; cat <<SCRIPT
 click Gene 1
 frames 60
 click Inject into population
 frames 30
 screenshot $WORK/genes.png
 SCRIPT
+} >"$WORK/inject.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/inject.txt" --dump-state "$WORK/injected.json"
-expect_json "$WORK/injected.json" '.shown_individual == "tweaked" and .injected_count == 1'
+expect_true "$WORK/injected.json" '.shown_individual == "tweaked" and .injected_count == 1'
 # The slider was clicked in its middle: gene 1 is about half its range.
-expect_json "$WORK/injected.json" '.shown_genome[1] > 0.4 and .shown_genome[1] < 0.6'
-expect_json "$WORK/injected.json" '(.shown_fitness | type) == "number" and (.shown_bodies | length) == 2'
-expect_json "$WORK/injected.json" '.population_contains_shown and .evolution_state == "paused"'
+expect_true "$WORK/injected.json" '.shown_genome[1] > 0.4 and .shown_genome[1] < 0.6'
+expect_true "$WORK/injected.json" '(.shown_fitness | type) == "number" and (.shown_bodies | length) == 2'
+expect_true "$WORK/injected.json" '.population_contains_shown and .evolution_state == "paused"'
 
-cat >"$WORK/lock.txt" <<SCRIPT
-click Evolution
-click Start evolution
-click_at 1050 78
-wait_until generation 1 timeout 60
-click Pause
-click Genes
-frames 2
+{ paused_on_genes_lines; cat <<SCRIPT
 click Gene 0
 click Lock gene 0
 click Run
@@ -44,12 +31,13 @@ frames 2
 click Population row 3
 frames 60
 SCRIPT
+} >"$WORK/lock.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/lock.txt" --dump-state "$WORK/locked.json" --screenshot "$WORK/population.png"
-expect_json "$WORK/locked.json" '(.locked_genes | length) == 1 and .locked_genes[0].index == 0'
-expect_json "$WORK/locked.json" '.locked_genes[0].value > 0.4 and .locked_genes[0].value < 0.6'
+expect_true "$WORK/locked.json" '(.locked_genes | length) == 1 and .locked_genes[0].index == 0'
+expect_true "$WORK/locked.json" '.locked_genes[0].value > 0.4 and .locked_genes[0].value < 0.6'
 # Generations after the lock: the best individual carries the locked value.
-expect_json "$WORK/locked.json" '.generation >= 5 and .best_genome[0] == .locked_genes[0].value'
+expect_true "$WORK/locked.json" '.generation >= 5 and .best_genome[0] == .locked_genes[0].value'
 # Row 3 of the paused population plays, re-simulated to the fitness the run gave it.
-expect_json "$WORK/locked.json" '.shown_individual == "population_row" and .shown_row == 2'
-expect_json "$WORK/locked.json" '.population_contains_shown and .shown_fitness == .population_fitness[2]'
+expect_true "$WORK/locked.json" '.shown_individual == "population_row" and .shown_row == 2'
+expect_true "$WORK/locked.json" '.population_contains_shown and .shown_fitness == .population_fitness[2]'
 echo "ok"

@@ -8,15 +8,7 @@ RUN="$WORK/run"
 OUT="$WORK/exports"
 CONFIG="$WORK/config"
 mkdir -p "$OUT"
-{ start_run_lines "$RUN"; cat <<SCRIPT
-click Stop
-wait_until stopped timeout 60
-frames 2
-click Use shown individual
-frames 2
-save $WORK/kept.gac.json
-click Export animation...
-frames 2
+{ start_run_lines "$RUN"; kept_animation_lines "$WORK/kept.gac.json"; cat <<SCRIPT
 type $OUT/walk.glb
 frames 1
 click Export
@@ -63,8 +55,8 @@ frames 60
 SCRIPT
 } >"$WORK/export.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/export.txt" --config-dir "$CONFIG" --dump-state "$WORK/dump.json"
-expect_json "$WORK/dump.json" '.error_message == ""'
-expect_json "$WORK/dump.json" ".export_running == false and .export_folder == \"$OUT\""
+expect_true "$WORK/dump.json" '.error_message == ""'
+expect_true "$WORK/dump.json" ".export_running == false and .export_folder == \"$OUT\""
 
 # GLB by its extension: the binary glTF with a node per body of the 1dof sample.
 [ "$(head -c 4 "$OUT/walk.glb")" = glTF ] || fail "walk.glb is not a GLB"
@@ -86,6 +78,6 @@ fi
 # dialog in the same folder.
 printf 'frames 5\nclick Run\nframes 2\nclick Export animation...\nframes 2\n' >"$WORK/reopen.txt"
 expect_success "$WORK/kept.gac.json" --script "$WORK/reopen.txt" --config-dir "$CONFIG" --dump-state "$WORK/reopened.json"
-expect_json "$WORK/reopened.json" ".export_folder == \"$OUT\" and .file_dialog_directory == \"$OUT\""
-expect_json "$WORK/reopened.json" '.file_dialog_file_name == "animation.trajectory.json"'
+expect_true "$WORK/reopened.json" ".export_folder == \"$OUT\" and .file_dialog_directory == \"$OUT\""
+expect_true "$WORK/reopened.json" '.file_dialog_file_name == "animation.trajectory.json"'
 echo "ok"

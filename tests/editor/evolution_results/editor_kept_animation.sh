@@ -4,15 +4,7 @@
 source "$(dirname "$0")/results_lib.sh"
 tiny_sample "$WORK/tiny.gac.json"
 RUN="$WORK/run"
-{ start_run_lines "$RUN"; cat <<SCRIPT
-click Stop
-wait_until stopped timeout 60
-frames 2
-click Use shown individual
-frames 2
-save $WORK/kept.gac.json
-click Export animation...
-frames 2
+{ start_run_lines "$RUN"; kept_animation_lines "$WORK/kept.gac.json"; cat <<SCRIPT
 type $WORK/animation.json
 frames 1
 click Export
@@ -21,8 +13,8 @@ screenshot $WORK/kept.png
 SCRIPT
 } >"$WORK/keep.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/keep.txt" --dump-state "$WORK/kept_dump.json"
-expect_json "$WORK/kept_dump.json" '(.animation_genome | length) == 3 and .animation_genome == .shown_genome'
-expect_json "$WORK/kept_dump.json" '.dirty == false'
+expect_true "$WORK/kept_dump.json" '(.animation_genome | length) == 3 and .animation_genome == .shown_genome'
+expect_true "$WORK/kept_dump.json" '.dirty == false'
 same_numbers "$WORK/kept.gac.json" .evolution.animation_genome "$WORK/kept_dump.json" .shown_genome ||
   fail "the saved document does not keep the shown genome"
 # The exported trajectory is what `gac simulate --genome` of the kept genome writes, bit for bit.
@@ -34,8 +26,8 @@ cmp -s "$WORK/animation.json" "$WORK/simulated.json" || fail "the exported anima
 
 # Reopened, the document plays its kept animation.
 expect_success "$WORK/kept.gac.json" --frames 40 --dump-state "$WORK/reopened.json" --screenshot "$WORK/reopened.png"
-expect_json "$WORK/reopened.json" '.shown_individual == "loaded" and .shown_genome == .animation_genome'
-expect_json "$WORK/reopened.json" '.playback_duration > 4.9 and .playback_time > 0 and (.shown_bodies | length) == 2'
-expect_json "$WORK/reopened.json" '.evolution_state == "not_started"'
+expect_true "$WORK/reopened.json" '.shown_individual == "loaded" and .shown_genome == .animation_genome'
+expect_true "$WORK/reopened.json" '.playback_duration > 4.9 and .playback_time > 0 and (.shown_bodies | length) == 2'
+expect_true "$WORK/reopened.json" '.evolution_state == "not_started"'
 
 echo "ok"

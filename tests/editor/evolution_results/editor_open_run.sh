@@ -26,18 +26,18 @@ wait_until generation 3 timeout 60
 SCRIPT
 } >"$WORK/continue.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/open.txt" --dump-state "$WORK/opened.json"
-expect_json "$WORK/opened.json" '.shown_individual == "loaded" and .playback_duration > 4.9'
+expect_true "$WORK/opened.json" '.shown_individual == "loaded" and .playback_duration > 4.9'
 same_numbers "$WORK/opened.json" .shown_genome "$RUN/best.genome.json" .genome ||
   fail "Open run... does not play the run's best genome"
-expect_json "$WORK/opened.json" ".run_directory == \"$RUN\""
+expect_true "$WORK/opened.json" ".run_directory == \"$RUN\""
 expect_success "$WORK/tiny.gac.json" --script "$WORK/continue.txt" --dump-state "$WORK/continued.json"
-expect_json "$WORK/continued.json" '.generation >= 3 and .run_directory == "'"$RUN"'"'
+expect_true "$WORK/continued.json" '.generation >= 3 and .run_directory == "'"$RUN"'"'
 [ "$(jq -r .generations "$RUN/summary.json")" -ge 3 ] || fail "the continued run did not write its generations"
 expect_gac replay "$RUN"
 
 # Another character's run is not played on this one.
 jq '.structure.bodies[1].mass = 2' "$WORK/tiny.gac.json" >"$WORK/other.gac.json"
 expect_success "$WORK/other.gac.json" --script "$WORK/open.txt" --dump-state "$WORK/refused.json" --screenshot "$WORK/refused.png"
-expect_json "$WORK/refused.json" '.shown_individual != "loaded"'
-expect_json "$WORK/refused.json" '.error_message | contains("was evolved from another character or task")'
+expect_true "$WORK/refused.json" '.shown_individual != "loaded"'
+expect_true "$WORK/refused.json" '.error_message | contains("was evolved from another character or task")'
 echo "ok"

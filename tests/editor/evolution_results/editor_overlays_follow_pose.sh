@@ -16,7 +16,7 @@ frames 4
 screenshot $WORK/held.png
 SCRIPT
 expect_success "$WORK/floating.gac.json" --script "$WORK/hold.txt" --dump-state "$WORK/held.json"
-expect_json "$WORK/held.json" '.shown_individual == "loaded" and (.playback_time - 3 | fabs) < 0.01'
+expect_true "$WORK/held.json" '.shown_individual == "loaded" and (.playback_time - 3 | fabs) < 0.01'
 # Expected screen positions of the COM (mass-weighted, close enough on screen for bodies this
 # near each other): at the shown bodies, and at the document's.
 com() { # DUMP LIST: "X Y" of the masses (rear 1, front 0.5) weighted over LIST's screen positions

@@ -10,13 +10,13 @@ screenshot $WORK/stopped.png
 SCRIPT
 } >"$WORK/evolve.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/evolve.txt" --dump-state "$WORK/dump.json"
-expect_json "$WORK/dump.json" '.generation >= 2'
+expect_true "$WORK/dump.json" '.generation >= 2'
 for file in project.gac.json generation log.csv best.genome.json summary.json; do
   [ -s "$RUN/$file" ] || fail "the editor's run directory has no $file"
 done
 # The files describe the last generation the editor saw (or the one it finished on exit).
 generations="$(jq -r .generations "$RUN/summary.json")"
-[ "$generations" -ge "$(json "$WORK/dump.json" .generation)" ] || fail "summary.json is behind the editor"
+[ "$generations" -ge "$(json_value "$WORK/dump.json" .generation)" ] || fail "summary.json is behind the editor"
 [ "$(jq -r .interrupted "$RUN/summary.json")" = "true" ] || fail "a stopped run is not marked interrupted"
 [ "$(($(wc -l <"$RUN/log.csv") - 1))" -eq "$generations" ] || fail "log.csv has not one line per generation"
 expect_gac replay "$RUN" --json

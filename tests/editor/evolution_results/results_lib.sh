@@ -32,3 +32,10 @@ click Start evolution
 wait_until generation 2 timeout 60
 SCRIPT
 }
+
+# kept_animation_lines KEPT: script lines that stop the run, keep the shown individual in
+# the document, save it as KEPT and open Export animation....
+kept_animation_lines() {
+  printf '%s\n' "click Stop" "wait_until stopped timeout 60" "frames 2" "click Use shown individual" "frames 2" \
+    "save $1" "click Export animation..." "frames 2"
+}

@@ -1,21 +1,17 @@
 # Builds a box and a sphere joined by a hinge, by clicking the toolbar and outliner.
 source "$(dirname "$0")/lib.sh"
-cat >"$WORK/script.txt" <<SCRIPT
-click Add box
-click Add sphere
-click Box1
-ctrl+click Sphere1
-click Add hinge
+{ two_body_hinge_lines; cat <<SCRIPT
 click Sphere1
 frames 2
 SCRIPT
+} >"$WORK/script.txt"
 expect_success --script "$WORK/script.txt" --screenshot "$WORK/shot.png" --dump-state "$WORK/dump.json"
-expect_dump "$WORK/dump.json" body_count 2
-expect_dump "$WORK/dump.json" joint_count 1
-expect_dump "$WORK/dump.json" hinge_count 1
-expect_dump "$WORK/dump.json" selected_kind '"bodies"'
-grep -q '"body0": "Box1"' "$WORK/dump.json" || fail "the hinge does not start at Box1"
-grep -q '"body1": "Sphere1"' "$WORK/dump.json" || fail "the hinge does not end at Sphere1"
+expect_json "$WORK/dump.json" .body_count 2
+expect_json "$WORK/dump.json" .joint_count 1
+expect_json "$WORK/dump.json" .hinge_count 1
+expect_json "$WORK/dump.json" .selected_kind bodies
+expect_json "$WORK/dump.json" '.hinges[0].body0' Box1
+expect_json "$WORK/dump.json" '.hinges[0].body1' Sphere1
 # The viewport is drawn, the blue box and the orange sphere where the dump says they are.
 probe "$WORK/shot.png" 260 110 900 530 --not-blank
 read -r bx by <<<"$(body_screen "$WORK/dump.json" Box1)"

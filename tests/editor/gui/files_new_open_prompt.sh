@@ -1,11 +1,7 @@
 # New and Open over a modified document ask first too; Save on an untitled document
 # goes through Save As and then carries on with what was asked (here: quitting).
 source "$(dirname "$0")/lib.sh"
-ORIGINAL="$REPO/samples/1dof/1dof.gac.json"
-OTHER="$REPO/samples/3dof/3dof.gac.json"
-BODIES="$(jq '.structure.bodies | length' "$ORIGINAL")"
-DOC="$WORK/doc.gac.json"
-cp "$ORIGINAL" "$DOC"
+sample_documents
 
 # Ctrl+N: Cancel keeps the document, Discard replaces it by an empty one.
 printf 'click Add box\nkey ctrl+n\nclick Cancel\nframes 1\n' >"$WORK/new_cancel.txt"

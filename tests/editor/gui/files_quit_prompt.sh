@@ -2,9 +2,7 @@
 # writes the file and quits, Discard quits leaving the file as it was, Cancel keeps
 # editing. A document without changes quits at once.
 source "$(dirname "$0")/lib.sh"
-ORIGINAL="$REPO/samples/1dof/1dof.gac.json"
-BODIES="$(jq '.structure.bodies | length' "$ORIGINAL")"
-DOC="$WORK/doc.gac.json"
+sample_documents
 bodies_on_disk() { jq '.structure.bodies | length' "$DOC"; }
 
 # Save: the file gets the new box, the editor quits.

@@ -1,11 +1,7 @@
 # Save As onto an existing file asks "Replace?": Cancel goes back to the dialog and
 # leaves the file alone, Replace writes it and the document becomes that file.
 source "$(dirname "$0")/lib.sh"
-ORIGINAL="$REPO/samples/1dof/1dof.gac.json"
-OTHER="$REPO/samples/3dof/3dof.gac.json"
-BODIES="$(jq '.structure.bodies | length' "$ORIGINAL")"
-DOC="$WORK/doc.gac.json"
-cp "$ORIGINAL" "$DOC"
+sample_documents
 cp "$OTHER" "$WORK/existing.gac.json"
 cat >"$WORK/replace.txt" <<SCRIPT
 click Add box

@@ -12,9 +12,9 @@ key enter'
 # Half-extents y 1.3 typed into the inspector: the bottom stays on the ground.
 printf 'click Add box\n%s\nframes 2\n' "$resize_y" >"$WORK/field.txt"
 expect_success --script "$WORK/field.txt" --screenshot "$WORK/field.png" --dump-state "$WORK/field.json"
-[ "$(body_field "$WORK/field.json" Box1 half_extents)" = "[0.5, 1.3, 0.5]" ] || fail "the half-extents are not (0.5, 1.3, 0.5)"
-[ "$(body_field "$WORK/field.json" Box1 position)" = "[0, 1.3, 0]" ] || fail "the resized box did not keep its bottom on the ground"
-expect_dump "$WORK/field.json" problem_count 0
+[ "$(body_field "$WORK/field.json" Box1 half_extents)" = "[0.5,1.3,0.5]" ] || fail "the half-extents are not (0.5, 1.3, 0.5)"
+[ "$(body_field "$WORK/field.json" Box1 position)" = "[0,1.3,0]" ] || fail "the resized box did not keep its bottom on the ground"
+expect_json "$WORK/field.json" .problem_count 0
 # The status bar says Valid (green), with no warning colour.
 probe "$WORK/field.png" 0 694 60 718 --colour 115 217 128 60 0.02
 probe "$WORK/field.png" 0 694 600 718 --absent 242 204 89 12
@@ -28,16 +28,16 @@ printf 'click Add box\nkey r\nframes 2\ndrag %d %d %d %d\nframes 2\n' "$hx" "$((
 expect_success --script "$WORK/gizmo.txt" --screenshot "$WORK/gizmo.png" --dump-state "$WORK/gizmo.json"
 jq -e '.bodies[0] | .half_extents[1] > 0.9 and ((.position[1] - .half_extents[1]) | fabs) < 1e-9' "$WORK/gizmo.json" >/dev/null ||
   fail "the gizmo resize did not keep the box on the ground: $(jq -c '.bodies[0] | [.position, .half_extents]' "$WORK/gizmo.json")"
-expect_dump "$WORK/gizmo.json" problem_count 0
+expect_json "$WORK/gizmo.json" .problem_count 0
 
 # About the centre: the box reaches 0.8 into the ground. A sphere added next lands on the
 # ground beside it, clear of it. The document is saved for gac validate.
 printf 'click Add box\nclick Resize about the centre\n%s\nclick Add sphere\nclick Box1\nframes 2\nsave %s\n' \
   "$resize_y" "$WORK/sunk.gac.json" >"$WORK/centre.txt"
 expect_success --script "$WORK/centre.txt" --screenshot "$WORK/centre.png" --dump-state "$WORK/centre.json"
-[ "$(body_field "$WORK/centre.json" Box1 position)" = "[0, 0.5, 0]" ] || fail "resizing about the centre moved the box"
-[ "$(body_field "$WORK/centre.json" Sphere1 position)" = "[1.2, 0.5, 0]" ] || fail "the sphere is not on the ground beside the box"
-expect_dump "$WORK/centre.json" problem_count 1
+[ "$(body_field "$WORK/centre.json" Box1 position)" = "[0,0.5,0]" ] || fail "resizing about the centre moved the box"
+[ "$(body_field "$WORK/centre.json" Sphere1 position)" = "[1.2,0.5,0]" ] || fail "the sphere is not on the ground beside the box"
+expect_json "$WORK/centre.json" .problem_count 1
 jq -e '.problems[0] | startswith("/structure/bodies/0/position: warning: body \"Box1\" starts 0.8 inside the ground")' \
   "$WORK/centre.json" >/dev/null || fail "no warning about the box in the ground: $(jq -c .problems "$WORK/centre.json")"
 # On the body: the red mark over the box and its red footprint on the ground.

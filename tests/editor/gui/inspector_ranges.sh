@@ -17,12 +17,7 @@ expect_json "$WORK/ranges.json" '.problem_count' 0
 
 # A hinge with its low limit above the high one: a problem. Every inspector field stays
 # where it was, the problem appears in the box (red text), the fields concerned turn red.
-build='click Add box
-click Add sphere
-click Box1
-ctrl+click Sphere1
-click Add hinge
-frames 2'
+build="$(two_body_hinge_lines; echo "frames 2")"
 printf '%s\n' "$build" >"$WORK/valid.txt"
 expect_success --script "$WORK/valid.txt" --screenshot "$WORK/valid.png" --dump-state "$WORK/valid.json"
 { echo "$build"; type_into "Low limit (deg)" 120; echo "frames 2"; } >"$WORK/invalid.txt"

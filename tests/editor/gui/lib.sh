@@ -41,28 +41,15 @@ expect_success() {
   [ "$EXIT_CODE" -eq 0 ] || fail "gac-editor $* exited with $EXIT_CODE"
 }
 
-# dump_value DUMP KEY: the value of a top-level key of a --dump-state file (one line).
-dump_value() {
-  grep -m1 "^  \"$2\": " "$1" | sed -e "s/^  \"$2\": //" -e 's/,$//'
-}
-
-# expect_dump DUMP KEY VALUE
-expect_dump() {
-  local actual
-  actual="$(dump_value "$1" "$2")"
-  [ "$actual" = "$3" ] || fail "$2 is '$actual' in $1, expected '$3'"
-}
-
-# body_field DUMP BODY FIELD: a field of the named body in the dump's "bodies" list.
+# body_field DUMP BODY FIELD: a field of the named body in the dump's "bodies" list, as
+# compact JSON ("[0,0.5,0]").
 body_field() {
-  awk -v body="\"name\": \"$2\"" -v field="\"$3\": " '
-    index($0, body) { found = 1 }
-    found && index($0, field) { sub(/^ *"[a-z_]+": /, ""); sub(/,$/, ""); print; exit }' "$1"
+  jq -c --arg body "$2" --arg field "$3" '.bodies[] | select(.name == $body) | .[$field]' "$1"
 }
 
 # body_screen DUMP BODY: "X Y" of the body's centre in the window, whole pixels.
 body_screen() {
-  body_field "$1" "$2" screen | tr -d '[],' | awk '{ printf "%d %d\n", $1, $2 }'
+  jq -r --arg body "$2" '.bodies[] | select(.name == $body) | .screen | "\(.[0] | floor) \(.[1] | floor)"' "$1"
 }
 
 # probe PNG X0 Y0 X1 Y1 CHECKS...: png_probe, failing the test with its message.
@@ -78,9 +65,30 @@ json_value() {
   jq -r "$2" "$1"
 }
 
-# expect_json FILE JQ_FILTER VALUE
+# expect_json FILE JQ_FILTER VALUE: the filter yields VALUE.
 expect_json() {
   local actual
   actual="$(json_value "$1" "$2")"
   [ "$actual" = "$3" ] || fail "$2 is '$actual' in $1, expected '$3'"
+}
+
+# expect_true FILE JQ_FILTER: the filter yields true.
+expect_true() {
+  [ "$(jq -r "$2" "$1")" = "true" ] || fail "$2 is not true in $1: $(jq -c "$2" "$1" 2>&1 | head -c 300)"
+}
+
+# two_body_hinge_lines: script lines that build a box and a sphere joined by a hinge (the
+# start of most scripts).
+two_body_hinge_lines() {
+  printf '%s\n' "click Add box" "click Add sphere" "click Box1" "ctrl+click Sphere1" "click Add hinge"
+}
+
+# sample_documents: ORIGINAL (the 1dof sample), OTHER (the 3dof sample), BODIES (the
+# original's body count) and DOC, a copy of the original in $WORK to open and change.
+sample_documents() {
+  ORIGINAL="$REPO/samples/1dof/1dof.gac.json"
+  OTHER="$REPO/samples/3dof/3dof.gac.json"
+  BODIES="$(jq '.structure.bodies | length' "$ORIGINAL")"
+  DOC="$WORK/doc.gac.json"
+  cp "$ORIGINAL" "$DOC"
 }
