@@ -124,7 +124,6 @@ void BulletWorld::build() {
   steps = 0;
   max_limit_violation = 0.0;
   ragdoll = false;
-  debug_remainder = 0.0;
   lost_contacts = 0;
 
   hold_angles.assign(model.hinges.size(), 0.0);

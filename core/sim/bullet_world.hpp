@@ -73,7 +73,6 @@ struct BulletWorld {
   std::int64_t steps = 0;
   double max_limit_violation = 0.0;  // radians
   bool ragdoll = false;
-  double debug_remainder = 0.0;      // seconds not yet stepped by stepDebug
   int lost_contacts = 0;             // saved contacts the last build() found no manifold for
 
   // Scratch for frames, sized once per reset.

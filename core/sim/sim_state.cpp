@@ -13,8 +13,6 @@ namespace {
 
 // Contact points this close (length units) count as touching the ground.
 constexpr btScalar kGroundContactDistance = btScalar(0.005);
-// stepDebug never advances more than this per call (seconds), so a stall cannot snowball.
-constexpr double kMaxDebugAdvance = 1.0;
 
 }  // namespace
 
@@ -77,18 +75,6 @@ void SimState::setRagdoll(bool ragdoll) {
 }
 
 bool SimState::ragdoll() const { return world_->ragdoll; }
-
-int SimState::stepDebug(double seconds) {
-  const double h = model_.scene.physics_step;
-  world_->debug_remainder = std::min(world_->debug_remainder + std::max(seconds, 0.0), kMaxDebugAdvance);
-  int taken = 0;
-  while (world_->debug_remainder >= h * (1.0 - 1e-9)) {
-    step();
-    world_->debug_remainder -= h;
-    ++taken;
-  }
-  return taken;
-}
 
 void SimState::fillFrame(SimFrame& frame) const {
   frame.resize(model_);

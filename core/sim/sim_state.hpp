@@ -54,9 +54,6 @@ class SimState {
   /// true: every motor off (the character goes limp); false: motors back on (velocity 0, or holding their hold angle).
   void setRagdoll(bool ragdoll);
   bool ragdoll() const;
-  /// Advances by `seconds` of real time in whole physics steps (the remainder carries over,
-  /// at most 1 s per call); returns the number of steps taken.
-  int stepDebug(double seconds);
 
   /// Writes the current state of every body and hinge into `frame` (sized on first use).
   void fillFrame(SimFrame& frame) const;

@@ -16,14 +16,17 @@ std::unique_ptr<StructureDebugSession> StructureDebugSession::start(const Projec
 }
 
 StructureDebugSession::StructureDebugSession(Project project, std::unique_ptr<sim::Model> model)
-    : project_(std::move(project)), model_(std::move(model)), sim_(std::make_unique<sim::SimState>(*model_)) {
+    : project_(std::move(project)),
+      model_(std::move(model)),
+      sim_(std::make_unique<sim::SimState>(*model_)),
+      real_time_(model_->scene.physics_step) {
   frame_.resize(*model_);
   velocities_.assign(model_->hinges.size(), 0.0);
   sim_->fillFrame(frame_);
 }
 
 void StructureDebugSession::advance(double seconds) {
-  sim_->stepDebug(seconds);
+  for (int steps = real_time_.advance(seconds); steps > 0; --steps) sim_->step();
   sim_->fillFrame(frame_);
 }
 
@@ -65,6 +68,7 @@ void StructureDebugSession::applyVelocity() {
 
 void StructureDebugSession::reset() {
   sim_->reset();
+  real_time_.reset();
   velocities_.assign(velocities_.size(), 0.0);
   sim_->fillFrame(frame_);
 }

@@ -11,6 +11,7 @@
 #include "core/sim/model.hpp"
 #include "core/sim/sim_frame.hpp"
 #include "core/sim/sim_state.hpp"
+#include "editor/debug/real_time_steps.hpp"
 #include "editor/viewport/render_list_builder.hpp"
 
 namespace gac::editor {
@@ -61,6 +62,7 @@ class StructureDebugSession {
   Project project_;
   std::unique_ptr<sim::Model> model_;  // the world refers to it: it lives as long as the session
   std::unique_ptr<sim::SimState> sim_;
+  RealTimeSteps real_time_;            // the editor's frames as whole physics steps
   sim::SimFrame frame_;
   std::vector<double> velocities_;     // target per hinge (rad/s)
   int current_joint_ = 0;

@@ -91,16 +91,20 @@ TEST(Hinge, DebugRagdollSwitchesMotorsOffAndBackOn) {
   const auto model = compile(test::twoBodyHinge());
   ASSERT_TRUE(model.ok());
   SimState state(model.value());
+  auto stepFor = [&](double seconds) {
+    for (int i = 0; i < static_cast<int>(std::lround(seconds / model.value().scene.physics_step)); ++i) state.step();
+  };
   state.setMotorVelocity(0, 1.0);
-  EXPECT_EQ(state.stepDebug(0.25), 60);
+  stepFor(0.25);
+  EXPECT_EQ(state.stepCount(), 60);
   EXPECT_NEAR(state.jointVelocity(0), 1.0, 1e-3);
   state.setRagdoll(true);
   EXPECT_TRUE(state.ragdoll());
   state.setMotorTarget(0, -1.0);  // ignored: no motor
-  state.stepDebug(0.25);
+  stepFor(0.25);
   EXPECT_GT(state.jointVelocity(0), 0.5);  // no gravity, no motor: it keeps turning the same way
   state.setRagdoll(false);  // motors back on, holding still
-  state.stepDebug(0.1);
+  stepFor(0.1);
   EXPECT_NEAR(state.jointVelocity(0), 0.0, 1e-3);
   state.reset();
   EXPECT_EQ(state.jointAngle(0), 0.0);
