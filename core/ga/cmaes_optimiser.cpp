@@ -5,8 +5,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/ga/settings_hash.hpp"
-#include "core/util/hashing.hpp"
 #include "core/ga/settings_validation.hpp"
 
 namespace gac::ga {
@@ -38,30 +36,14 @@ void CmaesOptimiser::initialise() {
 }
 
 Diagnostics CmaesOptimiser::loadGeneration(const GenerationSnapshot& snapshot) {
-  Diagnostics diagnostics;
   const std::size_t dimension = problem_.dimension();
-  if (!snapshot.cmaes) {
-    diagnostics.error({}, "the generation was made by the GA, not CMA-ES (evolution.optimiser must match the run)");
-    return diagnostics;
-  }
-  if (snapshot.dimension != dimension)
-    diagnostics.error({}, "the generation has genomes of " + std::to_string(snapshot.dimension) +
-                              " genes but the problem needs " + std::to_string(dimension));
-  if (snapshot.population.individuals.empty()) diagnostics.error({}, "the generation holds no individual");
-  if (snapshot.population.generation < 1)
-    diagnostics.error({}, "the generation number must be at least 1, got " +
-                              std::to_string(snapshot.population.generation));
-  for (const LockedGene& lock : snapshot.locked_genes)
-    if (lock.index >= dimension || !(lock.value >= 0.0 && lock.value <= 1.0))
-      diagnostics.error({}, "locked gene " + std::to_string(lock.index) + " is out of range");
+  Diagnostics diagnostics = checkResumable(snapshot, OptimiserKind::Cmaes, dimension);
   if (diagnostics.hasErrors()) return diagnostics;
   Cmaes restored(dimension, settings_.cmaes, snapshot.seed);
   diagnostics.append(restored.restore(*snapshot.cmaes));
   if (diagnostics.hasErrors()) return diagnostics;
 
-  if (snapshot.settings_hash != settingsHash(settings_))
-    diagnostics.warning({}, "the generation was made with other settings (hash " + toHex(snapshot.settings_hash) +
-                                ", now " + toHex(settingsHash(settings_)) + "); continuing with the new ones");
+  warnOfOtherSettings(snapshot, settings_, diagnostics);
   search_ = std::move(restored);
   population_ = snapshot.population;
   sortBestFirst(population_);
@@ -69,8 +51,7 @@ Diagnostics CmaesOptimiser::loadGeneration(const GenerationSnapshot& snapshot) {
   evaluations_ = snapshot.evaluations;
   seconds_before_ = snapshot.seconds;
   started_ = std::chrono::steady_clock::now();
-  locked_genes_.clear();
-  for (const LockedGene& lock : snapshot.locked_genes) locked_genes_[lock.index] = lock.value;
+  locked_genes_ = lockedGeneMap(snapshot.locked_genes);
   injected_.clear();
   stats_ = GenerationStats{};
   fillStats(search_.state().restart, search_.state().sigma);
@@ -187,11 +168,7 @@ void CmaesOptimiser::lockGene(std::size_t index, double value) {
   locked_genes_[index] = std::isnan(value) ? 0.0 : std::clamp(value, 0.0, 1.0);
 }
 
-std::vector<LockedGene> CmaesOptimiser::lockedGenes() const {
-  std::vector<LockedGene> locks;
-  for (const auto& [index, value] : locked_genes_) locks.push_back({index, value});
-  return locks;
-}
+std::vector<LockedGene> CmaesOptimiser::lockedGenes() const { return lockedGeneList(locked_genes_); }
 
 Diagnostics CmaesOptimiser::updateSettings(const GaSettings& settings) {
   Diagnostics diagnostics = validateGaSettings(settings);
@@ -209,15 +186,7 @@ Diagnostics CmaesOptimiser::updateSettings(const GaSettings& settings) {
 }
 
 GenerationSnapshot CmaesOptimiser::snapshot() const {
-  GenerationSnapshot snapshot;
-  snapshot.dimension = problem_.dimension();
-  snapshot.population = population_;
-  snapshot.seed = seed_;
-  snapshot.settings_hash = settingsHash(settings_);
-  snapshot.evaluations = evaluations_;
-  snapshot.seconds = stats_.seconds;
-  snapshot.locked_genes = lockedGenes();
-  snapshot.term_names = problem_.termNames();
+  GenerationSnapshot snapshot = makeSnapshot(problem_, settings_, seed_, population_, evaluations_, stats_.seconds, locked_genes_);
   snapshot.cmaes = search_.state();
   return snapshot;
 }

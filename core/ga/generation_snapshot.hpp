@@ -5,12 +5,16 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/ga/cmaes_state.hpp"
 #include "core/ga/population.hpp"
+#include "core/ga/problem.hpp"
+#include "core/model/evolution_settings.hpp"
+#include "core/util/diagnostics.hpp"
 
 namespace gac::ga {
 
@@ -32,5 +36,25 @@ struct GenerationSnapshot {
   std::optional<CmaesState> cmaes;       // set for a CMA-ES run (population = its latest sample)
   friend bool operator==(const GenerationSnapshot&, const GenerationSnapshot&) = default;
 };
+
+/// Locked genes by index (how the optimisers hold them) and as the snapshot's ascending list.
+using LockedGeneMap = std::map<std::size_t, double>;
+std::vector<LockedGene> lockedGeneList(const LockedGeneMap& locks);
+LockedGeneMap lockedGeneMap(const std::vector<LockedGene>& locks);
+
+/// The snapshot of a run at `population`, made with `settings` from master seed `seed`;
+/// the caller adds what only it has (CMA-ES' search state).
+GenerationSnapshot makeSnapshot(const Problem& problem, const GaSettings& settings, std::uint64_t seed,
+                                const Population& population, std::uint64_t evaluations, double seconds,
+                                const LockedGeneMap& locks);
+
+/// Errors for a snapshot that `optimiser` cannot resume from with a problem of `dimension`
+/// genes: the other optimiser's, other dimensions, no individual, a generation below 1,
+/// genomes outside [0,1], locked genes out of range.
+Diagnostics checkResumable(const GenerationSnapshot& snapshot, OptimiserKind optimiser, std::size_t dimension);
+
+/// A warning in `diagnostics` when the snapshot was made with other settings than
+/// `settings` (the run goes on with the new ones).
+void warnOfOtherSettings(const GenerationSnapshot& snapshot, const GaSettings& settings, Diagnostics& diagnostics);
 
 }  // namespace gac::ga

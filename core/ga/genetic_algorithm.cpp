@@ -6,12 +6,10 @@
 #include <string>
 
 #include "core/ga/breeding.hpp"
-#include "core/ga/settings_hash.hpp"
-#include "core/util/hashing.hpp"
 #include "core/ga/mutation_probability.hpp"
-#include "core/util/random.hpp"
 #include "core/ga/selection.hpp"
 #include "core/ga/settings_validation.hpp"
+#include "core/util/random.hpp"
 
 namespace gac::ga {
 
@@ -54,47 +52,16 @@ void GeneticAlgorithm::initialise() {
 }
 
 Diagnostics GeneticAlgorithm::loadGeneration(const GenerationSnapshot& snapshot) {
-  Diagnostics diagnostics;
-  const std::size_t dimension = problem_.dimension();
-  if (snapshot.cmaes) {
-    diagnostics.error({}, "the generation was made by CMA-ES, not the GA (evolution.optimiser must match the run)");
-    return diagnostics;
-  }
-  if (snapshot.dimension != dimension)
-    diagnostics.error({}, "the generation has genomes of " + std::to_string(snapshot.dimension) +
-                              " genes but the problem needs " + std::to_string(dimension));
-  if (snapshot.population.individuals.empty())
-    diagnostics.error({}, "the generation holds no individual");
-  if (snapshot.population.generation < 1)
-    diagnostics.error({}, "the generation number must be at least 1, got " +
-                              std::to_string(snapshot.population.generation));
-  for (std::size_t i = 0; i < snapshot.population.individuals.size(); ++i) {
-    const auto& genome = snapshot.population.individuals[i].genome;
-    const bool genes_valid = std::all_of(genome.begin(), genome.end(),
-                                         [](double g) { return g >= 0.0 && g <= 1.0; });
-    if (genome.size() != dimension || !genes_valid) {
-      diagnostics.error({}, "individual " + std::to_string(i) + " has a genome that is not " +
-                                std::to_string(dimension) + " genes in [0,1]");
-      break;
-    }
-  }
-  for (const LockedGene& lock : snapshot.locked_genes)
-    if (lock.index >= dimension || !(lock.value >= 0.0 && lock.value <= 1.0))
-      diagnostics.error({}, "locked gene " + std::to_string(lock.index) + " is out of range");
+  Diagnostics diagnostics = checkResumable(snapshot, OptimiserKind::Ga, problem_.dimension());
   if (diagnostics.hasErrors()) return diagnostics;
-
-  if (snapshot.settings_hash != settingsHash(settings_))
-    diagnostics.warning({}, "the generation was made with other GA settings (hash " +
-                                toHex(snapshot.settings_hash) + ", now " +
-                                toHex(settingsHash(settings_)) + "); continuing with the new ones");
+  warnOfOtherSettings(snapshot, settings_, diagnostics);
   population_ = snapshot.population;
   sortBestFirst(population_);
   seed_ = snapshot.seed;
   evaluations_ = snapshot.evaluations;
   seconds_before_ = snapshot.seconds;
   started_ = std::chrono::steady_clock::now();
-  locked_genes_.clear();
-  for (const LockedGene& lock : snapshot.locked_genes) locked_genes_[lock.index] = lock.value;
+  locked_genes_ = lockedGeneMap(snapshot.locked_genes);
   stats_ = GenerationStats{};
   stats_.generation = population_.generation;
   stats_.best = population_.best().result.fitness;
@@ -178,11 +145,7 @@ void GeneticAlgorithm::lockGene(std::size_t index, double value) {
 
 void GeneticAlgorithm::unlockGene(std::size_t index) { locked_genes_.erase(index); }
 
-std::vector<LockedGene> GeneticAlgorithm::lockedGenes() const {
-  std::vector<LockedGene> locks;
-  for (const auto& [index, value] : locked_genes_) locks.push_back({index, value});
-  return locks;
-}
+std::vector<LockedGene> GeneticAlgorithm::lockedGenes() const { return lockedGeneList(locked_genes_); }
 
 Diagnostics GeneticAlgorithm::updateSettings(const GaSettings& settings) {
   Diagnostics diagnostics = validateGaSettings(settings);
@@ -195,16 +158,7 @@ Diagnostics GeneticAlgorithm::updateSettings(const GaSettings& settings) {
 }
 
 GenerationSnapshot GeneticAlgorithm::snapshot() const {
-  GenerationSnapshot snapshot;
-  snapshot.dimension = problem_.dimension();
-  snapshot.population = population_;
-  snapshot.seed = seed_;
-  snapshot.settings_hash = settingsHash(settings_);
-  snapshot.evaluations = evaluations_;
-  snapshot.seconds = stats_.seconds;
-  snapshot.locked_genes = lockedGenes();
-  snapshot.term_names = problem_.termNames();
-  return snapshot;
+  return makeSnapshot(problem_, settings_, seed_, population_, evaluations_, stats_.seconds, locked_genes_);
 }
 
 std::vector<double> GeneticAlgorithm::randomGenome(int generation, std::size_t individual) const {

@@ -300,7 +300,7 @@ TEST(GeneticAlgorithm, LoadWarnsAboutOtherSettings) {
   const Diagnostics loaded = target.loadGeneration(source.snapshot());
   EXPECT_FALSE(loaded.hasErrors());
   ASSERT_EQ(loaded.items().size(), 1U);
-  EXPECT_NE(loaded.toString().find("other GA settings"), std::string::npos);
+  EXPECT_NE(loaded.toString().find("other settings"), std::string::npos);
   EXPECT_EQ(target.population(), source.population());
 }
 
