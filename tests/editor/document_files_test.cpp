@@ -11,26 +11,14 @@
 #include "editor/files/autosave.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/files/recent_files.hpp"
+#include "tests/temp_folder.hpp"
 
 namespace gac::editor {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh folder under the system temp directory, removed at the end of the test.
-class TempFolder {
- public:
-  TempFolder() : path_(fs::temp_directory_path() / ("gac-files-test-" + std::to_string(::getpid()) + "-" + name())) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  static std::string name() { return ::testing::UnitTest::GetInstance()->current_test_info()->name(); }
-  fs::path path_;
-};
+using test::TempFolder;
 
 EditorState stateWithConfig(const fs::path& config) {
   EditorState state;

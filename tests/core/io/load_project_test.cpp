@@ -8,26 +8,14 @@
 #include "core/io/atomic_write.hpp"
 #include "core/io/project_files.hpp"
 #include "tests/core/io/rich_project.hpp"
+#include "tests/temp_folder.hpp"
 
 namespace gac::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A fresh, empty folder under the system temp directory, removed afterwards.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& name)
-      : path_(fs::temp_directory_path() / ("gac-io-test-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::TempFolder;
 
 std::string readAll(const fs::path& path) {
   std::ifstream in(path, std::ios::binary);

@@ -10,26 +10,14 @@
 #include "core/io/atomic_write.hpp"
 #include "core/io/project_files.hpp"
 #include "tests/core/io/rich_project.hpp"
+#include "tests/temp_folder.hpp"
 
 namespace gac::io {
 namespace {
 
 namespace fs = std::filesystem;
 
-/// A folder under the temp directory, removed afterwards.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& name)
-      : path_(fs::temp_directory_path() / ("gac-optimiser-io-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-
- private:
-  fs::path path_;
-};
+using test::TempFolder;
 
 Project cmaesProject() {
   Project project = testing::richProject();

@@ -8,6 +8,7 @@
 #include "core/io/atomic_write.hpp"
 #include "core/io/project_files.hpp"
 #include "tests/core/io/rich_project.hpp"
+#include "tests/temp_folder.hpp"
 
 namespace gac::io {
 namespace {
@@ -16,25 +17,7 @@ namespace fs = std::filesystem;
 
 const fs::path kAppendix = fs::path(GAC_THESIS_DIR) / "thesis-appendix";
 
-/// A fresh folder under the temp directory, removed afterwards.
-class TempFolder {
- public:
-  explicit TempFolder(const std::string& name)
-      : path_(fs::temp_directory_path() / ("gac-xml-test-" + name + "-" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_);
-  }
-  ~TempFolder() { fs::remove_all(path_); }
-  const fs::path& path() const { return path_; }
-  /// Writes `text` to `name` inside the folder and returns its path.
-  fs::path write(const std::string& name, const std::string& text) const {
-    EXPECT_FALSE(writeFileAtomically(path_ / name, text).hasErrors());
-    return path_ / name;
-  }
-
- private:
-  fs::path path_;
-};
+using test::TempFolder;
 
 /// Loads a folder holding only the given Structure.xml text (and optionally the others).
 Result<Project> loadStructure(const TempFolder& folder, const std::string& structure, const std::string& phenotype = "",

@@ -15,11 +15,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-Model compiled(const Project& project) {
-  auto result = compile(project);
-  EXPECT_TRUE(result.ok()) << result.diagnostics().toString();
-  return std::move(result).value();
-}
+using test::compiled;
 
 /// The state without its time (two runs that end in the same state at different clocks).
 EnvironmentState timeless(EnvironmentState state) {

@@ -1,13 +1,23 @@
 #pragma once
 // Tiny projects written inline for the simulation tests, and an observer they share.
 
+#include <gtest/gtest.h>
+
 #include <string>
 #include <vector>
 
 #include "core/model/project.hpp"
+#include "core/sim/compile.hpp"
 #include "core/sim/simulate.hpp"
 
 namespace gac::sim::test {
+
+/// The compiled model of a project the test expects to compile.
+inline Model compiled(const Project& project) {
+  auto result = compile(project);
+  EXPECT_TRUE(result.ok()) << result.diagnostics().toString();
+  return std::move(result).value();
+}
 
 inline Body box(std::string name, Vec3 position, Vec3 half_extents, double mass) {
   Body body;

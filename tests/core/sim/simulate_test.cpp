@@ -16,11 +16,7 @@ namespace {
 
 using ::testing::HasSubstr;
 
-Model compiled(const Project& project) {
-  auto result = compile(project);
-  EXPECT_TRUE(result.ok()) << result.diagnostics().toString();
-  return std::move(result).value();
-}
+using test::compiled;
 
 bool allFinite(const SimFrame& frame) {
   for (std::size_t b = 0; b < frame.positions.size(); ++b) {
