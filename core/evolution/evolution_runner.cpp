@@ -5,8 +5,8 @@
 #include <utility>
 
 #include "core/evolution/thread_priority.hpp"
-#include "core/io/csv_log.hpp"
 #include "core/ga/optimiser.hpp"
+#include "core/io/csv_log.hpp"
 #include "core/io/generation_file.hpp"
 
 namespace gac::evolution {

@@ -1,8 +1,8 @@
 #include "core/export/csv_export.hpp"
 
 #include "core/io/atomic_write.hpp"
-#include "core/util/vec_math.hpp"
 #include "core/util/number_format.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::exports {
 

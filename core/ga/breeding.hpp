@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/ga/population.hpp"
-#include "core/util/random.hpp"
 #include "core/model/evolution_settings.hpp"
+#include "core/util/random.hpp"
 
 namespace gac::ga {
 

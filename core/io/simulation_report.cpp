@@ -2,9 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/util/hashing.hpp"
 #include "core/io/atomic_write.hpp"
 #include "core/io/run_files.hpp"
+#include "core/util/hashing.hpp"
 
 namespace gac::io {
 

@@ -10,8 +10,8 @@
 
 #include "core/model/enum_names.hpp"
 #include "core/model/genome_layout.hpp"
-#include "core/util/vec_math.hpp"
 #include "core/sim/shape_overlap.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::sim {
 

@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "core/util/hashing.hpp"
 #include "core/io/project_files.hpp"
+#include "core/util/hashing.hpp"
 
 namespace gac::editor {
 

@@ -4,8 +4,8 @@
 
 #include <sstream>
 
-#include "core/util/vec_math.hpp"
 #include "core/util/number_format.hpp"
+#include "core/util/vec_math.hpp"
 #include "tests/core/export/export_test_helpers.hpp"
 #include "tests/core/sim/sim_test_models.hpp"
 

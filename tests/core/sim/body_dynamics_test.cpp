@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "core/sim/compile.hpp"
-#include "core/util/vec_math.hpp"
 #include "core/sim/simulate.hpp"
+#include "core/util/vec_math.hpp"
 #include "tests/core/sim/sim_test_models.hpp"
 
 namespace gac::sim {

@@ -9,8 +9,8 @@
 #include "core/model/genome_layout.hpp"
 #include "core/sim/compile.hpp"
 #include "core/sim/controller.hpp"
-#include "core/util/vec_math.hpp"
 #include "core/sim/simulate.hpp"
+#include "core/util/vec_math.hpp"
 #include "tests/core/sim/sim_test_models.hpp"
 
 namespace gac::sim {

@@ -9,8 +9,8 @@
 
 #include "core/io/project_files.hpp"
 #include "core/sim/compile.hpp"
-#include "core/util/vec_math.hpp"
 #include "core/sim/simulate.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::sim {
 namespace {
