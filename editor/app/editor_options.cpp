@@ -1,7 +1,6 @@
 #include "editor/app/editor_options.hpp"
 
 #include <charconv>
-#include <climits>
 
 #include <CLI/CLI.hpp>
 
@@ -24,6 +23,22 @@ std::string checkSize(const std::string& text) {
   return "";
 }
 
+/// "" for a whole number of at least 1, else the problem.
+std::string checkPositiveWhole(const std::string& text) {
+  long value = 0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error == std::errc() && end == text.data() + text.size() && value >= 1) return "";
+  return "needs a positive whole number, got \"" + text + "\"";
+}
+
+/// "" for a number of seconds above 0, else the problem.
+std::string checkPositiveSeconds(const std::string& text) {
+  double value = 0.0;
+  auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (error == std::errc() && end == text.data() + text.size() && value > 0.0) return "";
+  return "needs a positive number of seconds, got \"" + text + "\"";
+}
+
 /// The parser with every option bound to `options` (or to a value checked after parsing).
 struct CommandLine {
   CLI::App app{"gac-editor: build characters, set goals and evolve their animations", "gac-editor"};
@@ -34,7 +49,7 @@ struct CommandLine {
 
   CommandLine() {
     app.add_option("PATH", options.project_path, "a project (.gac.json) or a thesis folder to open");
-    app.add_option("--frames", frames, "quit after N frames")->type_name("N")->check(CLI::Range(1L, LONG_MAX));
+    app.add_option("--frames", frames, "quit after N frames")->type_name("N")->check(CLI::Validator(checkPositiveWhole, ""));
     app.add_option("--script", options.script_path, "play an automation script (see docs/editor.md)")->type_name("FILE");
     app.add_option("--screenshot", options.screenshot_path, "save the last frame")->type_name("OUT.png");
     app.add_option("--dump-state", options.dump_state_path, "write the editor state at exit")->type_name("OUT.json");
@@ -42,7 +57,7 @@ struct CommandLine {
         ->type_name("OUT.json");
     app.add_option("--size", size, "window size in pixels (default 1280x720)")
         ->type_name("WxH")
-        ->check(CLI::Validator(checkSize, "WxH"));
+        ->check(CLI::Validator(checkSize, ""));
     app.add_flag("--headless", options.headless, "render without a display (EGL surfaceless)");
     app.add_option("--config-dir", options.config_dir,
                    "where recent files, recovery files and imgui.ini go (default $XDG_CONFIG_HOME/gac or "
@@ -50,7 +65,7 @@ struct CommandLine {
         ->type_name("DIR");
     app.add_option("--autosave-seconds", autosave, "autosave a modified document every S seconds (default 120)")
         ->type_name("S")
-        ->check(CLI::PositiveNumber);
+        ->check(CLI::Validator(checkPositiveSeconds, ""));
     app.footer("Exit codes: 0 ok, 1 failure (no display, unreadable file), 2 usage, 3 script failed.");
   }
 };

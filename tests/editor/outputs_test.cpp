@@ -76,6 +76,9 @@ TEST(EditorOptions, ChecksValuesAndSizes) {
   EXPECT_FALSE(parseEditorOptions({"--autosave-seconds", "-1"}, error));
   EXPECT_NE(error.find("--autosave-seconds"), std::string::npos) << error;
   EXPECT_FALSE(parseEditorOptions({"--frames", "many"}, error));
+  EXPECT_NE(error.find("--frames: needs a positive whole number, got \"many\""), std::string::npos) << error;
+  EXPECT_FALSE(parseEditorOptions({"--frames", "0"}, error));
+  EXPECT_NE(error.find("got \"0\""), std::string::npos) << error;
 }
 
 TEST(EditorOptions, HelpComesFromTheParser) {
