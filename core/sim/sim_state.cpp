@@ -5,6 +5,7 @@
 
 #include "core/sim/bullet_world.hpp"
 #include "core/sim/contact_cache.hpp"
+#include "core/util/hashing.hpp"
 
 namespace gac::sim {
 
@@ -12,8 +13,6 @@ namespace {
 
 // Contact points this close (length units) count as touching the ground.
 constexpr btScalar kGroundContactDistance = btScalar(0.005);
-// stepDebug never advances more than this per call (seconds), so a stall cannot snowball.
-constexpr double kMaxDebugAdvance = 1.0;
 
 }  // namespace
 
@@ -76,18 +75,6 @@ void SimState::setRagdoll(bool ragdoll) {
 }
 
 bool SimState::ragdoll() const { return world_->ragdoll; }
-
-int SimState::stepDebug(double seconds) {
-  const double h = model_.scene.physics_step;
-  world_->debug_remainder = std::min(world_->debug_remainder + std::max(seconds, 0.0), kMaxDebugAdvance);
-  int taken = 0;
-  while (world_->debug_remainder >= h * (1.0 - 1e-9)) {
-    step();
-    world_->debug_remainder -= h;
-    ++taken;
-  }
-  return taken;
-}
 
 void SimState::fillFrame(SimFrame& frame) const {
   frame.resize(model_);
@@ -186,16 +173,9 @@ EnvironmentState SimState::captureState() const {
 }
 
 std::uint64_t SimState::stateHash() const {
-  std::uint64_t hash = 0xcbf29ce484222325ULL;
-  auto mix = [&hash](const void* data, std::size_t size) {
-    const auto* bytes = static_cast<const unsigned char*>(data);
-    for (std::size_t i = 0; i < size; ++i) {
-      hash ^= bytes[i];
-      hash *= 0x100000001b3ULL;
-    }
-  };
-  auto mixScalars = [&mix](const btScalar* values, int count) { mix(values, sizeof(btScalar) * count); };
-  mix(&world_->steps, sizeof(world_->steps));
+  Fnv1a64 hash;
+  auto mixScalars = [&hash](const btScalar* values, int count) { hash.addBytes(values, sizeof(btScalar) * count); };
+  hash.addBytes(&world_->steps, sizeof(world_->steps));
   for (const auto& multibody : world_->multibodies) {
     const btVector3& position = multibody->getBasePos();
     const btQuaternion& rotation = multibody->getWorldToBaseRot();
@@ -207,7 +187,7 @@ std::uint64_t SimState::stateHash() const {
     for (int link = 0; link < multibody->getNumLinks(); ++link)
       if (multibody->getLink(link).m_posVarCount > 0) mixScalars(multibody->getJointPosMultiDof(link), 1);
   }
-  return hash;
+  return hash.value();
 }
 
 }  // namespace gac::sim
