@@ -90,7 +90,7 @@ bool BulletWorld::holds(int hinge) const {
 }
 
 void BulletWorld::configureMotor(int hinge) {
-  btMultiBodyJointMotor& motor = *motors[hinge];
+  JointMotor& motor = *motors[hinge];
   motor.setMaxAppliedImpulse(motorImpulse(hinge));
   motor.setPositionTarget(btScalar(hold_angles[hinge]), holds(hinge) ? kHoldPositionGain : btScalar(0));
   motor.setVelocityTarget(0);
@@ -215,7 +215,7 @@ void BulletWorld::addJointConstraints() {
       dynamics->addMultiBodyConstraint(limit.get());
     }
     limits.push_back(std::move(limit));
-    auto motor = std::make_unique<btMultiBodyJointMotor>(multibody, hinge.link, btScalar(0), motorImpulse(static_cast<int>(h)));
+    auto motor = std::make_unique<JointMotor>(multibody, hinge.link, motorImpulse(static_cast<int>(h)));
     dynamics->addMultiBodyConstraint(motor.get());
     motors.push_back(std::move(motor));
     configureMotor(static_cast<int>(h));

@@ -9,7 +9,6 @@
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <array>
@@ -20,6 +19,7 @@
 
 #include "core/sim/canonical_order.hpp"
 #include "core/sim/environment_state.hpp"
+#include "core/sim/joint_motor.hpp"
 #include "core/sim/model.hpp"
 
 namespace gac::sim {
@@ -65,7 +65,7 @@ struct BulletWorld {
   std::vector<std::unique_ptr<btMultiBody>> multibodies;          // per group
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body (null when static)
   std::vector<std::unique_ptr<btCollisionObject>> static_objects;   // ground and static bodies
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;       // per hinge
+  std::vector<std::unique_ptr<JointMotor>> motors;       // per hinge
   std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;  // per hinge (null if unlimited)
 
   std::optional<EnvironmentState> start_state;

@@ -63,7 +63,7 @@ double SimState::jointVelocity(int hinge) const {
 double SimState::maxJointLimitViolation() const { return world_->max_limit_violation; }
 
 void SimState::setMotorVelocity(int hinge, double velocity) {
-  btMultiBodyJointMotor& motor = *world_->motors[hinge];
+  JointMotor& motor = *world_->motors[hinge];
   motor.setMaxAppliedImpulse(btScalar(model_.hinges[hinge].max_force * model_.scene.physics_step));
   motor.setPositionTarget(btScalar(world_->hold_angles[hinge]), 0);  // a pure velocity motor
   motor.setVelocityTarget(btScalar(velocity));
