@@ -1,6 +1,5 @@
-// `gac bench-sim PATH`: evaluations of random genomes per second, each thread with its own world.
-
-#include <time.h>
+// `gac bench-sim PATH`: evaluations of random genomes per second, each thread with its own world;
+// with --fidelity, how a physics setting ranks genomes against the reference setting.
 
 #include <algorithm>
 #include <atomic>
@@ -8,12 +7,15 @@
 #include <iostream>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
 
 #include "app/cli/command.hpp"
+#include "app/cli/commands/bench_sim_fidelity.hpp"
 #include "app/cli/commands/sim_command_support.hpp"
+#include "core/fitness/animation_problem.hpp"
 #include "core/io/simulation_report.hpp"
 #include "core/sim/random_genome.hpp"
 #include "core/sim/simulate.hpp"
@@ -27,16 +29,12 @@ struct BenchSimOptions {
   int evaluations = 20;
   int threads = 1;
   bool json = false;
+  bool valuation = false;                 // evaluate as the evolution does (valued, fallen walkers end early)
+  std::optional<double> physics_step;     // overrides the project's
+  std::optional<int> solver_iterations;   // overrides the project's
 };
 
 using Clock = std::chrono::steady_clock;
-
-/// CPU seconds the calling thread has used (other programs on the machine do not count).
-double threadCpuSeconds() {
-  timespec now{};
-  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &now);
-  return static_cast<double>(now.tv_sec) + 1e-9 * static_cast<double>(now.tv_nsec);
-}
 
 /// Mean time (microseconds) to rebuild the world at its start state.
 double measureSetup(const sim::Model& model) {
@@ -52,9 +50,20 @@ int runBenchSim(const BenchSimOptions& options) {
     std::cerr << "--evaluations must be at least 1 and --threads in [1, 256]\n";
     return 2;
   }
-  const auto model = loadModel(options.path);
-  if (!model) return 1;
-  const sim::Model& m = *model;
+  if ((options.physics_step && !(*options.physics_step > 0.0)) ||
+      (options.solver_iterations && *options.solver_iterations < 1)) {
+    std::cerr << "--physics-step must be positive and --solver-iterations at least 1\n";
+    return 2;
+  }
+  auto project = loadProjectFile(options.path);
+  if (!project) return 1;
+  if (options.physics_step) project->scene.physics_step = *options.physics_step;
+  if (options.solver_iterations) project->scene.solver_iterations = *options.solver_iterations;
+  auto problem = fitness::AnimationProblem::create(*project);
+  if (!problem.diagnostics().items().empty()) std::cerr << problem.diagnostics().toString();
+  if (!problem) return 1;
+  const fitness::AnimationProblem& valued = *problem.value();
+  const sim::Model& m = valued.model();
 
   io::SimulationBenchReport report;
   report.evaluations = options.evaluations;
@@ -68,9 +77,11 @@ int runBenchSim(const BenchSimOptions& options) {
   double cpu_seconds = 0.0;
   auto worker = [&] {
     const double cpu_start = threadCpuSeconds();
-    sim::SimState state(m);
+    const auto state = valued.makeState();
     for (int index = next++; index < options.evaluations; index = next++) {
-      const sim::SimResult result = sim::simulate(m, sim::randomGenome(m.genomeLength(), index + 1), state);
+      const std::vector<double> genome = sim::randomGenome(m.genomeLength(), index + 1);
+      const sim::SimResult result =
+          options.valuation ? valued.evaluate(genome, *state).simulation : sim::simulate(m, genome, *state);
       steps += result.steps;
       if (result.blew_up) ++blow_ups;
     }
@@ -105,12 +116,34 @@ int runBenchSim(const BenchSimOptions& options) {
 
 void registerBenchSimCommand(CLI::App& app, CommandContext& context) {
   auto options = std::make_shared<BenchSimOptions>();
+  auto fidelity = std::make_shared<FidelityOptions>();
+  auto compare = std::make_shared<bool>(false);
   CLI::App* command = app.add_subcommand("bench-sim", "Measure simulation throughput on random genomes");
   command->add_option("path", options->path, "project: NAME.gac.json, its folder, or a thesis XML folder")->required();
   command->add_option("--evaluations", options->evaluations, "number of evaluations (default 20)");
   command->add_option("--threads", options->threads, "worker threads, each with its own world (default 1)");
+  command->add_option("--physics-step", options->physics_step, "physics step in seconds instead of the project's");
+  command->add_option("--solver-iterations", options->solver_iterations, "solver iterations instead of the project's");
+  command->add_flag("--valuation", options->valuation,
+                    "value every animation as the evolution does (a fallen walker ends early when the task says so)");
   command->add_flag("--json", options->json, "print one JSON object");
-  command->callback([options, &context] { context.exit_code = runBenchSim(*options); });
+  command->add_flag("--fidelity", *compare,
+                    "compare the setting with the reference (1/960 s, 50 iterations) on random genomes; exit 1 "
+                    "unless it ranks them alike and keeps joints and limits");
+  command->add_option("--genomes", fidelity->genomes, "--fidelity: random genomes to compare (default 200)");
+  command->add_option("--best", fidelity->best_genomes,
+                      "--fidelity: evolved genome files whose final error must stay within 2x at the reference");
+  command->callback([options, fidelity, compare, &context] {
+    if (!*compare) {
+      context.exit_code = runBenchSim(*options);
+      return;
+    }
+    fidelity->path = options->path;
+    fidelity->threads = options->threads;
+    fidelity->physics_step = options->physics_step;
+    fidelity->solver_iterations = options->solver_iterations;
+    context.exit_code = runFidelity(*fidelity);
+  });
 }
 
 }  // namespace gac::cli
