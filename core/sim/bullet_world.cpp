@@ -207,10 +207,9 @@ void BulletWorld::addJointConstraints() {
   for (std::size_t h = 0; h < model.hinges.size(); ++h) {
     const ModelHinge& hinge = model.hinges[h];
     btMultiBody* multibody = multibodies[hinge.group].get();
-    std::unique_ptr<btMultiBodyJointLimitConstraint> limit;
+    std::unique_ptr<JointLimit> limit;
     if (hinge.limited) {
-      limit = std::make_unique<btMultiBodyJointLimitConstraint>(multibody, hinge.link, btScalar(hinge.limit_low),
-                                                                btScalar(hinge.limit_high));
+      limit = std::make_unique<JointLimit>(multibody, hinge.link, btScalar(hinge.limit_low), btScalar(hinge.limit_high));
       limit->setMaxAppliedImpulse(kLimitMaxImpulse);
       dynamics->addMultiBodyConstraint(limit.get());
     }

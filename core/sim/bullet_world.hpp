@@ -8,7 +8,6 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <array>
@@ -19,6 +18,7 @@
 
 #include "core/sim/canonical_order.hpp"
 #include "core/sim/environment_state.hpp"
+#include "core/sim/joint_limit.hpp"
 #include "core/sim/joint_motor.hpp"
 #include "core/sim/model.hpp"
 
@@ -66,7 +66,7 @@ struct BulletWorld {
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body (null when static)
   std::vector<std::unique_ptr<btCollisionObject>> static_objects;   // ground and static bodies
   std::vector<std::unique_ptr<JointMotor>> motors;       // per hinge
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;  // per hinge (null if unlimited)
+  std::vector<std::unique_ptr<JointLimit>> limits;  // per hinge (null if unlimited)
 
   std::optional<EnvironmentState> start_state;
   std::vector<double> hold_angles;   // per hinge, radians: what a holding motor keeps
