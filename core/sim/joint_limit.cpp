@@ -1,23 +1,15 @@
 #include "core/sim/joint_limit.hpp"
 
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-
 namespace gac::sim {
 
 JointLimit::JointLimit(btMultiBody* body, int link, btScalar low, btScalar high)
-    : btMultiBodyConstraint(body, nullptr, link, -1, 2, true, MULTIBODY_CONSTRAINT_LIMIT), low_(low), high_(high) {}
+    : OneBodyJointConstraint(body, link, 2, MULTIBODY_CONSTRAINT_LIMIT), low_(low), high_(high) {}
 
 void JointLimit::finalizeMultiDof() {
   allocateJacobiansMultiDof();
-  const int dof = 6 + m_bodyA->getLink(m_linkA).m_dofOffset;
-  jacobianA(0)[dof] = 1;   // row 0, the low stop: the joint moving up is moving away from it
-  jacobianA(1)[dof] = -1;  // row 1, the high stop
+  jacobianA(0)[jointDof()] = 1;   // row 0, the low stop: the joint moving up is moving away from it
+  jacobianA(1)[jointDof()] = -1;  // row 1, the high stop
   m_numDofsFinalized = m_jacSizeBoth;
-}
-
-int JointLimit::getIslandIdA() const {
-  const btMultiBodyLinkCollider* collider = m_bodyA->getLink(m_linkA).m_collider;
-  return collider ? collider->getIslandTag() : -1;
 }
 
 void JointLimit::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
@@ -25,14 +17,11 @@ void JointLimit::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   if (m_numDofsFinalized != m_jacSizeBoth) finalizeMultiDof();
   const btScalar angle = m_bodyA->getJointPos(m_linkA);
   const btScalar gaps[2] = {angle - low_, high_ - angle};  // > 0: short of the stop
-  const btMultibodyLink& link = m_bodyA->getLink(m_linkA);
-  const btVector3 axis = quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_topVec);
+  const btVector3 axis = jointAxisInWorld();
   for (int r = 0; r < 2; ++r) {
     const btScalar gap = gaps[r];
     if (gap > kSpeculativeMargin) continue;
-    btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-    row.m_solverBodyIdA = data.m_fixedBodyId;
-    row.m_solverBodyIdB = data.m_fixedBodyId;
+    btMultiBodySolverConstraint& row = addRow(rows, data);
     const btVector3 none(0, 0, 0);
     const btScalar closing = fillMultiBodyConstraint(row, data, jacobianA(r), nullptr, none, none, none, none, 0, info,
                                                      0, m_maxAppliedImpulse);

@@ -10,12 +10,11 @@
 // a stop; like JointMotor, its second body is the world, so each row costs one pass over the
 // tree. Measured in docs/simulation.md ("Levers").
 
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include "core/sim/one_body_joint_constraint.hpp"
 
 namespace gac::sim {
 
-class JointLimit final : public btMultiBodyConstraint {
+class JointLimit final : public OneBodyJointConstraint {
  public:
   /// Rows for the stops within this angle (rad) of the joint: far more than a joint moves in a
   /// physics step (0.1 rad per 1/240 s is 24 rad/s).
@@ -25,11 +24,8 @@ class JointLimit final : public btMultiBodyConstraint {
   JointLimit(btMultiBody* body, int link, btScalar low, btScalar high);
 
   void finalizeMultiDof() override;
-  int getIslandIdA() const override;
-  int getIslandIdB() const override { return -1; }  // the world: no island
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
-  void debugDraw(btIDebugDraw*) override {}
 
  private:
   btScalar low_;

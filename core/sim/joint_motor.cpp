@@ -1,23 +1,16 @@
 #include "core/sim/joint_motor.hpp"
 
-#include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
-
 namespace gac::sim {
 
 JointMotor::JointMotor(btMultiBody* body, int link, btScalar max_impulse)
-    : btMultiBodyConstraint(body, nullptr, link, -1, 1, true, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+    : OneBodyJointConstraint(body, link, 1, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
   m_maxAppliedImpulse = max_impulse;
 }
 
 void JointMotor::finalizeMultiDof() {
   allocateJacobiansMultiDof();
-  jacobianA(0)[6 + m_bodyA->getLink(m_linkA).m_dofOffset] = 1;  // the joint's own velocity
+  jacobianA(0)[jointDof()] = 1;  // the joint's own velocity
   m_numDofsFinalized = m_jacSizeBoth;
-}
-
-int JointMotor::getIslandIdA() const {
-  const btMultiBodyLinkCollider* collider = m_bodyA->getLink(m_linkA).m_collider;
-  return collider ? collider->getIslandTag() : -1;
 }
 
 void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
@@ -30,17 +23,13 @@ void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   const btScalar position_term = (target_angle_ - angle) / info.m_timeStep;
   const btScalar desired = position_gain_ * position_term + velocity + (target_velocity_ - velocity);
 
-  btMultiBodySolverConstraint& row = rows.expandNonInitializing();
-  // The second body is the world's fixed solver body, as in Bullet's point-to-world constraints.
-  row.m_solverBodyIdA = data.m_fixedBodyId;
-  row.m_solverBodyIdB = data.m_fixedBodyId;
+  btMultiBodySolverConstraint& row = addRow(rows, data);
   const btVector3 none(0, 0, 0);
   fillMultiBodyConstraint(row, data, jacobianA(0), nullptr, none, none, none, none, 0, info, -m_maxAppliedImpulse,
                           m_maxAppliedImpulse, false, 1, false, desired);
   row.m_orgConstraint = this;
   row.m_orgDofIndex = 0;
-  const btMultibodyLink& link = m_bodyA->getLink(m_linkA);
-  const btVector3 axis = quatRotate(link.m_cachedWorldTransform.getRotation(), link.m_axes[0].m_topVec);
+  const btVector3 axis = jointAxisInWorld();
   row.m_contactNormal1.setZero();
   row.m_contactNormal2.setZero();
   row.m_relpos1CrossNormal = axis;

@@ -9,12 +9,11 @@
 // way Bullet's own point-to-world constraints are built, so each row is set up and
 // iterated once. Same bits as Bullet's motor: tests/core/sim/joint_motor_test.cpp.
 
-#include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
+#include "core/sim/one_body_joint_constraint.hpp"
 
 namespace gac::sim {
 
-class JointMotor final : public btMultiBodyConstraint {
+class JointMotor final : public OneBodyJointConstraint {
  public:
   /// A motor on `link`'s joint (one degree of freedom), bounded by `max_impulse` per step.
   JointMotor(btMultiBody* body, int link, btScalar max_impulse);
@@ -28,11 +27,8 @@ class JointMotor final : public btMultiBodyConstraint {
   }
 
   void finalizeMultiDof() override;
-  int getIslandIdA() const override;
-  int getIslandIdB() const override { return -1; }  // the world: no island
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
                             const btContactSolverInfo& info) override;
-  void debugDraw(btIDebugDraw*) override {}
 
  private:
   btScalar target_velocity_ = 0;
