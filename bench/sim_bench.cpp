@@ -2,8 +2,8 @@
 // step), and a bare Bullet multibody loop over the same world for the humanoid, so that our
 // evaluation's overhead is a ratio measured in one run:
 //   build/bin/sim_bench --benchmark_filter=Humanoid
-// The bare loop rebuilds the same btMultiBody world with the same motors, limits and
-// collision rules directly and steps it with the same motor targets, with no frames,
+// The bare loop rebuilds the same btMultiBody world with the same motors and limits (our
+// one-body rows, core/sim/joint_motor.hpp and joint_limit.hpp) and collision rules directly and steps it with the same motor targets, with no frames,
 // observers or checks; "same_bits" = 1 says both ended in bit-identical states. It uses our
 // canonical contact order (core/sim/canonical_order.hpp: the dispatcher and world subclasses
 // and Bullet's deterministic-pairs flag) because that order is part of the physics: with
@@ -18,8 +18,6 @@
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointLimitConstraint.h>
-#include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
 #include <algorithm>
@@ -34,6 +32,8 @@
 #include "core/sim/canonical_order.hpp"
 #include "core/sim/compile.hpp"
 #include "core/sim/controller.hpp"
+#include "core/sim/joint_limit.hpp"
+#include "core/sim/joint_motor.hpp"
 #include "core/sim/random_genome.hpp"
 #include "core/sim/simulate.hpp"
 
@@ -200,15 +200,15 @@ struct BareWorld {
       const sim::ModelHinge& hinge = model.hinges[h];
       btMultiBody* body = bodies[hinge.group].get();
       if (hinge.limited) {
-        auto limit = std::make_unique<btMultiBodyJointLimitConstraint>(body, hinge.link, btScalar(hinge.limit_low),
-                                                                       btScalar(hinge.limit_high));
+        auto limit = std::make_unique<sim::JointLimit>(body, hinge.link, btScalar(hinge.limit_low),
+                                                       btScalar(hinge.limit_high));
         limit->setMaxAppliedImpulse(btScalar(1e12));
         world->addMultiBodyConstraint(limit.get());
         limits.push_back(std::move(limit));
       }
       const bool driven = hinge.controlled >= 0 || model.scene.uncontrolled_joints == UncontrolledJointMode::Hold;
-      auto motor = std::make_unique<btMultiBodyJointMotor>(body, hinge.link, btScalar(0),
-                                                           driven ? btScalar(hinge.max_force * model.scene.physics_step) : 0);
+      auto motor = std::make_unique<sim::JointMotor>(body, hinge.link,
+                                                     driven ? btScalar(hinge.max_force * model.scene.physics_step) : 0);
       world->addMultiBodyConstraint(motor.get());
       motors.push_back(std::move(motor));
     }
@@ -246,8 +246,8 @@ struct BareWorld {
   std::vector<std::unique_ptr<btMultiBody>> bodies;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;
   std::vector<std::unique_ptr<btCollisionObject>> statics;
-  std::vector<std::unique_ptr<btMultiBodyJointMotor>> motors;
-  std::vector<std::unique_ptr<btMultiBodyJointLimitConstraint>> limits;
+  std::vector<std::unique_ptr<sim::JointMotor>> motors;
+  std::vector<std::unique_ptr<sim::JointLimit>> limits;
 };
 
 double threadCpuSeconds() {
