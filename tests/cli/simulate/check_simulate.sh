@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# End-to-end checks of `gac simulate` and `gac bench-sim`:
+# End-to-end checks of `gac simulate` and `gac bench-sim` (also --fidelity):
 #   check_simulate.sh GAC_BINARY CASE WORK_DIR SAMPLE_OR_SAMPLES_DIR
 set -u
 gac=$1
@@ -109,6 +109,19 @@ case $case_name in
     done
     "$gac" bench-sim "$where/5dof" --threads 0 >/dev/null 2>&1; code=$?
     [[ $code == 2 ]] || fail "--threads 0 exit $code"
+    # --fidelity: the project's own setting keeps it; 1/30 s with one iteration does not.
+    out=$("$gac" bench-sim "$where/5dof" --fidelity --genomes 6 --threads 2) || fail "fidelity exit $?: $out"
+    grep -q "^fidelity kept" <<<"$out" || fail "fidelity: $out"
+    grep -q "Spearman rank correlation of fitness" <<<"$out" || fail "fidelity: $out"
+    out=$("$gac" bench-sim "$where/5dof" --fidelity --genomes 6 --physics-step 0.0333333333333 --solver-iterations 1)
+    code=$?
+    [[ $code == 1 ]] || fail "coarse setting exit $code"
+    grep -q "FAIL worst joint-limit violation" <<<"$out" || fail "coarse setting: $out"
+    grep -q "^fidelity NOT kept" <<<"$out" || fail "coarse setting: $out"
+    "$gac" bench-sim "$where/5dof" --fidelity --genomes 1 >/dev/null 2>&1; code=$?
+    [[ $code == 2 ]] || fail "--genomes 1 exit $code"
+    out=$("$gac" bench-sim "$where/5dof" --evaluations 2 --valuation --solver-iterations 5 --json) || fail "valued exit $?"
+    grep -q '"evaluations": 2' <<<"$out" || fail "valued: $out"
     ;;
   *) fail "unknown case $case_name" ;;
 esac
