@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 
 namespace gac::sim {
 

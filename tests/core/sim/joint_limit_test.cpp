@@ -8,7 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "core/sim/compile.hpp"
-#include "core/sim/pose_math.hpp"
+#include "core/util/vec_math.hpp"
 #include "core/sim/sim_state.hpp"
 #include "tests/core/sim/sim_test_models.hpp"
 
