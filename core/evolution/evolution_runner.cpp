@@ -14,8 +14,11 @@ namespace gac::evolution {
 // Builds the snapshots of one run: keeps the history and the best individual's recording.
 class EvolutionRunner::Session {
  public:
-  Session(const ga::Problem& problem, const BestRecorder& recorder)
-      : term_names_(problem.termNames()), recorder_(recorder), history_(std::make_shared<EvolutionHistory>()) {}
+  Session(const ga::Problem& problem, const BestRecorder& recorder, const BestErrorMeasure& error_measure)
+      : term_names_(problem.termNames()),
+        recorder_(recorder),
+        error_measure_(error_measure),
+        history_(std::make_shared<EvolutionHistory>()) {}
 
   std::shared_ptr<const EvolutionSnapshot> makeSnapshot(const ga::Optimiser& algorithm) {
     const ga::Population& population = algorithm.population();
@@ -29,6 +32,12 @@ class EvolutionRunner::Session {
       recorded_genome_ = snapshot->best_genome;
     }
     snapshot->best_trajectory = best_trajectory_;
+    if (error_measure_ && (!error_measured_ || measured_genome_ != snapshot->best_genome)) {
+      best_error_percent_ = error_measure_(snapshot->best_genome);
+      measured_genome_ = snapshot->best_genome;
+      error_measured_ = true;
+    }
+    snapshot->best_error_percent = best_error_percent_;
     if (history_->generation.empty() || history_->generation.back() != snapshot->stats.generation) {
       // Copy on write: earlier snapshots keep the history they were published with.
       auto history = std::make_shared<EvolutionHistory>(*history_);
@@ -52,6 +61,10 @@ class EvolutionRunner::Session {
  private:
   std::vector<std::string> term_names_;
   const BestRecorder& recorder_;
+  const BestErrorMeasure& error_measure_;
+  std::optional<double> best_error_percent_;
+  std::vector<double> measured_genome_;
+  bool error_measured_ = false;
   std::shared_ptr<const EvolutionHistory> history_;
   std::shared_ptr<const sim::Trajectory> best_trajectory_;
   std::vector<double> recorded_genome_;
@@ -109,6 +122,7 @@ RunnerStatus EvolutionRunner::status() const {
   status.command_errors = command_errors_;
   status.warnings = warnings_;
   status.file_errors = file_errors_;
+  status.ending = ending_;
   return status;
 }
 
@@ -200,8 +214,13 @@ void EvolutionRunner::threadMain() {
     } else {
       algorithm.initialise();
     }
-    Session session(problem_, options_.record_best);
-    publishGeneration(session.makeSnapshot(algorithm), algorithm.isFinished());
+    Session session(problem_, options_.record_best, options_.best_error_percent);
+    // Finished: the optimiser's own stops, or the best's final error is good enough.
+    auto finished = [&](const EvolutionSnapshot& snapshot) {
+      return algorithm.isFinished() || goodByError(snapshot.best_error_percent, algorithm.settings());
+    };
+    std::shared_ptr<const EvolutionSnapshot> latest = session.makeSnapshot(algorithm);
+    publishGeneration(latest, finished(*latest));
     while (true) {
       auto commands = takeCommands();
       if (!commands.empty()) {
@@ -214,18 +233,28 @@ void EvolutionRunner::threadMain() {
             problems.append(algorithm.updateSettings(settings->settings));
         }
         if (problems.hasErrors()) noteCommandErrors(problems.toString());
-        publish(session.makeSnapshot(algorithm));
+        latest = session.makeSnapshot(algorithm);
+        publish(latest);
       }
       if (!waitWhilePaused()) break;
       {
         std::lock_guard lock(mutex_);
         if (pause_requested_ || !commands_.empty()) continue;  // more commands, or still paused
       }
-      if (algorithm.isFinished()) break;
+      if (finished(*latest)) break;
       algorithm.step();
-      publishGeneration(session.makeSnapshot(algorithm), algorithm.isFinished());
+      latest = session.makeSnapshot(algorithm);
+      publishGeneration(latest, finished(*latest));
     }
     std::lock_guard lock(mutex_);
+    RunEnding end;
+    end.generation = latest->stats.generation;
+    end.best_fitness = latest->best_result.fitness;
+    end.final_error_percent = latest->best_error_percent;
+    end.settings = algorithm.settings();
+    end.reason = runEndReason(finished(*latest), stop_requested_, end.generation, end.best_fitness,
+                              end.final_error_percent, end.settings);
+    ending_ = end;
     state_ = RunnerState::Finished;
   } catch (const std::exception& error) {
     std::lock_guard lock(mutex_);

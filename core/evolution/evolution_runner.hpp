@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "core/evolution/evolution_snapshot.hpp"
+#include "core/evolution/run_ending.hpp"
 #include "core/ga/generation_observer.hpp"
 #include "core/ga/generation_snapshot.hpp"
 #include "core/ga/problem.hpp"
@@ -30,6 +31,10 @@ namespace gac::evolution {
 
 /// Records the best individual's animation for the snapshot (runs on the runner thread).
 using BestRecorder = std::function<std::shared_ptr<const sim::Trajectory>(std::span<const double> genome)>;
+
+/// The best individual's final error in percent (none without a final target); runs on the
+/// runner thread, once per new best genome.
+using BestErrorMeasure = std::function<std::optional<double>(std::span<const double> genome)>;
 
 /// Told about each generation's snapshot once published (runs on the runner thread);
 /// `finished`: the GA has run its course. Problems it returns show in RunnerStatus::file_errors.
@@ -43,6 +48,7 @@ struct RunnerOptions {
   std::optional<std::filesystem::path> log_file;         // CSV, one line per generation
   std::vector<ga::GenerationObserver*> observers;  // called on the runner thread; not owned
   BestRecorder record_best;                      // optional
+  BestErrorMeasure best_error_percent;           // optional; needed for GaSettings::good_solution_error_percent
   SnapshotHook after_generation;                 // optional, e.g. makeRunResultsWriter
   int nice_increment = 0;                        // > 0: the workers run this much nicer than the UI
 };
@@ -57,6 +63,7 @@ struct RunnerStatus {
   std::string command_errors;                    // problems of rejected commands, latest last
   std::string warnings;                          // e.g. resuming with other settings than the file's
   std::string file_errors;                       // problems the after_generation hook reported, latest
+  std::optional<RunEnding> ending;                  // Finished: why
 };
 
 class EvolutionRunner {
@@ -128,6 +135,7 @@ class EvolutionRunner {
   std::string command_errors_;
   std::string warnings_;
   std::string file_errors_;
+  std::optional<RunEnding> ending_;
 };
 
 }  // namespace gac::evolution

@@ -3,6 +3,7 @@
 // immutable once published, shared by pointer, never touched by the runner again.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -35,6 +36,7 @@ struct EvolutionSnapshot {
   std::vector<std::string> term_names;
   std::vector<double> best_genome;               // the run's best so far; every gene in [0,1]
   ga::FitnessResult best_result;
+  std::optional<double> best_error_percent;      // its final error; none without a final target or a measure
   std::shared_ptr<const sim::Trajectory> best_trajectory;  // at playback rate; null without a recorder
   std::shared_ptr<const EvolutionHistory> history;
   std::vector<PopulationRow> population;         // best first (CMA-ES: its latest sample)

@@ -98,6 +98,10 @@ RunnerOptions runnerOptionsFor(const PreparedRun& run, int threads) {
   options.resume_from = run.resume_from;
   options.generation_file = run.directory.generationFile();
   options.log_file = run.directory.log();
+  options.best_error_percent = [problem = run.problem, state = std::shared_ptr<sim::SimState>(run.problem->makeState())](
+                                   std::span<const double> genome) {
+    return problem->evaluate(genome, *state).valuation.final_error_percent;
+  };
   return options;
 }
 

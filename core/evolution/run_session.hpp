@@ -44,7 +44,8 @@ Result<PreparedRun> prepareNewRun(Project project, const RunDirectory& directory
 Result<PreparedRun> prepareResumedRun(const RunDirectory& directory,
                                       const std::function<void(Project&)>& adjust = {});
 
-/// Runner options that keep the directory's generation file and log.csv up to date.
+/// Runner options that keep the directory's generation file and log.csv up to date, and
+/// measure the best's final error (for the good-solution stop and the reports).
 RunnerOptions runnerOptionsFor(const PreparedRun& run, int threads);
 
 /// Every core when `threads` is 0.

@@ -94,9 +94,10 @@ void GeneticAlgorithm::step() {
   std::vector<std::size_t> to_evaluate;
   to_evaluate.reserve(size);
   // Elitism: the best are copied, and re-evaluated only if a lock changed them.
+  std::vector<std::size_t> locked_elites;
   for (std::size_t i = 0; i < elite_count; ++i) {
     next[i] = parents.individuals[i];
-    if (applyLocks(next[i].genome)) to_evaluate.push_back(i);
+    if (applyLocks(next[i].genome)) to_evaluate.push_back(i), locked_elites.push_back(i);
   }
   for (std::size_t i = elite_count; i < size - discard_count; ++i) {
     next[i].genome = breedChild(generation, i, mutation_probability, elite);
@@ -108,6 +109,10 @@ void GeneticAlgorithm::step() {
     to_evaluate.push_back(i);
   }
   evaluate(next, to_evaluate);
+  // A lock never makes the run's best worse: an elite the lock made worse stays as it was
+  // (the lock holds in every new individual).
+  for (std::size_t i : locked_elites)
+    if (parents.individuals[i].result.fitness < next[i].result.fitness) next[i] = parents.individuals[i];
   population_.individuals = std::move(next);
   population_.generation = generation;
   finishGeneration();

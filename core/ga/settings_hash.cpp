@@ -34,6 +34,7 @@ std::uint64_t settingsHash(const GaSettings& s) {
   hash.add(s.mutation_probability_normalizer);
   hash.add(static_cast<std::uint64_t>(s.mutation_mode));
   hash.add(s.good_solution_value);
+  if (s.good_solution_error_percent) hash.add(*s.good_solution_error_percent);  // absent: the hash of older files
   hash.add(s.seed);
   hash.add(s.first_generation_factor);
   hash.add(static_cast<std::uint64_t>(s.selection));

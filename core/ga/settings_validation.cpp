@@ -46,6 +46,9 @@ Diagnostics validateGaSettings(const GaSettings& s, const SourceRef& where) {
                 "mutation_probability_normalizer",
                 "must be a positive number, got " + std::to_string(s.mutation_probability_normalizer));
   check.require(!std::isnan(s.good_solution_value), "a_good_solution_value", "must be a number");
+  check.require(!s.good_solution_error_percent ||
+                    (std::isfinite(*s.good_solution_error_percent) && *s.good_solution_error_percent >= 0.0),
+                "good_solution_error_percent", "must be a non-negative number");
   check.require(std::isfinite(s.first_generation_factor) && s.first_generation_factor >= 1.0,
                 "first_generation_factor",
                 "must be at least 1, got " + std::to_string(s.first_generation_factor));

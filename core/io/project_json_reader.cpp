@@ -476,6 +476,11 @@ void readGa(ObjectReader& fields, GaSettings& ga) {
   fields.number("mutation_probability_normalizer", ga.mutation_probability_normalizer);
   fields.enumeration("mutation_mode", ga.mutation_mode, parseMutationMode, mutationModeNames(), "mutation mode");
   fields.number("good_solution_value", ga.good_solution_value);
+  if (fields.find("good_solution_error_percent")) {
+    double percent = 0.0;
+    fields.number("good_solution_error_percent", percent);
+    ga.good_solution_error_percent = percent;
+  }
   fields.boolean("load_generation", ga.load_generation);
   fields.text("generation_file", ga.generation_file);
   fields.seed("seed", ga.seed);

@@ -154,7 +154,7 @@ Json toJson(const Task& task) {
 Json toJson(const GaSettings& ga) {
   Json overrides = Json::object();
   for (const auto& [joint, ranges] : ga.joint_gene_ranges) overrides[joint] = toJson(ranges);
-  return Json{{"genotype_dimension", ga.genotype_dimension},
+  Json json{{"genotype_dimension", ga.genotype_dimension},
               {"number_of_individuals", ga.number_of_individuals},
               {"number_of_generations", ga.number_of_generations},
               {"selection_rate", ga.selection_rate},
@@ -176,6 +176,8 @@ Json toJson(const GaSettings& ga) {
               {"elite_similarity_threshold", ga.elite_similarity_threshold},
               {"gene_ranges", toJson(ga.gene_ranges)},
               {"joint_gene_ranges", overrides}};
+  if (ga.good_solution_error_percent) json["good_solution_error_percent"] = *ga.good_solution_error_percent;
+  return json;
 }
 
 Json toJson(const EvolutionSettings& evolution) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,9 @@ struct CmaesSettings {
 // The search settings of a run. number_of_generations, good_solution_value, seed, threads and
 // the gene ranges hold for both optimisers; `optimiser` (evolution.optimiser in files) picks
 // one, and the GA fields are the GA's, `cmaes` CMA-ES's.
+/// New documents stop at this final error (the thesis' success criterion, 1 % of the distance).
+inline constexpr double kDefaultGoodSolutionErrorPercent = 1.0;
+
 struct GaSettings {
   int genotype_dimension = 0;                // 0 = derive from the task; else must equal it
   int number_of_individuals = 100;
@@ -59,7 +63,10 @@ struct GaSettings {
   double max_mutation_probability = 0.4;
   double mutation_probability_normalizer = 4.0;  // RF in eq. 3.7
   MutationMode mutation_mode = MutationMode::Dynamic;  // use_dynamic_mutation_probability
-  double good_solution_value = 0.05;         // stop when best <= this
+  double good_solution_value = 0.05;         // stop when best <= this (a fitness: scaled by the standardising values)
+  // Stop when the best individual's final error (final_error_percent: of the distance the task
+  // asks for) is at most this; none: not used (thesis files state only good_solution_value).
+  std::optional<double> good_solution_error_percent;
   bool load_generation = false;
   std::string generation_file = "Last_generation_file.dna";
 

@@ -411,6 +411,11 @@ class ProjectValidator {
                 formatNumber(ga.max_mutation_probability));
     positive(ga.mutation_probability_normalizer, base + "mutation_probability_normalizer", {}, "mutation_probability_normalizer");
     finite(ga.good_solution_value, base + "good_solution_value", {}, "a_good_solution_value");
+    if (ga.good_solution_error_percent &&
+        finite(*ga.good_solution_error_percent, base + "good_solution_error_percent", {}, "good_solution_error_percent") &&
+        *ga.good_solution_error_percent < 0.0)
+      error(base + "good_solution_error_percent", {},
+            "good_solution_error_percent must not be negative, got " + formatNumber(*ga.good_solution_error_percent));
     if (ga.load_generation && ga.generation_file.empty())
       error(base + "generation_file", {}, "load_generation is on but no generation file is named");
     atLeast(ga.threads, 0, base + "threads", "threads");

@@ -182,6 +182,28 @@ case "$case_name" in
     [ "$status" = 2 ] || fail "a negative budget: exit code $status, not 2"
     ;;
 
+  end-reason)
+    # gac evolve says why a run ended, with the best's final error, so the user sees what
+    # "good" meant: the generation limit; the thesis file's own fitness value (kept as a fitness
+    # threshold); a final-error threshold (good_solution_error_percent), met by what summary.json says.
+    "$gac" evolve "$sample" --out "$work/limit" "${budget[@]}" --generations 2 >"$work/out" 2>/dev/null
+    grep -q "^run ended: reached its generation limit (2); best fitness [0-9.e+-]*, final error [0-9.e+-]* %$" "$work/out" ||
+      fail "no generation-limit reason: $(cat "$work/out")"
+    sed 's/"good_solution_value": [0-9.e-]*/"good_solution_value": 1e9/' "$sample"/*.gac.json >"$work/fitness.gac.json"
+    "$gac" evolve "$work/fitness.gac.json" --out "$work/fitness" "${budget[@]}" >"$work/out" 2>/dev/null
+    grep -q "^run ended: good solution at generation 1: best fitness [0-9.e+-]* <= 1e+09 (the good solution value), final error [0-9.e+-]* %$" \
+      "$work/out" || fail "no good-fitness reason: $(cat "$work/out")"
+    sed 's/"good_solution_value": [0-9.e-]*/"good_solution_value": 0, "good_solution_error_percent": 90/' \
+      "$sample"/*.gac.json >"$work/error.gac.json"
+    "$gac" evolve "$work/error.gac.json" --out "$work/error" "${budget[@]}" --generations 200 >"$work/out" 2>/dev/null
+    grep -q "^run ended: good solution at generation [0-9]*: final error [0-9.e+-]* % <= 90 % (best fitness [0-9.e+-]*)$" \
+      "$work/out" || fail "no good-error reason: $(cat "$work/out")"
+    error=$(json_number "$work/error/summary.json" final_error_percent)
+    awk -v e="$error" 'BEGIN { exit !(e <= 90) }' || fail "stopped as good at $error % error"
+    [ "$(json_number "$work/error/summary.json" generations)" -lt 200 ] || fail "the error threshold never stopped the run"
+    grep -q '"interrupted": false' "$work/error/summary.json" || fail "a good-solution stop is marked as cut short"
+    ;;
+
   cmaes-threads-agree)
     # CMA-ES: a generation's lambda samples on 1 or 3 threads give the same bits.
     cmaes=(--optimiser cmaes --seed 3 --population 6 --generations 6 --quiet)

@@ -5,7 +5,7 @@ foreach(case reaches-goal threads-agree kill-resume interrupt interrupt-twice ti
   add_test(NAME evolve_cli_${case} COMMAND bash ${GAC_EVOLVE_TEST} ${case} $<TARGET_FILE:gac> ${GAC_EVOLVE_SAMPLE})
   set_tests_properties(evolve_cli_${case} PROPERTIES LABELS "slow;cli" TIMEOUT 60)
 endforeach()
-foreach(case replay bad-input progress-lines chain cmaes-threads-agree cmaes-resume cmaes-bad-setting)
+foreach(case replay bad-input progress-lines chain end-reason cmaes-threads-agree cmaes-resume cmaes-bad-setting)
   add_test(NAME evolve_cli_${case} COMMAND bash ${GAC_EVOLVE_TEST} ${case} $<TARGET_FILE:gac> ${GAC_EVOLVE_SAMPLE})
   set_tests_properties(evolve_cli_${case} PROPERTIES LABELS "cli" TIMEOUT 60)
 endforeach()

@@ -22,6 +22,7 @@
 #include "core/evolution/farmed_problem.hpp"
 #include "core/evolution/mpi/mpi_job.hpp"
 #include "core/evolution/run_directory.hpp"
+#include "core/evolution/run_ending.hpp"
 #include "core/evolution/run_results.hpp"
 #include "core/evolution/run_session.hpp"
 #include "core/fitness/animation_problem.hpp"
@@ -209,6 +210,8 @@ int runEvolve(const EvolveOptions& options) {
     return 1;
   }
   progress.finish();
+  if (const auto& end = runner.status().ending; end && !options.quiet)
+    std::printf("run ended: %s\n", evolution::describeRunEnding(*end).c_str());
   // The stop signals stay blocked: the results below are written whatever the user presses.
   printText(runner.status().warnings);
 

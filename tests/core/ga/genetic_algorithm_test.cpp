@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -178,14 +179,18 @@ TEST(GeneticAlgorithm, LockedGenesAreHeldInEveryNewIndividual) {
   AnalyticProblem sphere(sphereFunction, 5);
   GeneticAlgorithm algorithm(sphere, sphereSettings(30, 10, 8), 2);
   algorithm.initialise();
+  const Population parents = algorithm.population();
   algorithm.lockGene(2, 0.75);
   algorithm.lockGene(4, 1.5);  // clamped to 1
   algorithm.step();
   for (const Individual& individual : algorithm.population().individuals) {
+    EXPECT_DOUBLE_EQ(individual.result.fitness, sphereFunction(individual.genome));
+    // An elite the lock would have made worse keeps its own genes; every other holds the lock.
+    const bool kept_elite = std::any_of(parents.individuals.begin(), parents.individuals.end(),
+                                        [&](const Individual& parent) { return parent.genome == individual.genome; });
+    if (kept_elite && individual.genome[2] != 0.75) continue;
     EXPECT_EQ(individual.genome[2], 0.75);
     EXPECT_EQ(individual.genome[4], 1.0);
-    // Elites changed by the lock were evaluated again.
-    EXPECT_DOUBLE_EQ(individual.result.fitness, sphereFunction(individual.genome));
   }
   algorithm.unlockGene(2);
   EXPECT_EQ(algorithm.lockedGenes(), (std::vector<LockedGene>{{4, 1.0}}));
@@ -195,6 +200,21 @@ TEST(GeneticAlgorithm, LockedGenesAreHeldInEveryNewIndividual) {
   for (const Individual& individual : algorithm.population().individuals)
     gene_two_moved |= individual.genome[2] != 0.75;
   EXPECT_TRUE(gene_two_moved);
+}
+
+TEST(GeneticAlgorithm, ALockNeverMakesTheBestWorse) {
+  AnalyticProblem sphere(sphereFunction, 5);
+  GeneticAlgorithm algorithm(sphere, sphereSettings(30, 10, 8), 2);
+  algorithm.initialise();
+  algorithm.step();
+  const Individual best = algorithm.population().best();
+  // The worst value for gene 0 (the sphere's minimum is at 0.5): locked elites would get worse.
+  algorithm.lockGene(0, best.genome[0] < 0.5 ? 1.0 : 0.0);
+  algorithm.step();
+  EXPECT_LE(algorithm.population().best().result.fitness, best.result.fitness);
+  EXPECT_TRUE(std::any_of(algorithm.population().individuals.begin(), algorithm.population().individuals.end(),
+                          [&](const Individual& individual) { return individual.genome == best.genome; }))
+      << "the best stays in the population as it was";
 }
 
 TEST(GeneticAlgorithm, InjectedGenomeReplacesTheWorst) {
