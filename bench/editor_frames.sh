@@ -5,13 +5,22 @@
 #   debug-humanoid   the humanoid in structure debug (F5 ragdoll, motor jog)
 #   evolve-humanoid  the humanoid while its evolution keeps every core busy (workers are nicer)
 #   evolve-1dof      the 1-DOF hopper evolving: generations end every second or so, new bests switch in
+#   workbench-humanoid  as a person watches a run (script `real_time`: the wall clock and the
+#                    frame pacing of a person's session): the viewport plays the best, the
+#                    camera is orbited by 30 drags, then it plays on until generation 5
+# and the evaluations/s ratio: the humanoid's evolution in workbench-humanoid against headless
+# `gac evolve` with the same settings, both from their log.csv (generations 1 to 5), run in
+# pairs (headless, editor) ROUNDS times (default 2) so that the others' load hits both alike.
 # Usage: bench/editor_frames.sh [BUILD_DIR] [OUT_DIR]; prints one line per case and writes
-# OUT_DIR/editor_frames.json. Targets (issue 6): median <= 16.7 ms idle, <= 33 ms during
-# evolution, no frame above 100 ms. Skipped without gac-editor or xvfb-run.
+# OUT_DIR/editor_frames.json. Targets (issues 6 and 13): median <= 16.7 ms idle and while
+# watching a run, no frame above 100 ms, the editor's run at least 0.8x headless evaluations/s.
+# Skipped without gac-editor or xvfb-run.
 set -euo pipefail
 BUILD="${1:-build}"
 OUT="${2:-$BUILD/bench-editor}"
 EDITOR="$BUILD/bin/gac-editor"
+GAC="$BUILD/bin/gac"
+ROUNDS="${ROUNDS:-2}"
 SOURCE="$(cd "$(dirname "$0")/.." && pwd)"
 if [ ! -x "$EDITOR" ] || ! command -v xvfb-run >/dev/null; then
   echo "editor_frames: needs $EDITOR and xvfb-run; skipped"
@@ -38,8 +47,31 @@ run debug-humanoid 'key f5\nkey 3\nframes 600\n' "$(sample 15dof-humanoid)"
 run evolve-humanoid 'click Evolution\nclick Start evolution\nframes 600\n' "$(sample 15dof-humanoid)"
 run evolve-1dof 'click Evolution\nclick Start evolution\nframes 900\n' "$(sample 1dof)"
 
+# Evaluations per second from a run's log.csv between generation 1 and the last one logged
+# (the first generation, twice as large and with the set-up, is the start line).
+log_rate() {
+  awk -F, 'NR > 1 { if (!first) { e0 = $7; s0 = $8; first = 1 } e = $7; s = $8 }
+           END { if (s > s0) printf "%.2f", (e - e0) / (s - s0); else print "null" }' "$1"
+}
+# The humanoid's evolution as a person watches it, paired with headless gac evolve.
+workbench='real_time\nclick Evolution\nclick Start evolution\nwait_until generation 1 timeout 900\n'
+for i in $(seq 30); do workbench+='drag 560 200 640 230\n'; done
+workbench+='wait_until generation 5 timeout 900\n'
+ratios=""
+for round in $(seq "$ROUNDS"); do
+  rm -rf "$OUT/headless-$round" "$OUT"/15dof-humanoid.runs
+  "$GAC" evolve "$SOURCE/samples/15dof-humanoid" --out "$OUT/headless-$round" --seed 1 --generations 5 --quiet
+  headless_rate="$(log_rate "$OUT/headless-$round/log.csv")"
+  run workbench-humanoid "$workbench" "$(sample 15dof-humanoid)"
+  editor_rate="$(log_rate "$(jq -r .run_directory "$OUT/workbench-humanoid-state.json")/log.csv")"
+  ratio="$(awk -v a="$editor_rate" -v b="$headless_rate" 'BEGIN { printf "%.2f", a / b }')"
+  printf 'round %s: headless %s evaluations/s, editor %s evaluations/s, ratio %s (load %s)\n' "$round" \
+    "$headless_rate" "$editor_rate" "$ratio" "$(cut -d' ' -f1-3 /proc/loadavg)"
+  ratios+="${ratios:+, }$ratio"
+done
+
 field() { sed -n "s/.*\"$2\": *\([0-9.e+-]*\).*/\1/p" "$1" | head -1; }
-cases="idle-empty idle-humanoid debug-humanoid evolve-humanoid evolve-1dof"
+cases="idle-empty idle-humanoid debug-humanoid evolve-humanoid evolve-1dof workbench-humanoid"
 {
   echo "{"
   separator=""
@@ -50,10 +82,11 @@ cases="idle-empty idle-humanoid debug-humanoid evolve-humanoid evolve-1dof"
       "$(field "$OUT/$case-state.json" generation)"
     separator=$',\n'
   done
-  printf '\n}\n'
+  printf ',\n  "evaluations_per_second_ratio": [%s]\n}\n' "$ratios"
 } >"$OUT/editor_frames.json"
 for case in $cases; do
   printf '%-16s median %6s ms  p95 %6s ms  max %7s ms  (%s frames, %s cores, generation %s)\n' "$case" \
     "$(field "$OUT/$case.json" median_ms)" "$(field "$OUT/$case.json" p95_ms)" "$(field "$OUT/$case.json" max_ms)" \
     "$(field "$OUT/$case.json" frames)" "$(nproc)" "$(field "$OUT/$case-state.json" generation)"
 done
+echo "evaluations/s ratio, editor watching against headless gac evolve (one per round): $ratios"

@@ -10,6 +10,7 @@
 
 #include "core/model/project.hpp"
 #include "core/util/diagnostics.hpp"
+#include "editor/app/frame_pacing.hpp"
 #include "editor/selection.hpp"
 #include "editor/undo_stack.hpp"
 #include "editor/viewport/camera.hpp"
@@ -28,6 +29,7 @@ struct EvolutionStatusView {
   int generation = 0;
   std::optional<double> best_fitness;
   int document_serial = 0;  // EditorState::document_serial the evolution last followed
+  double timeline_synced = -1.0;  // the timeline time the playback last set (< 0: not watching)
 };
 
 /// The file browser dialog: what it is choosing a path for.
@@ -121,7 +123,9 @@ struct EditorState {
 
   // --- application ---
   UserPaths user_paths;
+  PixelRect window_rect{0, 0, 0, 0};  // the window on the screen (screen pixels); zero when headless
   bool scripted = false;          // driven by --script/--frames: no ini, fixed time step
+  int evolving_frame_rate = kDefaultEvolvingFrameRate;  // frames per second while an evolution runs (0: no cap)
   std::vector<std::string> recent_files;  // most recent first
   std::string export_folder;              // where Export animation... opens (the last export's folder)
   std::shared_ptr<AnimationExportJob> export_job;  // a video export in progress

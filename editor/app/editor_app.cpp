@@ -2,6 +2,7 @@
 
 #include <epoxy/gl.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 #include <backends/imgui_impl_opengl3.h>
 
 #include <chrono>
@@ -11,6 +12,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "editor/app/frame_pacing.hpp"
 #include "editor/app/frame_stats.hpp"
 #include "editor/app/ini_settings.hpp"
 #include "editor/app/platform.hpp"
@@ -42,7 +44,6 @@ using Clock = std::chrono::steady_clock;
 constexpr double kScriptedFrameSeconds = 1.0 / 60.0;  // fixed step for reproducible runs
 constexpr float kFontPixels = 16.0f;
 constexpr int kWarmUpFrames = 2;   // shader compilation and font upload are not frame times
-constexpr double kIdleWaitSeconds = 0.25;
 
 /// $XDG_CONFIG_HOME/gac, or ~/.config/gac; "" if neither is known.
 std::string userConfigDirectory() {
@@ -65,6 +66,17 @@ std::optional<ScriptPlayer> loadScript(const std::string& path, std::string& err
     return std::nullopt;
   }
   return ScriptPlayer(std::move(commands).value(), path);
+}
+
+/// What the next frame has to show (frame_pacing.hpp).
+FrameDemand frameDemand(const EditorState& state, const ImGuiIO& io) {
+  const EvolutionFrameNeeds evolution = evolutionFrameNeeds(state);
+  FrameDemand demand;
+  demand.interacting = state.debug || state.viewport_drag.kind != ViewportDragKind::None || io.WantTextInput ||
+                       ImGui::IsAnyItemActive() || state.export_job;
+  demand.animation_rate_hz = evolution.animation_rate_hz;
+  demand.evolution_running = evolution.working;
+  return demand;
 }
 
 bool writeOutput(const std::string& path, const std::string& content) {
@@ -109,6 +121,8 @@ int runEditor(const EditorOptions& options) {
                              ? ""
                              : (fs::path(state.user_paths.config_dir) / "imgui.ini").string();
   io.IniFilename = nullptr;  // ImGui's own writing is not atomic: ini_settings does it
+  SessionSettings session{&state, std::nullopt};
+  registerSessionSettings(session);
   loadIniSettings(ini_path);
   applyEditorTheme(kFontPixels);
 
@@ -120,6 +134,8 @@ int runEditor(const EditorOptions& options) {
     ImGui::DestroyContext();
     return kExitFailure;
   }
+  if (!ini_path.empty() && session.window && !options.size_given) platform->placeWindow(*session.window);
+  std::string session_written = sessionText(session);
   // GL objects must go before the context that owns them: the renderer before the platform.
   auto renderer = std::make_unique<SceneRenderer>();
   auto shut_down = [&] {
@@ -157,10 +173,23 @@ int runEditor(const EditorOptions& options) {
   std::string title;
   Clock::time_point previous = Clock::now();
   for (;;) {
-    bool idle = !state.scripted && !state.debug && state.viewport_drag.kind == ViewportDragKind::None &&
-                !io.WantTextInput && !evolutionAnimating(state);
-    if (idle && frame > kWarmUpFrames) platform->waitEvents(kIdleWaitSeconds);
-    else platform->pollEvents();
+    // A person's session (or a script from its real_time command on) draws only what changes.
+    const bool paced = !state.scripted || (script && script->realTime());
+    if (paced && frame > kWarmUpFrames) {
+      FramePause pause = nextFramePause(frameDemand(state, io), state.evolving_frame_rate,
+                                        std::chrono::duration<double>(Clock::now() - previous).count());
+      if (pause.until_input) {
+        platform->waitEvents(pause.seconds);
+      } else {
+        // A fixed interval: input arriving meanwhile is kept for the frame that follows.
+        const Clock::time_point due = Clock::now() + std::chrono::duration_cast<Clock::duration>(
+                                                         std::chrono::duration<double>(pause.seconds));
+        for (Clock::time_point now = Clock::now(); now < due; now = Clock::now())
+          platform->waitEvents(std::max(1e-4, std::chrono::duration<double>(due - now).count()));
+      }
+    } else {
+      platform->pollEvents();
+    }
     openDroppedPaths(state, platform->takeDroppedFiles());
     if (platform->closeRequested()) {
       platform->cancelClose();
@@ -168,7 +197,7 @@ int runEditor(const EditorOptions& options) {
     }
 
     Clock::time_point now = Clock::now();
-    double delta = state.scripted ? kScriptedFrameSeconds : std::chrono::duration<double>(now - previous).count();
+    double delta = paced ? std::chrono::duration<double>(now - previous).count() : kScriptedFrameSeconds;
     previous = now;
     state.time_seconds += delta;
     platform->newFrame(delta);
@@ -215,6 +244,12 @@ int runEditor(const EditorOptions& options) {
     updateStructureDebug(state, delta);
     state.commitPendingEdit(state.viewport_drag.kind != ViewportDragKind::None || ImGui::IsAnyItemActive());
     autosaveIfDue(state);
+    session.window = platform->windowRect();
+    state.window_rect = session.window.value_or(PixelRect{0, 0, 0, 0});
+    if (std::string now_session = sessionText(session); now_session != session_written) {
+      session_written = std::move(now_session);
+      if (!ini_path.empty()) ImGui::MarkIniSettingsDirty();
+    }
     if (std::string problem = saveIniSettingsIfWanted(ini_path, false); !problem.empty())
       state.setStatus("The window layout was not kept: " + problem);
     if (std::string wanted = windowTitle(state); wanted != title) platform->setTitle(title = wanted);

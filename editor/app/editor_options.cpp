@@ -55,7 +55,7 @@ struct CommandLine {
     app.add_option("--dump-state", options.dump_state_path, "write the editor state at exit")->type_name("OUT.json");
     app.add_option("--frame-stats", options.frame_stats_path, "write frame time statistics at exit")
         ->type_name("OUT.json");
-    app.add_option("--size", size, "window size in pixels (default 1280x720)")
+    app.add_option("--size", size, "window size in pixels (default: as the last session left it, else 1280x720)")
         ->type_name("WxH")
         ->check(CLI::Validator(checkSize, ""));
     app.add_flag("--headless", options.headless, "render without a display (EGL surfaceless)");
@@ -89,6 +89,7 @@ std::optional<EditorOptions> parseEditorOptions(const std::vector<std::string>& 
   if (line.app.count("--frames")) options.frames = line.frames;
   if (line.app.count("--autosave-seconds")) options.autosave_seconds = line.autosave;
   if (!line.size.empty()) {
+    options.size_given = true;
     const auto x = line.size.find('x');
     options.width = std::stoi(line.size.substr(0, x));
     options.height = std::stoi(line.size.substr(x + 1));

@@ -8,7 +8,9 @@
 #include "editor/render/egl_context.hpp"
 #include "editor/render/framebuffer.hpp"
 
+#include <chrono>
 #include <memory>
+#include <thread>
 #include <utility>
 
 namespace gac::editor {
@@ -46,7 +48,10 @@ class HeadlessPlatform final : public Platform {
   }
   bool complete() const { return framebuffer_->complete(); }
   void pollEvents() override {}
-  void waitEvents(double) override {}
+  // No input arrives offscreen: the wait is the whole timeout.
+  void waitEvents(double timeout_seconds) override {
+    std::this_thread::sleep_for(std::chrono::duration<double>(timeout_seconds));
+  }
   void newFrame(double delta_seconds) override {
     ImGui_ImplOpenGL3_NewFrame();
     ImGuiIO& io = ImGui::GetIO();
@@ -67,6 +72,8 @@ class HeadlessPlatform final : public Platform {
     dropped_.insert(dropped_.end(), paths.begin(), paths.end());
   }
   void requestClose() override { close_requested_ = true; }
+  std::optional<PixelRect> windowRect() const override { return std::nullopt; }
+  void placeWindow(const PixelRect&) override {}
 
  private:
   std::unique_ptr<EglContext> context_;

@@ -3,8 +3,11 @@
 // context rendering into an offscreen framebuffer. Both set up the ImGui backends.
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "editor/viewport/camera.hpp"
 
 namespace gac::editor {
 
@@ -35,6 +38,10 @@ class Platform {
   virtual void dropFiles(std::vector<std::string> paths) = 0;
   /// Acts as the window's close button (a script's `close`).
   virtual void requestClose() = 0;
+  /// Where the window is on the screen (screen pixels, its client area); nothing headless.
+  virtual std::optional<PixelRect> windowRect() const = 0;
+  /// Moves and sizes the window to `rect`, onto a visible screen if `rect` is on none.
+  virtual void placeWindow(const PixelRect& rect) = 0;
 };
 
 /// A window of `width` x `height`; nothing (and `error` says why) if there is no display.

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "editor/app/json_writer.hpp"
+#include "editor/edit/pose_targets.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/debug/structure_debug.hpp"
 #include "editor/script/widget_registry.hpp"
@@ -80,6 +81,14 @@ void writeFiles(JsonWriter& json, const EditorState& state) {
   json.value("outliner_width", static_cast<double>(state.panel_sizes.outliner_width));
   json.value("right_panel_width", static_cast<double>(state.panel_sizes.right_width));
   json.value("timeline_height", static_cast<double>(state.panel_sizes.timeline_height));
+  // The window on the screen (zero when headless), which [GAC][Session] in imgui.ini keeps.
+  json.value("window_x", state.window_rect.x);
+  json.value("window_y", state.window_rect.y);
+  json.value("window_width", state.window_rect.width);
+  json.value("window_height", state.window_rect.height);
+  json.value("show_outliner", state.show_outliner);
+  json.value("show_timeline", state.show_timeline);
+  json.value("show_evolution", state.show_evolution);
   json.endObject();
 }
 
@@ -140,12 +149,21 @@ void writeStructure(JsonWriter& json, const EditorState& state) {
   json.endArray();
 }
 
-void writeGoals(JsonWriter& json, const Task& task) {
+void writeGoals(JsonWriter& json, const EditorState& state) {
+  const Task& task = state.project.task;
   json.value("duration", task.duration());
   json.beginArray("position_goals");
+  Project project = state.project;  // findPoseTarget hands out pointers into a project
   for (const PositionGoal& goal : task.body_position_goals) {
     json.beginObject();
     json.value("body", goal.body);
+    // Where the viewport draws the goal's target (window pixels), to check overlays against.
+    double x = 0, y = 0;
+    auto target = findPoseTarget(project, PoseRef{PoseRef::Kind::Final, 0}, goal.body);
+    if (target && state.camera.project(state.viewport_rect, targetWorldPosition(project, *target), x, y))
+      json.value("screen", Vec3{x, y, 0.0});
+    else
+      json.null("screen");
     json.value("absolute", goal.absolute);
     json.value("target", goal.target);
     json.value("tolerance", goal.tolerance);
@@ -251,7 +269,7 @@ std::string stateDumpJson(const EditorState& state, const WidgetRegistry* widget
   writeHistory(json, state);
   writeFiles(json, state);
   writeStructure(json, state);
-  writeGoals(json, state.project.task);
+  writeGoals(json, state);
   writeStructureDebug(json, state);
   writeCamera(json, state.camera);
   writeGizmo(json, state);

@@ -5,6 +5,7 @@
 #include <imgui.h>
 
 #include "editor/app/platform.hpp"
+#include "editor/app/window_placement.hpp"
 
 #include <utility>
 
@@ -67,6 +68,26 @@ class WindowPlatform final : public Platform {
     dropped_.insert(dropped_.end(), paths.begin(), paths.end());
   }
   void requestClose() override { glfwSetWindowShouldClose(window_, GLFW_TRUE); }
+  std::optional<PixelRect> windowRect() const override {
+    int x = 0, y = 0, width = 0, height = 0;
+    glfwGetWindowPos(window_, &x, &y);
+    glfwGetWindowSize(window_, &width, &height);
+    return PixelRect{static_cast<double>(x), static_cast<double>(y), static_cast<double>(width), static_cast<double>(height)};
+  }
+  void placeWindow(const PixelRect& rect) override {
+    std::vector<PixelRect> screens;
+    int count = 0;
+    GLFWmonitor** monitors = glfwGetMonitors(&count);
+    for (int i = 0; i < count; ++i) {
+      int x = 0, y = 0, width = 0, height = 0;
+      glfwGetMonitorWorkarea(monitors[i], &x, &y, &width, &height);
+      if (width > 0 && height > 0)
+        screens.push_back({static_cast<double>(x), static_cast<double>(y), static_cast<double>(width), static_cast<double>(height)});
+    }
+    const PixelRect placed = visibleWindowRect(rect, screens);
+    glfwSetWindowSize(window_, static_cast<int>(placed.width), static_cast<int>(placed.height));
+    glfwSetWindowPos(window_, static_cast<int>(placed.x), static_cast<int>(placed.y));
+  }
 
  private:
   GLFWwindow* window_;

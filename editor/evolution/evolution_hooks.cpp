@@ -1,5 +1,8 @@
 #include "editor/evolution/evolution_hooks.hpp"
 
+#include <algorithm>
+
+#include "core/evolution/run_ending.hpp"
 #include "core/model/enum_names.hpp"
 #include "editor/app/json_writer.hpp"
 #include "editor/evolution/evolution_workspace.hpp"
@@ -17,6 +20,17 @@ const char* stateName(const EvolutionWorkspace& workspace) {
     case evolution::RunnerState::Paused: return "paused";
     case evolution::RunnerState::Finished: return "finished";
     case evolution::RunnerState::Failed: return "failed";
+  }
+  return "";
+}
+
+const char* endReasonName(evolution::RunEndReason reason) {
+  switch (reason) {
+    case evolution::RunEndReason::GenerationLimit: return "generation_limit";
+    case evolution::RunEndReason::GoodError: return "good_error";
+    case evolution::RunEndReason::GoodFitness: return "good_fitness";
+    case evolution::RunEndReason::Converged: return "converged";
+    case evolution::RunEndReason::Stopped: return "stopped";
   }
   return "";
 }
@@ -52,7 +66,25 @@ void updateEvolution(EditorState& state, double real_seconds) {
   if (!state.evolution_workspace) return;
   EvolutionWorkspace& workspace = *state.evolution_workspace;
   workspace.update(real_seconds);
+  const bool was_running = state.evolution.running;
   state.evolution.running = workspace.running();
+  // The status bar's "Evolution started" must not outlive the run.
+  if (was_running && !state.evolution.running) {
+    const evolution::RunnerStatus& status = workspace.status();
+    if (status.ending) state.setStatus("Evolution ended: " + evolution::describeRunEnding(*status.ending));
+    else if (status.state == evolution::RunnerState::Failed) state.setStatus("Evolution failed: " + status.error);
+  }
+  // While the animation plays, the timeline's cursor follows it; moving the cursor scrubs it.
+  PlaybackClock& clock = workspace.playback();
+  if (state.show_evolution && !state.active_pose.active() && workspace.shownTrajectory()) {
+    if (state.evolution.timeline_synced >= 0.0 && state.timeline_time != state.evolution.timeline_synced) {
+      clock.time = std::clamp(state.timeline_time, 0.0, workspace.playbackDuration());
+      clock.playing = false;  // as the Time slider: scrubbing holds the frame
+    }
+    state.timeline_time = state.evolution.timeline_synced = clock.time;
+  } else {
+    state.evolution.timeline_synced = -1.0;
+  }
   if (const auto* snapshot = workspace.snapshot()) {
     state.evolution.generation = snapshot->stats.generation;
     state.evolution.best_fitness = snapshot->stats.best;
@@ -62,10 +94,15 @@ void updateEvolution(EditorState& state, double real_seconds) {
   }
 }
 
-bool evolutionAnimating(const EditorState& state) {
+EvolutionFrameNeeds evolutionFrameNeeds(const EditorState& state) {
   const auto& workspace = state.evolution_workspace;
-  return workspace && state.show_evolution && (workspace->running() || workspace->previewPending() ||
-                                               (workspace->playback().playing && workspace->playbackDuration() > 0.0));
+  if (!workspace || !state.show_evolution) return {};
+  EvolutionFrameNeeds needs;
+  needs.working = workspace->running() || workspace->previewPending();
+  const PlaybackClock& clock = workspace->playback();
+  if (clock.playing && workspace->playbackDuration() > 0.0 && !state.active_pose.active())
+    needs.animation_rate_hz = workspace->shownTrajectory()->rate * clock.speed;
+  return needs;
 }
 
 std::vector<BodyPlacement> evolutionPlacements(const EditorState& state) {
@@ -86,8 +123,16 @@ void writeEvolutionDump(JsonWriter& json, const EditorState& state) {
   json.value("run_file_errors", workspace.status().file_errors);
   json.value("evolution_error", workspace.hasRun() ? workspace.status().error : workspace.startError());
   json.value("evolution_command_errors", workspace.status().command_errors);
+  if (const auto& end = workspace.status().ending) {
+    json.value("end_reason", endReasonName(end->reason));
+    json.value("end_text", evolution::describeRunEnding(*end));
+  } else {
+    json.null("end_reason");
+  }
   if (const auto* snapshot = workspace.snapshot()) {
     json.value("mean_fitness", snapshot->stats.mean);
+    if (snapshot->best_error_percent) json.value("best_error_percent", *snapshot->best_error_percent);
+    else json.null("best_error_percent");
     json.value("evaluations", static_cast<std::size_t>(snapshot->stats.evaluations));
     json.value("population_size", snapshot->population.size());
     json.value("settings_population", snapshot->settings.number_of_individuals);
@@ -123,6 +168,7 @@ void writeEvolutionDump(JsonWriter& json, const EditorState& state) {
   else json.null("shown_fitness");
   json.value("animation_switches", workspace.animationSwitches());
   json.value("playback_time", workspace.playback().time);
+  json.value("timeline_time", state.timeline_time);
   json.value("playback_duration", workspace.playbackDuration());
   std::vector<BodyPlacement> placements = evolutionPlacements(state);
   json.beginArray("shown_bodies");

@@ -17,8 +17,14 @@ EvolutionWorkspace& evolutionWorkspace(EditorState& state);
 /// Once per frame, before the script and the panels: takes the runner's newest snapshot
 /// and preview, advances the playback clock by `real_seconds`, fills state.evolution.
 void updateEvolution(EditorState& state, double real_seconds);
-/// True while the viewport plays an animation (the main loop must keep drawing frames).
-bool evolutionAnimating(const EditorState& state);
+/// What the evolution needs drawn: the played animation's frames per second of real time (its
+/// recording rate times the playback speed; 0 when none plays in the viewport), and whether
+/// a run (or a re-simulation for the shown individual) is going.
+struct EvolutionFrameNeeds {
+  double animation_rate_hz = 0.0;
+  bool working = false;
+};
+EvolutionFrameNeeds evolutionFrameNeeds(const EditorState& state);
 /// Every body where the shown individual's animation has it now, while the Evolution panel
 /// is open and plays one (and no pose is being edited); empty otherwise.
 std::vector<BodyPlacement> evolutionPlacements(const EditorState& state);

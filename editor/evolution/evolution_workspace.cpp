@@ -85,6 +85,7 @@ void EvolutionWorkspace::clearShown() {
   shown_trajectory_.reset();
   awaited_preview_ = 0;
   injected_count_ = 0;
+  injected_genomes_.clear();
   locked_.clear();
   playback_.time = 0.0;
 }
@@ -234,7 +235,12 @@ void EvolutionWorkspace::showGenome(ShownIndividual kind, std::vector<double> ge
 void EvolutionWorkspace::injectShown() {
   if (!runner_ || shown_genome_.empty()) return;
   runner_->injectGenome(shown_genome_);
+  injected_genomes_.push_back(shown_genome_);
   ++injected_count_;
+}
+
+bool EvolutionWorkspace::injected(const std::vector<double>& genome) const {
+  return std::find(injected_genomes_.begin(), injected_genomes_.end(), genome) != injected_genomes_.end();
 }
 
 void EvolutionWorkspace::setGeneLocked(std::size_t index, bool locked) {

@@ -122,6 +122,8 @@ class EvolutionWorkspace {
   /// Hands the shown genome to the runner, which puts it in place of the worst individual.
   void injectShown();
   int injectedCount() const { return injected_count_; }
+  /// Whether `genome` is one this run was handed by injectShown() (marked in the population).
+  bool injected(const std::vector<double>& genome) const;
   /// Holds gene `index` at its value in the shown genome from the next generation on, or
   /// releases it.
   void setGeneLocked(std::size_t index, bool locked);
@@ -170,6 +172,7 @@ class EvolutionWorkspace {
   int animation_switches_ = 0;
 
   int injected_count_ = 0;
+  std::vector<std::vector<double>> injected_genomes_;
   std::map<std::size_t, double> locked_;
   PlaybackClock playback_;
 };

@@ -34,6 +34,10 @@ Project newProject() {
   project.name = "Untitled";
   project.view.orbit_target = {0.0, 0.5, 0.0};
   project.view.orbit_distance = 8.0;
+  // A good solution is judged on the final error, whatever the user drags: the fitness scale
+  // (the standardising distance) has nothing to do with the distance the task asks for.
+  project.evolution.ga.good_solution_error_percent = kDefaultGoodSolutionErrorPercent;
+  project.evolution.ga.good_solution_value = 0.0;
   return project;
 }
 

@@ -55,14 +55,22 @@ void drawEvolutionGenesTab(EvolutionWorkspace& workspace) {
     ImGui::TextDisabled("Start an evolution: the genes of the individual shown appear here.");
     return;
   }
-  const char* what = workspace.shown() == ShownIndividual::Best            ? "the best individual"
-                     : workspace.shown() == ShownIndividual::PopulationRow ? "a population row"
-                                                                           : "a tweaked genome";
+  const std::string what = shownIndividualName(workspace);
   // Two lines whatever the state, so that the sliders below never move under the mouse.
-  ImGui::Text("Genes of %s", what);
-  if (workspace.previewPending()) ImGui::TextDisabled("Fitness: simulating...");
-  else if (workspace.shownResult()) ImGui::Text("Fitness %.5g", workspace.shownResult()->fitness);
-  else ImGui::TextDisabled("Fitness: not known yet");
+  ImGui::Text("Genes of %s", what.c_str());
+  const auto* snapshot = workspace.snapshot();
+  if (workspace.previewPending()) {
+    ImGui::TextDisabled("Fitness: simulating...");
+  } else if (workspace.shownResult() && snapshot && workspace.shown() != ShownIndividual::Best) {
+    // Compared with the run's best (lower is better).
+    const double fitness = workspace.shownResult()->fitness, best = snapshot->best_result.fitness;
+    ImGui::Text("Fitness %.5g, the best's %.5g: %s", fitness, best,
+                fitness < best ? "better" : fitness == best ? "the same" : "worse");
+  } else if (workspace.shownResult()) {
+    ImGui::Text("Fitness %.5g (lower is better)", workspace.shownResult()->fitness);
+  } else {
+    ImGui::TextDisabled("Fitness: not known yet");
+  }
   ImGui::BeginDisabled(!workspace.running());
   bool inject = gui::button("Inject into population");
   ImGui::EndDisabled();

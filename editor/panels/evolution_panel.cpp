@@ -10,6 +10,16 @@
 
 namespace gac::editor {
 
+std::string shownIndividualName(const EvolutionWorkspace& workspace) {
+  switch (workspace.shown()) {
+    case ShownIndividual::Best: return "the best";
+    case ShownIndividual::PopulationRow: return "population row " + std::to_string(workspace.shownRow() + 1);
+    case ShownIndividual::Tweaked: return "the tweaked genome";
+    case ShownIndividual::Loaded: return workspace.loadedLabel();
+  }
+  return {};
+}
+
 void drawEvolutionPanel(EditorState& state) {
   EvolutionWorkspace& workspace = evolutionWorkspace(state);
   if (!ImGui::BeginTabBar("EvolutionTabs")) return;

@@ -1,14 +1,15 @@
-// The Evolution panel's plots: best and mean fitness and the mutation probability (CMA-ES: its
-// step size sigma) per generation, and every gene of the best individual over the generations
-// (thesis fig. 5.13).
+// The Evolution panel's plots, all drawn by gui::plot: best and mean fitness, the mutation
+// probability (CMA-ES: its step size sigma) per generation, and every gene of the best
+// individual over the generations (thesis fig. 5.13) with one gene highlighted.
 
 #include <imgui.h>
 
 #include <algorithm>
-#include <cstdio>
-#include <limits>
+#include <cmath>
 #include <string>
+#include <vector>
 
+#include "editor/gui/plot.hpp"
 #include "editor/gui/widgets.hpp"
 #include "editor/panels/evolution_tabs.hpp"
 
@@ -16,95 +17,101 @@ namespace gac::editor {
 
 namespace {
 
-constexpr float kPlotHeight = 64.0f;
-constexpr float kGenePlotHeight = 30.0f;
-const ImVec4 kBestColour(0.40f, 0.82f, 0.50f, 1.0f);
-const ImVec4 kMeanColour(0.36f, 0.60f, 0.95f, 1.0f);
-const ImVec4 kMutationColour(0.95f, 0.65f, 0.30f, 1.0f);
-const ImVec4 kGeneColour(0.80f, 0.70f, 0.95f, 1.0f);
+constexpr float kFitnessPlotHeight = 150.0f;
+constexpr float kSmallPlotHeight = 90.0f;
+constexpr float kGenePlotHeight = 170.0f;
+const ImU32 kBestColour = IM_COL32(102, 209, 128, 255);
+const ImU32 kMeanColour = IM_COL32(92, 153, 242, 255);
+const ImU32 kMutationColour = IM_COL32(242, 166, 77, 255);
+const ImU32 kHighlightColour = IM_COL32(255, 220, 90, 255);
 
-float valueAt(void* data, int index) {
-  const auto& values = *static_cast<const std::vector<double>*>(data);
-  return static_cast<float>(values[static_cast<std::size_t>(index)]);
+/// A colour per gene that tells neighbours apart (golden-angle hues).
+ImU32 geneColour(std::size_t index) {
+  float r = 0, g = 0, b = 0;
+  ImGui::ColorConvertHSVtoRGB(std::fmod(static_cast<float>(index) * 0.618034f, 1.0f), 0.45f, 0.9f, r, g, b);
+  return ImGui::ColorConvertFloat4ToU32(ImVec4(r, g, b, 1.0f));
 }
 
-/// One gene's value in the best genome of each generation.
-struct GeneSeries {
-  const std::vector<std::vector<double>>* genomes;
-  std::size_t gene;
-};
+std::vector<double> asDoubles(const std::vector<int>& values) { return {values.begin(), values.end()}; }
 
-float geneAt(void* data, int index) {
-  const auto& series = *static_cast<const GeneSeries*>(data);
-  const std::vector<double>& genome = (*series.genomes)[static_cast<std::size_t>(index)];
-  return series.gene < genome.size() ? static_cast<float>(genome[series.gene]) : 0.0f;
+/// "hip, step 1, amplitude" for the gene picker and the plot's readout.
+std::string geneName(const GeneInfo& gene) {
+  return gene.joint + ", step " + std::to_string(gene.step + 1) + ", " + geneKindName(gene.kind);
 }
 
-/// A line plot of `values` over the generations, labelled with the latest value.
-void plotSeries(const char* label, const std::vector<double>& values, ImVec4 colour, float min, float max) {
-  char overlay[96];
-  std::snprintf(overlay, sizeof overlay, "%s  %.5g", label, values.empty() ? 0.0 : values.back());
-  ImGui::PushStyleColor(ImGuiCol_PlotLines, colour);
-  ImGui::SetNextItemWidth(-FLT_MIN);  // PlotLines takes the item width for a zero graph width
-  ImGui::PlotLines((std::string("##") + label).c_str(), valueAt, const_cast<std::vector<double>*>(&values),
-                   static_cast<int>(values.size()), 0, overlay, min, max, ImVec2(0.0f, kPlotHeight));
-  ImGui::PopStyleColor();
-  gui::recordLastItem(label);
-}
+void drawGenePlot(const EvolutionWorkspace& workspace, const evolution::EvolutionHistory& history,
+                  const std::vector<double>& generations) {
+  const auto& genes = workspace.genes();
+  if (genes.empty()) return;
+  // The highlighted gene is the plot's own choice, kept like its zoom (ImGui state storage).
+  ImGuiStorage& storage = *ImGui::GetStateStorage();
+  const ImGuiID key = ImGui::GetID("highlighted gene");
+  std::size_t highlighted = std::min<std::size_t>(static_cast<std::size_t>(storage.GetInt(key, 0)), genes.size() - 1);
+  ImGui::SetNextItemWidth(-120.0f);
+  if (ImGui::BeginCombo("Highlighted gene", geneName(genes[highlighted]).c_str())) {
+    for (std::size_t i = 0; i < genes.size(); ++i)
+      if (ImGui::Selectable(geneName(genes[i]).c_str(), i == highlighted)) highlighted = i;
+    ImGui::EndCombo();
+  }
+  gui::recordLastItem("Highlighted gene");
+  storage.SetInt(key, static_cast<int>(highlighted));
+  const GeneInfo& chosen = genes[highlighted];
+  const std::vector<double>& latest = history.best_genome.back();
+  if (chosen.index < latest.size())
+    ImGui::TextDisabled("latest %.2f %s (gene value %.3f of its range)", geneToRealUnits(chosen, latest[chosen.index]),
+                        geneUnit(chosen.kind), latest[chosen.index]);
 
-/// One vertical scale for best and mean so that the two plots compare at a glance.
-void fitnessScale(const evolution::EvolutionHistory& history, float& min, float& max) {
-  double low = std::numeric_limits<double>::infinity(), high = -low;
-  for (double v : history.best_fitness) low = std::min(low, v), high = std::max(high, v);
-  for (double v : history.mean_fitness) low = std::min(low, v), high = std::max(high, v);
-  if (!(low <= high)) low = 0.0, high = 1.0;
-  if (high - low < 1e-9) high = low + 1e-3;
-  min = static_cast<float>(low);
-  max = static_cast<float>(high + (high - low) * 0.05);
+  // One column of values per gene (the history holds one genome per generation).
+  std::vector<std::vector<double>> columns(genes.size());
+  for (std::size_t g = 0; g < genes.size(); ++g) {
+    columns[g].reserve(history.best_genome.size());
+    for (const auto& genome : history.best_genome)
+      columns[g].push_back(genes[g].index < genome.size() ? genome[genes[g].index] : 0.0);
+  }
+  std::vector<gui::PlotLine> lines;
+  for (std::size_t g = 0; g < genes.size(); ++g) {
+    const bool is_chosen = g == highlighted;
+    lines.push_back({geneName(genes[g]), columns[g], is_chosen ? kHighlightColour : geneColour(g), is_chosen, is_chosen});
+  }
+  gui::PlotOptions options;
+  options.height = kGenePlotHeight;
+  options.log_scale_allowed = false;
+  options.fixed_y = true;
+  gui::plot("Genes plot", generations, lines, options);
 }
 
 }  // namespace
 
 void drawEvolutionPlots(const EvolutionWorkspace& workspace) {
-  gui::sectionTitle("Progress");
+  gui::sectionTitle("Progress", "Drag across a plot to zoom into those generations, Ctrl+wheel zooms, right-drag "
+                                "pans, double-click or Fit shows all. Lower fitness is better.");
   const auto* snapshot = workspace.snapshot();
   if (!snapshot || !snapshot->history || snapshot->history->generation.empty()) {
     ImGui::TextDisabled("Plots appear after the first generation.");
     return;
   }
   const evolution::EvolutionHistory& history = *snapshot->history;
-  float min = 0.0f, max = 1.0f;
-  fitnessScale(history, min, max);
-  plotSeries("Best fitness", history.best_fitness, kBestColour, min, max);
-  plotSeries("Mean fitness", history.mean_fitness, kMeanColour, min, max);
+  const std::vector<double> generations = asDoubles(history.generation);
+
+  gui::PlotOptions fitness;
+  fitness.height = kFitnessPlotHeight;
+  gui::plot("Fitness plot", generations,
+            {{"Best fitness", history.best_fitness, kBestColour}, {"Mean fitness", history.mean_fitness, kMeanColour}},
+            fitness);
+
+  gui::PlotOptions small;
+  small.height = kSmallPlotHeight;
   if (snapshot->settings.optimiser == OptimiserKind::Cmaes && !history.sigma.empty()) {
-    const double highest = *std::max_element(history.sigma.begin(), history.sigma.end());
-    plotSeries("Sigma", history.sigma, kMutationColour, 0.0f, static_cast<float>(highest > 0 ? highest * 1.05 : 1.0));
+    gui::plot("Sigma plot", generations, {{"Sigma", history.sigma, kMutationColour}}, small);
   } else {
-    plotSeries("Mutation probability", history.mutation_probability, kMutationColour, 0.0f, 1.0f);
+    small.fixed_y = true;
+    gui::plot("Mutation plot", generations, {{"Mutation probability", history.mutation_probability, kMutationColour}},
+              small);
   }
 
   if (!ImGui::CollapsingHeader("Genes of the best over generations", ImGuiTreeNodeFlags_DefaultOpen)) return;
   gui::recordLastItem("Genes of the best over generations");
-  const auto& genes = workspace.genes();
-  ImGui::PushStyleColor(ImGuiCol_PlotLines, kGeneColour);
-  for (const GeneInfo& gene : genes) {
-    if (gene.kind == GeneKind::Amplitude) {  // each joint's triple of one time step
-      ImGui::TextDisabled("%s, time step %zu", gene.joint.c_str(), gene.step + 1);
-    }
-    GeneSeries series{&history.best_genome, gene.index};
-    const std::vector<double>& latest = history.best_genome.back();
-    double value = gene.index < latest.size() ? latest[gene.index] : 0.0;
-    char overlay[96];
-    std::snprintf(overlay, sizeof overlay, "%s  %.1f %s", geneKindName(gene.kind), geneToRealUnits(gene, value),
-                  geneUnit(gene.kind));
-    ImGui::PushID(static_cast<int>(gene.index));
-    ImGui::SetNextItemWidth(-FLT_MIN);
-    ImGui::PlotLines("##gene", geneAt, &series, static_cast<int>(history.best_genome.size()), 0, overlay, 0.0f, 1.0f,
-                     ImVec2(0.0f, kGenePlotHeight));
-    ImGui::PopID();
-  }
-  ImGui::PopStyleColor();
+  drawGenePlot(workspace, history, generations);
 }
 
 }  // namespace gac::editor

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <string>
+#include <vector>
 
 #include "editor/gui/widgets.hpp"
 #include "editor/panels/evolution_tabs.hpp"
@@ -13,8 +14,24 @@
 namespace gac::editor {
 
 namespace {
+
 constexpr int kMostTermColumns = 6;  // more terms than this do not fit the panel's width
+const ImVec4 kInjectedColour(0.95f, 0.80f, 0.35f, 1.0f);
+
+/// A valuation term in words (core/fitness/valuation_plan.cpp names them).
+std::string termInWords(const std::string& name) {
+  if (name.rfind("position:", 0) == 0) return "position error of " + name.substr(9);
+  if (name.rfind("velocity:", 0) == 0) return "velocity error of " + name.substr(9);
+  if (name.rfind("keypose[", 0) == 0) return "key-pose error " + name.substr(7);
+  if (name == "path_penalty") return "left the allowed path";
+  if (name == "velocity_penalty") return "velocity limits broken";
+  if (name == "fall_penalty") return "fell over";
+  if (name == "energy") return "energy used";
+  if (name == "blow_up") return "physics blew up";
+  return name;
 }
+
+}  // namespace
 
 void drawEvolutionPopulationTab(EvolutionWorkspace& workspace) {
   const auto* snapshot = workspace.snapshot();
@@ -24,14 +41,17 @@ void drawEvolutionPopulationTab(EvolutionWorkspace& workspace) {
   }
   ImGui::Text("Generation %d, %zu individuals. Click a row to play it.", snapshot->stats.generation,
               snapshot->population.size());
+  ImGui::TextDisabled("Fitness is the sum of the terms right of it: lower is better, 0 reaches every goal.");
   const int terms = std::min(static_cast<int>(snapshot->term_names.size()), kMostTermColumns);
   ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_ScrollY |
                           ImGuiTableFlags_ScrollX | ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("Population", 2 + terms, flags, ImVec2(0.0f, ImGui::GetContentRegionAvail().y))) return;
   ImGui::TableSetupScrollFreeze(1, 1);
   ImGui::TableSetupColumn("Rank");
-  ImGui::TableSetupColumn("Fitness");
-  for (int t = 0; t < terms; ++t) ImGui::TableSetupColumn(snapshot->term_names[static_cast<std::size_t>(t)].c_str());
+  ImGui::TableSetupColumn("Fitness (lower is better)");
+  std::vector<std::string> headers;
+  for (int t = 0; t < terms; ++t) headers.push_back(termInWords(snapshot->term_names[static_cast<std::size_t>(t)]));
+  for (const std::string& header : headers) ImGui::TableSetupColumn(header.c_str());
   ImGui::TableHeadersRow();
 
   ImGuiListClipper clipper;
@@ -51,6 +71,11 @@ void drawEvolutionPopulationTab(EvolutionWorkspace& workspace) {
       // Scripts click rows as "Population row N".
       std::string name = "Population row " + std::to_string(row + 1);
       gui::recordLastItem(name.c_str());
+      if (workspace.injected(individual.genome)) {
+        ImGui::SameLine();
+        ImGui::TextColored(kInjectedColour, "injected");
+        gui::recordLastItem(("Injected row " + std::to_string(row + 1)).c_str());
+      }
       ImGui::TableNextColumn();
       ImGui::Text("%.5g", individual.fitness);
       for (int t = 0; t < terms; ++t) {

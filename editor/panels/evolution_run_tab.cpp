@@ -7,6 +7,8 @@
 #include <cmath>
 #include <string>
 
+#include "core/evolution/run_ending.hpp"
+#include "editor/app/frame_pacing.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/evolution/run_actions.hpp"
 #include "editor/export/export_actions.hpp"
@@ -113,6 +115,12 @@ void drawLiveNumbers(const EvolutionWorkspace& workspace) {
     ImGui::TextColored(kErrorColour, "%s", workspace.startError().c_str());
     ImGui::PopTextWrapPos();
   }
+  if (const auto& end = workspace.status().ending) {
+    ImGui::PushTextWrapPos(0.0f);
+    ImGui::Text("Ended: %s", evolution::describeRunEnding(*end).c_str());
+    gui::recordLastItem("Run ended");
+    ImGui::PopTextWrapPos();
+  }
   if (!workspace.status().error.empty()) {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(kErrorColour, "%s", workspace.status().error.c_str());
@@ -142,11 +150,20 @@ void drawLiveNumbers(const EvolutionWorkspace& workspace) {
     cell("Generation", text);
     std::snprintf(text, sizeof text, "%.1f", rates.evaluations_per_second);
     cell("Evaluations/s", text);
-    std::snprintf(text, sizeof text, "%.5g", stats.best);
+    if (snapshot->best_error_percent)
+      std::snprintf(text, sizeof text, "%.5g (error %.3g %%)", stats.best, *snapshot->best_error_percent);
+    else
+      std::snprintf(text, sizeof text, "%.5g", stats.best);
     cell("Best", text);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("The best fitness so far: lower is better (0 would reach every goal exactly).\n"
+                        "The error is the best's final distance from its goals, in percent of the distance the task asks for.");
     std::snprintf(text, sizeof text, "%.5g", stats.mean);
     cell("Mean", text);
-    cell("ETA", workspace.running() && rates.eta_seconds ? formatDuration(*rates.eta_seconds) : "-");
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("The mean fitness of this generation (lower is better)");
+    cell("ETA", workspace.paused()                             ? std::string("paused")
+                : workspace.running() && rates.eta_seconds ? formatDuration(*rates.eta_seconds)
+                                                           : std::string("-"));
     if (snapshot->settings.optimiser == OptimiserKind::Cmaes) {
       std::snprintf(text, sizeof text, "%.4g (restart %d)", stats.sigma, stats.restart);
       cell("Sigma", text);
@@ -158,19 +175,36 @@ void drawLiveNumbers(const EvolutionWorkspace& workspace) {
   }
 }
 
+/// The trade-off between a smooth view and the run's evaluations/s (frame_pacing.hpp).
+void drawFrameRateChoice(EditorState& state) {
+  auto name = [](int rate) { return rate > 0 ? std::to_string(rate) + " frames/s" : std::string("no limit"); };
+  ImGui::SetNextItemWidth(-190.0f);
+  if (ImGui::BeginCombo("Frame rate while evolving", name(state.evolving_frame_rate).c_str())) {
+    for (int rate : kEvolvingFrameRates)
+      if (ImGui::Selectable(name(rate).c_str(), rate == state.evolving_frame_rate)) state.evolving_frame_rate = rate;
+    ImGui::EndCombo();
+  }
+  gui::recordLastItem("Frame rate while evolving");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Software OpenGL draws on the cores the evolution uses: fewer frames leave it more evaluations/s.\n"
+                      "A still view draws no frames; an animation is drawn at most at its own rate.");
+}
+
 void drawPlayback(EditorState& state, EvolutionWorkspace& workspace) {
   gui::sectionTitle("Playback");
-  std::string what;
-  switch (workspace.shown()) {
-    case ShownIndividual::Best: what = "the best (follows new bests)"; break;
-    case ShownIndividual::PopulationRow: what = "population row " + std::to_string(workspace.shownRow() + 1); break;
-    case ShownIndividual::Tweaked: what = "the tweaked genome"; break;
-    case ShownIndividual::Loaded: what = workspace.loadedLabel(); break;
-  }
+  std::string what = shownIndividualName(workspace);
+  if (workspace.shown() == ShownIndividual::Best) what += " (follows new bests)";
   if (!workspace.shownTrajectory() && !workspace.previewPending())
     what = workspace.hasRun() ? "nothing until the first generation" : "nothing yet";
   // One line whatever the state, so that the widgets below never move under the mouse.
-  ImGui::Text("Playing %s", what.c_str());
+  if (state.active_pose.active()) {
+    // Editing a pose shows the document's pose; the animation waits where it was.
+    ImGui::Text("Editing the %s: the animation waits", state.active_pose.kind == PoseRef::Kind::Final ? "final pose" : "key-pose");
+    ImGui::SameLine();
+    if (gui::button("Watch the animation")) state.active_pose = {};
+  } else {
+    ImGui::Text("Playing %s", what.c_str());
+  }
   if (workspace.previewPending()) {
     ImGui::SameLine();
     ImGui::TextDisabled("simulating...");
@@ -194,6 +228,7 @@ void drawPlayback(EditorState& state, EvolutionWorkspace& workspace) {
   ImGui::SetNextItemWidth(-70.0f);
   if (ImGui::SliderFloat("Speed", &speed, 0.1f, 4.0f, "%.2fx", ImGuiSliderFlags_Logarithmic)) clock.speed = speed;
   gui::recordLastItem("Speed");
+  drawFrameRateChoice(state);
   drawResultButtons(state, workspace);
 }
 

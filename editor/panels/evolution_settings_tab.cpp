@@ -66,12 +66,27 @@ bool editPopulation(GaSettings& ga, const Task& task) {
     gui::recordLastItem("Individuals");
   }
   changed |= gui::editInt("Generations", ga.number_of_generations, 1, 1000000);
+  gui::recordLastItem("Generations");
   if (ga.optimiser == OptimiserKind::Ga) {
     changed |= gui::editDouble("First generation factor", ga.first_generation_factor, 0.05f, 1.0, 100.0, "%.2f");
     gui::helpMarker("The first, random generation is this many times larger.");
   }
+  bool by_error = ga.good_solution_error_percent.has_value();
+  if (gui::checkbox("Stop at a final error of", &by_error)) {
+    ga.good_solution_error_percent = by_error ? std::optional<double>(kDefaultGoodSolutionErrorPercent) : std::nullopt;
+    changed = true;
+  }
+  if (ga.good_solution_error_percent) {
+    ImGui::SameLine();
+    ImGui::SetNextItemWidth(90.0f);
+    changed |= gui::editDouble("%##good_error", *ga.good_solution_error_percent, 0.05f, 0.0, 100.0, "%.2f");
+  }
+  gui::helpMarker("A good solution: the run stops once the best individual's final error is at most this percentage "
+                  "of the distance the task asks for (whatever the standardising values are).");
   changed |= gui::editDouble("Good solution value", ga.good_solution_value, 0.001f, 0.0, 0.0, "%.4f");
-  gui::helpMarker("The run stops once the best fitness is at most this.");
+  gui::helpMarker("The run also stops once the best fitness is at most this (the thesis' a_good_solution_value). "
+                  "Fitness is scaled by the standardising values, not by the task's own distance: a position "
+                  "error of 0.05 x the standardising distance gives 0.05. 0 leaves the stop to the final error.");
   changed |= gui::editInt("Genotype dimension", ga.genotype_dimension, 0, 100000);
   std::string derived = "0 derives it from the task: " + describeGenomeLength(task) + " = " +
                         std::to_string(task.genomeLength()) + " genes.";

@@ -4,7 +4,13 @@
 #include "editor/editor_state.hpp"
 #include "editor/evolution/evolution_workspace.hpp"
 
+#include <string>
+
 namespace gac::editor {
+
+/// The individual the viewport plays, in words: "the best", "population row 3",
+/// "the tweaked genome" or what was loaded ("the kept animation").
+std::string shownIndividualName(const EvolutionWorkspace& workspace);
 
 /// Start/Pause/Resume/Stop, live numbers, playback controls and the progress plots.
 void drawEvolutionRunTab(EditorState& state, EvolutionWorkspace& workspace);

@@ -16,6 +16,11 @@ namespace gac::editor {
 
 namespace {
 
+/// A View menu entry that shows or hides something (scripts click it by its label).
+void toggleItem(const char* label, bool& shown) {
+  if (gui::menuItem(label, nullptr, shown)) shown = !shown;
+}
+
 /// One item per recent file: its name, its folder on the right. Scripts can click it by
 /// the name or by the full path.
 void drawRecentFilesMenu(EditorState& state) {
@@ -81,17 +86,17 @@ void drawAddMenu(EditorState& state) {
 
 void drawViewMenu(EditorState& state) {
   if (!gui::beginMenu("View")) return;
-  ImGui::MenuItem("Toolbar", nullptr, &state.show_toolbar);
-  ImGui::MenuItem("Outliner", nullptr, &state.show_outliner);
-  ImGui::MenuItem("Inspector", nullptr, &state.show_inspector);
-  ImGui::MenuItem("Timeline", nullptr, &state.show_timeline);
-  ImGui::MenuItem("Status bar", nullptr, &state.show_status_bar);
-  ImGui::MenuItem("Evolution panel", nullptr, &state.show_evolution);
+  toggleItem("Toolbar", state.show_toolbar);
+  toggleItem("Outliner", state.show_outliner);
+  toggleItem("Inspector", state.show_inspector);
+  toggleItem("Timeline", state.show_timeline);
+  toggleItem("Status bar", state.show_status_bar);
+  toggleItem("Evolution panel", state.show_evolution);
   ImGui::Separator();
-  ImGui::MenuItem("Grid", nullptr, &state.show_grid);
-  ImGui::MenuItem("Joints", nullptr, &state.show_joints);
-  ImGui::MenuItem("Goals", nullptr, &state.show_goals);
-  ImGui::MenuItem("Centre of mass", nullptr, &state.show_com);
+  toggleItem("Grid", state.show_grid);
+  toggleItem("Joints", state.show_joints);
+  toggleItem("Goals", state.show_goals);
+  toggleItem("Centre of mass", state.show_com);
   ImGui::Separator();
   if (gui::menuItem("Frame selection", "F")) frameSelectionAction(state);
   ImGui::EndMenu();

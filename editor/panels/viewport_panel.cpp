@@ -367,6 +367,9 @@ void drawViewportCaption(const ViewContext& view) {
   else if (state.active_pose.kind == PoseRef::Kind::KeyPose)
     std::snprintf(text, sizeof text, "Key-pose %zu at %.2f s: drag a body to set its target", state.active_pose.index + 1,
                   poseTime(state.project.task, state.active_pose));
+  else if (view.posed)
+    // The gizmo would edit the document's start pose, which is not the one shown.
+    std::snprintf(text, sizeof text, "Watching the animation: the gizmo is off (Final pose edits goals)");
   else
     std::snprintf(text, sizeof text, "Perspective  |  %s  |  F frame  |  drag: orbit, middle/shift: pan, wheel: zoom", mode);
   ImVec2 at(static_cast<float>(view.rect.x + 10), static_cast<float>(view.rect.y + 8));

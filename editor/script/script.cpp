@@ -160,6 +160,13 @@ Result<std::vector<ScriptCommand>> parseScript(std::string_view text, const std:
     } else if (verb == "close") {
       if (!argument.empty()) { fail("`close` takes nothing after it"); continue; }
       command.kind = ScriptCommandKind::Close;
+    } else if (verb == "wheel") {
+      if (!readNumbers(argument, numbers, 1)) { fail("`wheel` needs the notches to turn (negative: down)"); continue; }
+      command.kind = ScriptCommandKind::Wheel;
+      command.y1 = numbers[0];
+    } else if (verb == "real_time") {
+      if (!argument.empty()) { fail("`real_time` takes nothing after it"); continue; }
+      command.kind = ScriptCommandKind::RealTime;
     } else if (verb == "wait_until") {
       std::istringstream in{std::string(argument)};
       std::string what, timeout_word;

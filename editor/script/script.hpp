@@ -3,6 +3,7 @@
 //   frames N | click LABEL | ctrl+click LABEL | shift+click LABEL | click_at X Y | move X Y
 //   drag X1 Y1 X2 Y2 | key COMBO | type TEXT | screenshot PATH | save PATH
 //   wait_until generation N [timeout SECONDS] | wait_until stopped [timeout SECONDS] | drop PATH | close
+//   real_time | wheel N
 
 #include <optional>
 #include <string>
@@ -25,7 +26,7 @@ struct KeyCombo {
 /// Parses "ctrl+z", "f5", "1", "pagedown", "shift+up" (case-insensitive).
 std::optional<KeyCombo> parseKeyCombo(std::string_view text);
 
-enum class ScriptCommandKind { Frames, Click, ClickAt, Move, Drag, Key, Type, Screenshot, Save, WaitUntilGeneration, WaitUntilStopped, Drop, Close };
+enum class ScriptCommandKind { Frames, Click, ClickAt, Move, Drag, Key, Type, Screenshot, Save, WaitUntilGeneration, WaitUntilStopped, Drop, Close, RealTime, Wheel };
 
 struct ScriptCommand {
   ScriptCommandKind kind = ScriptCommandKind::Frames;

@@ -87,6 +87,11 @@ ScriptFrameActions ScriptPlayer::beginFrame(ImGuiIO& io, const WidgetRegistry& r
       if (++step_ > 2) finishCommand();
       break;
     }
+    case ScriptCommandKind::Wheel:
+      // One frame of wheel at the pointer, as a mouse's notches (negative scrolls down).
+      io.MouseWheel = static_cast<float>(command.y1);
+      finishCommand();
+      break;
     case ScriptCommandKind::Move:
       // The pointer goes there without a press and stays (hovering) for the next frame.
       mouse_x_ = command.x1, mouse_y_ = command.y1, mouse_down_ = false;
@@ -135,6 +140,10 @@ ScriptFrameActions ScriptPlayer::beginFrame(ImGuiIO& io, const WidgetRegistry& r
       actions.close_window = true;
       finishCommand();
       break;
+    case ScriptCommandKind::RealTime:
+      real_time_ = true;
+      finishCommand();
+      return beginFrame(io, registry, evolution);
     case ScriptCommandKind::WaitUntilStopped: {
       auto now = std::chrono::steady_clock::now();
       if (!wait_started_) wait_started_ = now;

@@ -35,6 +35,9 @@ class ScriptPlayer {
   bool finished() const { return next_ >= commands_.size() && !failure_; }
   /// Why the script stopped early ("FILE:LINE: ..."), if it did.
   const std::optional<std::string>& failure() const { return failure_; }
+  /// From its `real_time` command on, frames follow the wall clock and are paced as in a
+  /// person's session (benchmarks); before it, every frame is a fixed step drawn at once.
+  bool realTime() const { return real_time_; }
   /// Ends the script with an error about the current command (e.g. a failed save).
   void fail(const std::string& message);
 
@@ -52,6 +55,7 @@ class ScriptPlayer {
   std::optional<KeyCombo> held_keys_;
   std::optional<std::chrono::steady_clock::time_point> wait_started_;
   std::optional<std::string> failure_;
+  bool real_time_ = false;
 };
 
 }  // namespace gac::editor

@@ -8,14 +8,16 @@ namespace gac::editor {
 
 namespace {
 
-void addPoseGhosts(const EditorState& state, RenderList& list) {
+/// The targets of `pose` as ghosts and tolerance boxes; `editing`: the pose being edited (its
+/// selected target stands out), else goals drawn over a playing animation.
+void addPoseGhosts(const EditorState& state, const PoseRef& pose, bool editing, RenderList& list) {
   // findPoseTarget hands out pointers into a project; a copy keeps the state const.
   Project project = state.project;
-  for (const std::string& body : poseTargetBodies(project, state.active_pose)) {
-    auto target = findPoseTarget(project, state.active_pose, body);
+  for (const std::string& body : poseTargetBodies(project, pose)) {
+    auto target = findPoseTarget(project, pose, body);
     if (!target) continue;
     Vec3 at = targetWorldPosition(project, *target);
-    bool active = body == state.active_pose_body;
+    bool active = editing && body == state.active_pose_body;
     if (body.empty()) {
       MeshInstance marker;
       marker.mesh = MeshKind::Sphere;
@@ -27,7 +29,7 @@ void addPoseGhosts(const EditorState& state, RenderList& list) {
     } else if (auto index = project.structure.findBody(body)) {
       const Body& original = project.structure.bodies[*index];
       MeshInstance ghost = bodyInstance(original, at, quatFromAngleAxis(original.orientation));
-      ghost.colour.a = active ? 0.55f : 0.38f;
+      ghost.colour.a = active ? 0.55f : editing ? 0.38f : 0.25f;
       list.instances.push_back(ghost);
     }
     Vec3 tolerance = *target->tolerance;
@@ -64,7 +66,10 @@ RenderList buildRenderList(const EditorState& state, const std::vector<BodyPlace
     list.instances.push_back(instance);
     list.shadows.push_back({position, bodyShadowRadius(body)});
   }
-  if (state.active_pose.active() && state.show_goals) addPoseGhosts(state, list);
+  if (state.active_pose.active() && state.show_goals) addPoseGhosts(state, state.active_pose, true, list);
+  // Over a playing animation (or the structure debug's ragdoll): where it must end.
+  if (use_placements && !state.active_pose.active() && state.show_goals)
+    addPoseGhosts(state, PoseRef{PoseRef::Kind::Final, 0}, false, list);
   return list;
 }
 

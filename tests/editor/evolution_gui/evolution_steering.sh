@@ -35,9 +35,11 @@ SCRIPT
 expect_success "$WORK/tiny.gac.json" --script "$WORK/lock.txt" --dump-state "$WORK/locked.json" --screenshot "$WORK/population.png"
 expect_true "$WORK/locked.json" '(.locked_genes | length) == 1 and .locked_genes[0].index == 0'
 expect_true "$WORK/locked.json" '.locked_genes[0].value > 0.4 and .locked_genes[0].value < 0.6'
-# Generations after the lock: the best individual carries the locked value.
-expect_true "$WORK/locked.json" '.generation >= 5 and .best_genome[0] == .locked_genes[0].value'
-# Row 3 of the paused population plays, re-simulated to the fitness the run gave it.
+# The lock never made the best worse (an elite it would worsen stays as it was) ...
+expect_true "$WORK/locked.json" '.generation >= 5 and (.best_fitness_history | . as $h | [range(1; length)] | all($h[.] <= $h[. - 1]))'
+# ... and every new individual holds it: row 3 of the paused population (bred after the lock)
+# plays, re-simulated to the fitness the run gave it.
 expect_true "$WORK/locked.json" '.shown_individual == "population_row" and .shown_row == 2'
+expect_true "$WORK/locked.json" '.shown_genome[0] == .locked_genes[0].value'
 expect_true "$WORK/locked.json" '.population_contains_shown and .shown_fitness == .population_fitness[2]'
 echo "ok"

@@ -92,3 +92,37 @@ sample_documents() {
   DOC="$WORK/doc.gac.json"
   cp "$ORIGINAL" "$DOC"
 }
+
+# interactive XDOTOOL_ACTIONS ARGS...: a person's session (no --script/--frames) under
+# Xvfb, driven by xdotool in window coordinates, ended with Ctrl+Q. It runs in $WORK/cwd with
+# XDG_CONFIG_HOME=$WORK/xdg and HOME=$WORK/home (which the test creates).
+interactive() {
+  local actions="$1"
+  shift
+  local attempt
+  for attempt in 1 2 3; do
+    EXIT_CODE=0
+    xvfb-run -a -n $((100 + RANDOM % 800)) -s "-screen 0 1280x720x24" bash -c '
+      work="$1" editor="$2" actions="$3"; shift 3
+      cd "$work/cwd"
+      XDG_CONFIG_HOME="$work/xdg" HOME="$work/home" timeout 60 "$editor" "$@" &
+      pid=$!
+      wid="$(timeout 30 xdotool search --sync --onlyvisible --name "GAC Editor" | head -1)"
+      [ -n "$wid" ] || { echo "the editor window did not appear" >&2; kill $pid; exit 1; }
+      sleep 1
+      for step in $actions; do
+        case "$step" in
+          move:*) xy="${step#move:}"; xdotool mousemove --window "$wid" "${xy%,*}" "${xy#*,}" ;;
+          down) xdotool mousedown 1 ;;
+          up) xdotool mouseup 1 ;;
+        esac
+        sleep 0.3
+      done
+      # Held like a person would: ImGui 1.86 misses a press and release within one frame.
+      xdotool mousemove --window "$wid" 640 400 sleep 0.3 keydown ctrl sleep 0.3 keydown q sleep 0.3 keyup q keyup ctrl
+      wait $pid' _ "$WORK" "$EDITOR" "$actions" "$@" 2>"$WORK/stderr.txt" || EXIT_CODE=$?
+    grep -q -e "Xvfb failed to start" -e "xvfb-run: error: problem while cleaning up" "$WORK/stderr.txt" || break
+  done
+  cat "$WORK/stderr.txt" >&2
+  [ "$EXIT_CODE" -eq 0 ] || fail "the interactive session exited with $EXIT_CODE"
+}
