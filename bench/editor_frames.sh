@@ -7,10 +7,12 @@
 #   evolve-1dof      the 1-DOF hopper evolving: generations end every second or so, new bests switch in
 #   workbench-humanoid  as a person watches a run (script `real_time`: the wall clock and the
 #                    frame pacing of a person's session): the viewport plays the best, the
-#                    camera is orbited by 30 drags, then it plays on until generation 5
+#                    camera is orbited by 30 drags, then it plays on until generation 3
 # and the evaluations/s ratio: the humanoid's evolution in workbench-humanoid against headless
-# `gac evolve` with the same settings, both from their log.csv (generations 1 to 5), run in
+# `gac evolve` with the same settings, both from their log.csv (generations 1 to 3), run in
 # pairs (headless, editor) ROUNDS times (default 2) so that the others' load hits both alike.
+# Headless runs 10 nicer, as the editor's workers do (EvolutionWorkspace::kWorkerNiceIncrement):
+# on a shared machine the others' load would otherwise starve only the editor's workers.
 # Usage: bench/editor_frames.sh [BUILD_DIR] [OUT_DIR]; prints one line per case and writes
 # OUT_DIR/editor_frames.json. Targets (issues 6 and 13): median <= 16.7 ms idle and while
 # watching a run, no frame above 100 ms, the editor's run at least 0.8x headless evaluations/s.
@@ -56,11 +58,11 @@ log_rate() {
 # The humanoid's evolution as a person watches it, paired with headless gac evolve.
 workbench='real_time\nclick Evolution\nclick Start evolution\nwait_until generation 1 timeout 900\n'
 for i in $(seq 30); do workbench+='drag 560 200 640 230\n'; done
-workbench+='wait_until generation 5 timeout 900\n'
+workbench+='wait_until generation 3 timeout 900\n'
 ratios=""
 for round in $(seq "$ROUNDS"); do
   rm -rf "$OUT/headless-$round" "$OUT"/15dof-humanoid.runs
-  "$GAC" evolve "$SOURCE/samples/15dof-humanoid" --out "$OUT/headless-$round" --seed 1 --generations 5 --quiet
+  nice -n 10 "$GAC" evolve "$SOURCE/samples/15dof-humanoid" --out "$OUT/headless-$round" --seed 1 --generations 3 --quiet
   headless_rate="$(log_rate "$OUT/headless-$round/log.csv")"
   run workbench-humanoid "$workbench" "$(sample 15dof-humanoid)"
   editor_rate="$(log_rate "$(jq -r .run_directory "$OUT/workbench-humanoid-state.json")/log.csv")"

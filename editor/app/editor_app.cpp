@@ -186,6 +186,7 @@ int runEditor(const EditorOptions& options) {
                                                          std::chrono::duration<double>(pause.seconds));
         for (Clock::time_point now = Clock::now(); now < due; now = Clock::now())
           platform->waitEvents(std::max(1e-4, std::chrono::duration<double>(due - now).count()));
+        platform->pollEvents();  // a frame slower than the interval waits for nothing, but sees its input
       }
     } else {
       platform->pollEvents();

@@ -186,16 +186,17 @@ case "$case_name" in
     # gac evolve says why a run ended, with the best's final error, so the user sees what
     # "good" meant: the generation limit; the thesis file's own fitness value (kept as a fitness
     # threshold); a final-error threshold (good_solution_error_percent), met by what summary.json says.
-    "$gac" evolve "$sample" --out "$work/limit" "${budget[@]}" --generations 2 >"$work/out" 2>/dev/null
+    quick=(--seed 3 --population 24)
+    "$gac" evolve "$sample" --out "$work/limit" "${quick[@]}" --generations 2 >"$work/out" 2>/dev/null
     grep -q "^run ended: reached its generation limit (2); best fitness [0-9.e+-]*, final error [0-9.e+-]* %$" "$work/out" ||
       fail "no generation-limit reason: $(cat "$work/out")"
     sed 's/"good_solution_value": [0-9.e-]*/"good_solution_value": 1e9/' "$sample"/*.gac.json >"$work/fitness.gac.json"
-    "$gac" evolve "$work/fitness.gac.json" --out "$work/fitness" "${budget[@]}" >"$work/out" 2>/dev/null
+    "$gac" evolve "$work/fitness.gac.json" --out "$work/fitness" "${quick[@]}" --generations 8 >"$work/out" 2>/dev/null
     grep -q "^run ended: good solution at generation 1: best fitness [0-9.e+-]* <= 1e+09 (the good solution value), final error [0-9.e+-]* %$" \
       "$work/out" || fail "no good-fitness reason: $(cat "$work/out")"
     sed 's/"good_solution_value": [0-9.e-]*/"good_solution_value": 0, "good_solution_error_percent": 90/' \
       "$sample"/*.gac.json >"$work/error.gac.json"
-    "$gac" evolve "$work/error.gac.json" --out "$work/error" "${budget[@]}" --generations 200 >"$work/out" 2>/dev/null
+    "$gac" evolve "$work/error.gac.json" --out "$work/error" "${quick[@]}" --generations 200 >"$work/out" 2>/dev/null
     grep -q "^run ended: good solution at generation [0-9]*: final error [0-9.e+-]* % <= 90 % (best fitness [0-9.e+-]*)$" \
       "$work/out" || fail "no good-error reason: $(cat "$work/out")"
     error=$(json_number "$work/error/summary.json" final_error_percent)

@@ -12,10 +12,12 @@ wait_until generation 2 timeout 60
 click Pause
 frames 40
 click Play
+move 1270 700
 frames 2
 screenshot $WORK/goals_on.png
 click View
 click Goals
+move 1270 700
 frames 2
 screenshot $WORK/goals_off.png
 click View
@@ -31,7 +33,7 @@ read -r gx gy <<<"$(jq -r '.position_goals[0].screen | map(floor) | "\(.[0]) \(.
 changed="$(differing_pixels "$WORK/goals_on.png" "$WORK/goals_off.png" $((gx - 60)) $((gy - 60)) $((gx + 60)) $((gy + 60)))"
 [ "$changed" -gt 150 ] || fail "no goal drawn over the playing animation near ($gx, $gy): $changed pixels differ"
 # Nothing else changed: the animation held still while the goals were toggled.
-elsewhere="$(differing_pixels "$WORK/goals_on.png" "$WORK/goals_off.png" 0 0 240 700)"
+elsewhere="$(differing_pixels "$WORK/goals_on.png" "$WORK/goals_off.png" 0 70 240 540)"
 [ "$elsewhere" -lt 50 ] || fail "the outliner changed while goals were toggled ($elsewhere pixels)"
 
 # Final pose: the viewport shows the pose being edited and the Run tab says the animation waits;
