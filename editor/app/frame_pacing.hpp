@@ -9,9 +9,10 @@ namespace gac::editor {
 
 /// The choices of the Run tab's "Frame rate while evolving" (frames per second; 0 = no limit).
 inline constexpr int kEvolvingFrameRates[] = {15, 30, 60, 0};
-/// The default: a smooth-enough view that leaves most of a 2-core machine to the workers
-/// (bench/editor_frames.sh measures the trade-off).
-inline constexpr int kDefaultEvolvingFrameRate = 30;
+/// The default: a frame of the humanoid's Run tab costs about 21 ms of CPU with software GL at
+/// 1280x720 (editor and X server), so 15 frames a second take about 0.3 of a core and leave
+/// the workers of a 2-core machine more than 0.8 of it; 30 would take 0.6 (docs/editor-evolution.md).
+inline constexpr int kDefaultEvolvingFrameRate = 15;
 
 /// What the next frame has to show.
 struct FrameDemand {

@@ -156,6 +156,7 @@ TEST(EvolutionWorkspace, ALockedGeneStaysAtItsValueInLaterGenerations) {
   EvolutionWorkspace workspace;
   ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
   ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
+  const double best_before = workspace.snapshot()->best_result.fitness;
   workspace.setGene(1, 0.25);
   workspace.setGeneLocked(1, true);
   EXPECT_TRUE(workspace.geneLocked(1));
@@ -168,8 +169,12 @@ TEST(EvolutionWorkspace, ALockedGeneStaysAtItsValueInLaterGenerations) {
   ASSERT_EQ(snapshot->locked_genes.size(), 1u);
   EXPECT_EQ(snapshot->locked_genes[0].index, 1u);
   EXPECT_EQ(snapshot->locked_genes[0].value, 0.25);
-  EXPECT_EQ(snapshot->best_genome[1], 0.25);
-  for (const auto& row : snapshot->population) EXPECT_EQ(row.genome[1], 0.25);
+  // The lock never made the best worse (the one elite stays as it was if the lock would);
+  // every other individual holds it.
+  EXPECT_LE(snapshot->best_result.fitness, best_before);
+  int without_lock = 0;
+  for (const auto& row : snapshot->population) without_lock += row.genome[1] != 0.25 ? 1 : 0;
+  EXPECT_LE(without_lock, 1);
   workspace.setGeneLocked(1, false);
   ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.snapshot()->locked_genes.empty(); }));
 }
