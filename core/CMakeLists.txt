@@ -1,4 +1,4 @@
-# gac_core: the GUI-free library (model, io, sim, ga, fitness, export).
+# gac_core: the GUI-free library (model, io, sim, fitness, ga, evolution, export, util).
 file(GLOB_RECURSE GAC_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 list(FILTER GAC_CORE_SOURCES EXCLUDE REGEX "/evolution/mpi/")
 add_library(gac_core STATIC ${GAC_CORE_SOURCES})

@@ -62,7 +62,7 @@ Result<ExportSource> loadExportSource(const fs::path& source, const std::optiona
   Project loaded = std::move(project).value();
   // A run's project already names its environment file absolutely; a project's is relative
   // to its own folder.
-  if (!run) evolution::makeEnvironmentFileAbsolute(loaded, fs::is_directory(source, error) ? source : source.parent_path());
+  if (!run) evolution::makeEnvironmentFileAbsolute(loaded, io::projectFolder(source));
 
   std::vector<double> genome;
   std::string origin;

@@ -12,9 +12,6 @@ namespace gac::fitness {
 
 namespace {
 
-// Samples closer than this (seconds) are at the same instant.
-constexpr double kTimeEpsilon = 1e-9;
-
 Vec3 bodyPosition(const PoseSample& sample, std::size_t body) {
   return body == kCentreOfMass ? sample.com_position : sample.body_positions[body];
 }
@@ -85,8 +82,8 @@ bool ValuationRun::observe(const PoseSample& sample) {
   sampleKeyPoses(*previous_, sample);
   integrateEnergy(*previous_, sample);
   *previous_ = sample;
-  if (sample.time + kTimeEpsilon >= next_check_time_) {
-    while (next_check_time_ <= sample.time + kTimeEpsilon) next_check_time_ += plan_.penalty_check_interval;
+  if (sample.time + kSameInstant >= next_check_time_) {
+    while (next_check_time_ <= sample.time + kSameInstant) next_check_time_ += plan_.penalty_check_interval;
     last_check_time_ = sample.time;
     return checkLimits(sample, false);
   }
@@ -96,7 +93,7 @@ bool ValuationRun::observe(const PoseSample& sample) {
 void ValuationRun::sampleKeyPoses(const PoseSample& previous, const PoseSample& current) {
   for (std::size_t i = 0; i < plan_.targets.size(); ++i) {
     const PositionTarget& target = plan_.targets[i];
-    if (target.is_final || reached_[i] || target.time > current.time + kTimeEpsilon) continue;
+    if (target.is_final || reached_[i] || target.time > current.time + kSameInstant) continue;
     const double span = current.time - previous.time;
     const double fraction = span > 0.0 ? std::clamp((target.time - previous.time) / span, 0.0, 1.0) : 1.0;
     reached_[i] = lerp(bodyPosition(previous, target.body), bodyPosition(current, target.body), fraction);
@@ -112,7 +109,7 @@ void ValuationRun::integrateEnergy(const PoseSample& previous, const PoseSample&
 bool ValuationRun::checkLimits(const PoseSample& sample, bool at_end) {
   // At the end, axes checked during the motion count again only if no regular check
   // happened at this very instant.
-  const bool include_regular = !at_end || std::abs(last_check_time_ - sample.time) > kTimeEpsilon;
+  const bool include_regular = !at_end || std::abs(last_check_time_ - sample.time) > kSameInstant;
   if (positionLimitsExceeded(sample, include_regular, at_end)) {
     if (plan_.penalty_mode == PenaltyMode::Abort) {
       abort(sample.time, plan_.path_penalty_term);
@@ -159,11 +156,11 @@ int ValuationRun::checksAfter(double time) const {
   const double end = start_.time + plan_.duration;
   int checks = 0;
   double last = time;
-  for (double t = next_check_time_; t <= end + kTimeEpsilon; t += plan_.penalty_check_interval) {
+  for (double t = next_check_time_; t <= end + kSameInstant; t += plan_.penalty_check_interval) {
     ++checks;
     last = t;
   }
-  if (std::abs(last - end) > kTimeEpsilon) ++checks;
+  if (std::abs(last - end) > kSameInstant) ++checks;
   return checks;
 }
 
@@ -203,7 +200,7 @@ void ValuationRun::abort(double time, std::size_t term) {
 
 Valuation ValuationRun::finish(const PoseSample& last, bool blew_up) {
   if (!previous_) observe(last);
-  if (!result_.aborted && !non_finite_ && !ended_ && last.time > previous_->time + kTimeEpsilon) observe(last);
+  if (!result_.aborted && !non_finite_ && !ended_ && last.time > previous_->time + kSameInstant) observe(last);
   if (!result_.aborted && !non_finite_ && !ended_) checkLimits(*previous_, true);
   const PoseSample& end = *previous_;
   result_.end_time = end.time;

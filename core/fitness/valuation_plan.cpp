@@ -11,9 +11,6 @@ namespace gac::fitness {
 
 namespace {
 
-// Times closer than this (seconds) are the same instant.
-constexpr double kTimeEpsilon = 1e-9;
-
 SourceRef taskRef(const char* element) { return SourceRef{"", 0, element}; }
 
 std::string formatTime(double seconds) {
@@ -30,7 +27,7 @@ class PlanBuilder {
   Result<ValuationPlan> build() {
     plan_.duration = task_.duration();
     plan_.body_count = body_names_.size();
-    checkSettings();
+    copySettings();
     if (task_.com_position_controlled) addPositionGoal(task_.com_position_goal, true);
     for (const auto& goal : task_.body_position_goals) addPositionGoal(goal, false);
     addKeyPoses();
@@ -44,7 +41,7 @@ class PlanBuilder {
   }
 
  private:
-  void checkSettings() {
+  void copySettings() {
     plan_.standard_distance = task_.standard_distance;
     plan_.standard_velocity = task_.standard_velocity;
     plan_.standard_energy = task_.standard_energy;
@@ -52,17 +49,6 @@ class PlanBuilder {
     plan_.penalty_mode = task_.penalty_mode;
     plan_.penalty_check_interval = task_.penalty_check_interval;
     plan_.penalty_per_violation = task_.penalty_per_violation;
-    auto positive = [&](double value, const char* element, const char* what) {
-      if (!(value > 0.0) || !std::isfinite(value))
-        diagnostics_.error(taskRef(element), std::string(what) + " must be a positive number, got " + formatTime(value));
-    };
-    positive(task_.standard_distance, "Standardizing_values", "the standardising distance");
-    positive(task_.standard_velocity, "Standardizing_values", "the standardising velocity");
-    positive(task_.standard_energy, "Standardizing_values", "the standardising energy");
-    positive(task_.penalty_check_interval, "penalty_check_interval", "the penalty check interval");
-    positive(plan_.duration, "Time_steps", "the animation's duration");
-    if (!(task_.penalty_per_violation >= 0.0))
-      diagnostics_.error(taskRef("penalty_per_violation"), "the penalty per violation must not be negative");
   }
 
   // Resolves a body name (empty or com_goal: the centre of mass) to an index.
@@ -101,7 +87,6 @@ class PlanBuilder {
     bool* at_end[3] = {&limit.at_end.x, &limit.at_end.y, &limit.at_end.z};
     for (int axis = 0; axis < 3; ++axis) {
       const double max_distance = component(goal.max_distance, axis);
-      if (max_distance < 0.0) diagnostics_.error(goal.source, "Max_distance_accepted must not be negative");
       if (max_distance <= 0.0) continue;
       if (!component(goal.accurate, axis)) {
         // Not accurate: never checked; anywhere within the limit around the goal is exact.
@@ -122,12 +107,7 @@ class PlanBuilder {
     std::stable_sort(poses.begin(), poses.end(), [](const KeyPose* a, const KeyPose* b) { return a->time < b->time; });
     for (std::size_t index = 0; index < poses.size(); ++index) {
       const KeyPose& pose = *poses[index];
-      if (!(pose.time > kTimeEpsilon) || pose.time > plan_.duration + kTimeEpsilon) {
-        diagnostics_.error(pose.source, "key-pose time " + formatTime(pose.time) +
-                                            " s is outside the animation (0, " + formatTime(plan_.duration) + "] s");
-        continue;
-      }
-      const bool at_end = std::abs(pose.time - plan_.duration) <= kTimeEpsilon;
+      const bool at_end = std::abs(pose.time - plan_.duration) <= kSameInstant;
       for (const auto& key_target : pose.targets) {
         auto body = resolve(key_target.body, false, pose.source);
         if (!body) continue;
@@ -162,8 +142,6 @@ class PlanBuilder {
   void addVelocityGoal(const VelocityGoal& goal, bool com_goal) {
     auto body = resolve(goal.body, com_goal, goal.source);
     if (!body) return;
-    if (goal.max_difference.x < 0.0 || goal.max_difference.y < 0.0 || goal.max_difference.z < 0.0)
-      diagnostics_.error(goal.source, "Max_velocity_difference_accepted must not be negative");
     plan_.velocity_targets.push_back({*body, "velocity:" + label(*body, goal.body), goal.velocity, goal.max_difference});
   }
 
@@ -172,8 +150,6 @@ class PlanBuilder {
     for (const auto& [name, weight] : task_.energy_weights) {
       auto body = resolve(name, false, taskRef("energy_weights"));
       if (!body) continue;
-      if (!(weight >= 0.0) || !std::isfinite(weight))
-        diagnostics_.error(taskRef("energy_weights"), "energy weight of '" + name + "' must be a non-negative number");
       plan_.energy_weights[*body] = weight;
     }
   }
@@ -184,11 +160,6 @@ class PlanBuilder {
     for (const auto& requirement : task_.upright) {
       auto body = resolve(requirement.body, false, requirement.source);
       if (!body) continue;
-      if (!(requirement.max_tilt_deg > 0.0 && requirement.max_tilt_deg <= 180.0))
-        diagnostics_.error(requirement.source, "the upright requirement's max tilt must be in (0, 180] degrees, got " +
-                                                   formatTime(requirement.max_tilt_deg));
-      if (!(requirement.min_height >= 0.0) || !std::isfinite(requirement.min_height))
-        diagnostics_.error(requirement.source, "the upright requirement's min height must not be negative");
       plan_.upright.push_back({*body, std::cos(requirement.max_tilt_deg * std::numbers::pi / 180.0), requirement.min_height});
     }
     if (task_.only_feet_touch_ground) {

@@ -63,7 +63,8 @@ struct UprightCheck {
 /// Everything one valuation needs, derived once from a Task.
 struct ValuationPlan {
   /// Compiles `task` against the bodies of the simulated world, in the order a PoseSample
-  /// lists them; reports unknown bodies, bad standardising values and key-pose times.
+  /// lists them. The task's values must have passed validateProject (core/model/validation,
+  /// where every rule about them lives); the only failure left is a body name the world lacks.
   static Result<ValuationPlan> compile(const Task& task, const std::vector<std::string>& body_names);
 
   std::vector<std::string> term_names;          // one per term a valuation returns, in order

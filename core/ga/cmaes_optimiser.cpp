@@ -5,7 +5,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "core/ga/settings_validation.hpp"
+#include "core/model/settings_validation.hpp"
 
 namespace gac::ga {
 

@@ -8,7 +8,7 @@
 #include "core/ga/breeding.hpp"
 #include "core/ga/mutation_probability.hpp"
 #include "core/ga/selection.hpp"
-#include "core/ga/settings_validation.hpp"
+#include "core/model/settings_validation.hpp"
 #include "core/util/random.hpp"
 
 namespace gac::ga {

@@ -39,6 +39,11 @@ std::vector<fs::path> projectFilesIn(const fs::path& folder) {
 
 }  // namespace
 
+fs::path projectFolder(const fs::path& path) {
+  std::error_code ec;
+  return fs::is_directory(path, ec) ? path : path.parent_path();
+}
+
 bool isProjectJsonPath(const fs::path& path) {
   const std::string name = path.filename().string();
   return name.size() > kProjectFileSuffix.size() && name.ends_with(kProjectFileSuffix);

@@ -43,6 +43,10 @@ Diagnostics saveThesisFolder(const Project& project, const std::filesystem::path
 /// Application_inputs.xml, in that order.
 std::vector<std::pair<std::string, std::string>> thesisXmlFiles(const Project& project);
 
+/// The folder the project at `path` lives in (`path` itself when it is a folder): what
+/// the project's relative file names (its environment state file) are relative to.
+std::filesystem::path projectFolder(const std::filesystem::path& path);
+
 /// True when `path` names a native project file (ends in `.gac.json`).
 bool isProjectJsonPath(const std::filesystem::path& path);
 

@@ -1,6 +1,9 @@
 #pragma once
 // The physical world the character lives in and the simulation's timing.
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/model/vec3.hpp"
 
 namespace gac {
@@ -24,5 +27,15 @@ struct Scene {
   UncontrolledJointMode uncontrolled_joints = UncontrolledJointMode::Hold;
   friend bool operator==(const Scene&, const Scene&) = default;
 };
+
+/// Longest physics step validation accepts (seconds); longer steps make joints and contacts unstable.
+inline constexpr double kMaxPhysicsStep = 0.1;
+/// Most solver iterations validation accepts per step.
+inline constexpr int kMaxSolverIterations = 1000;
+
+/// Physics steps per control tick: the control interval rounded to whole steps, at least one.
+inline int controlSteps(const Scene& scene) {
+  return std::max(1, static_cast<int>(std::lround(scene.control_interval / scene.physics_step)));
+}
 
 }  // namespace gac

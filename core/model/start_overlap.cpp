@@ -3,7 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numeric>
+
+#include "core/util/disjoint_sets.hpp"
 
 namespace gac {
 
@@ -52,22 +53,18 @@ bool usable(const Body& body) {
   return isFinite(h) && h.x > 0.0 && h.y > 0.0 && h.z > 0.0;
 }
 
-/// Which bodies the joints connect: a union-find over body indices.
+/// Which bodies the joints connect: each body's set representative.
 std::vector<std::size_t> connectedGroups(const Structure& structure) {
-  std::vector<std::size_t> parent(structure.bodies.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  auto root = [&](std::size_t i) {
-    while (parent[i] != i) i = parent[i] = parent[parent[i]];
-    return i;
-  };
+  DisjointSets sets(structure.bodies.size());
   auto join = [&](const std::string& a, const std::string& b) {
     auto ia = structure.findBody(a), ib = structure.findBody(b);
-    if (ia && ib) parent[root(*ia)] = root(*ib);
+    if (ia && ib) sets.join(*ia, *ib);
   };
   for (const HingeJoint& hinge : structure.hinges) join(hinge.body0, hinge.body1);
   for (const FixedJoint& joint : structure.fixed_joints) join(joint.body0, joint.body1);
-  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = root(i);
-  return parent;
+  std::vector<std::size_t> group(structure.bodies.size());
+  for (std::size_t i = 0; i < group.size(); ++i) group[i] = sets.root(i);
+  return group;
 }
 
 }  // namespace

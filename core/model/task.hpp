@@ -12,6 +12,9 @@
 
 namespace gac {
 
+/// Times closer than this (seconds) are the same instant.
+inline constexpr double kSameInstant = 1e-9;
+
 /// A final position goal for one body, or for the centre of mass (body empty),
 /// with the thesis' path limits.
 struct PositionGoal {

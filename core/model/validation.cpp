@@ -4,11 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numeric>
 #include <set>
 #include <vector>
 
+#include "core/model/settings_validation.hpp"
 #include "core/model/start_overlap.hpp"
+#include "core/util/disjoint_sets.hpp"
 #include "core/util/json_pointer.hpp"
 #include "core/util/number_format.hpp"
 
@@ -20,27 +21,6 @@ std::string quoted(const std::string& name) { return "\"" + name + "\""; }
 
 std::string indexed(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
 
-/// Joins bodies into connected groups; a joint between two bodies of one group closes a loop.
-class BodyGroups {
- public:
-  explicit BodyGroups(std::size_t count) : parent_(count) { std::iota(parent_.begin(), parent_.end(), 0); }
-  std::size_t root(std::size_t body) {
-    while (parent_[body] != body) body = parent_[body] = parent_[parent_[body]];
-    return body;
-  }
-  /// False when the two were already connected.
-  bool join(std::size_t a, std::size_t b) {
-    a = root(a);
-    b = root(b);
-    if (a == b) return false;
-    parent_[a] = b;
-    return true;
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-};
-
 class ProjectValidator {
  public:
   ProjectValidator(const Project& project, const SourceIndex& sources) : project_(project), sources_(sources) {}
@@ -50,6 +30,7 @@ class ProjectValidator {
     checkJoints();
     checkStartOverlaps();
     checkTask();
+    checkController();
     checkEvolution();
     checkScene();
     checkView();
@@ -100,10 +81,6 @@ class ProjectValidator {
             what + " must not be negative, got (" + formatNumber(v.x) + ", " + formatNumber(v.y) + ", " +
                 formatNumber(v.z) + ")");
   }
-  void probability(double value, const std::string& path, const std::string& what) {
-    if (finite(value, path, {}, what) && (value < 0.0 || value > 1.0))
-      error(path, {}, what + " must be a probability in [0, 1], got " + formatNumber(value));
-  }
   void atLeast(long long value, long long minimum, const std::string& path, const std::string& what) {
     if (value < minimum) error(path, {}, what + " must be at least " + std::to_string(minimum) + ", got " + std::to_string(value));
   }
@@ -115,6 +92,8 @@ class ProjectValidator {
     std::set<std::string> seen;
     const auto& bodies = project_.structure.bodies;
     if (bodies.empty()) warning("/structure/bodies", {}, "the structure has no bodies");
+    else if (std::all_of(bodies.begin(), bodies.end(), [](const Body& body) { return body.is_static; }))
+      warning("/structure/bodies", {}, "the structure has no dynamic body: nothing will move");
     for (std::size_t i = 0; i < bodies.size(); ++i) {
       const Body& body = bodies[i];
       const std::string path = indexed("/structure/bodies", i);
@@ -149,7 +128,8 @@ class ProjectValidator {
     }
   }
 
-  static bool isZero(const Vec3& v) { return v.x == 0.0 && v.y == 0.0 && v.z == 0.0; }
+  /// Too short to normalise: the compiler normalises orientation and hinge axes.
+  static bool isZero(const Vec3& v) { return std::sqrt(v.x * v.x + v.y * v.y + v.z * v.z) <= 1e-9; }
 
   /// Checks one joint's two body names; true when both name distinct existing bodies.
   bool checkJointBodies(const std::string& what, const std::string& body0, const std::string& body1,
@@ -168,12 +148,20 @@ class ProjectValidator {
       error(path + "/body1", source, what + " joins body " + quoted(body0) + " to itself");
       good = false;
     }
+    if (!good) return false;
+    for (const auto& [key, name] : {std::pair{"/body0", &body0}, std::pair{"/body1", &body1}})
+      if (project_.structure.bodies[*project_.structure.findBody(*name)].is_static) {
+        error(path + key, source,
+              what + ": static body " + quoted(*name) +
+                  " cannot be part of a character (make it dynamic or remove the joint)");
+        good = false;
+      }
     return good;
   }
 
   void checkJoints() {
     const Structure& structure = project_.structure;
-    BodyGroups groups(structure.bodies.size());
+    DisjointSets groups(structure.bodies.size());
     std::set<std::string> names;
     auto joinBodies = [&](const std::string& what, const std::string& body0, const std::string& body1,
                           const std::string& path, const SourceRef& source) {
@@ -193,12 +181,17 @@ class ProjectValidator {
       finite(hinge.anchor, path + "/anchor", hinge.source, what + ": anchor");
       if (finite(hinge.axis, path + "/axis", hinge.source, what + ": axis") && isZero(hinge.axis))
         error(path + "/axis", hinge.source, what + ": axis has zero length");
-      if (finite(hinge.limit_low_deg, path + "/limit_low_deg", hinge.source, what + ": low limit") &&
-          finite(hinge.limit_high_deg, path + "/limit_high_deg", hinge.source, what + ": high limit") &&
-          hinge.limit_low_deg > hinge.limit_high_deg)
+      const bool limits_finite =
+          finite(hinge.limit_low_deg, path + "/limit_low_deg", hinge.source, what + ": low limit") &&
+          finite(hinge.limit_high_deg, path + "/limit_high_deg", hinge.source, what + ": high limit");
+      if (limits_finite && hinge.limit_low_deg > hinge.limit_high_deg)
         error(path + "/limit_low_deg", hinge.source,
               what + ": low limit " + formatNumber(hinge.limit_low_deg) + " is above high limit " +
                   formatNumber(hinge.limit_high_deg));
+      else if (limits_finite && hinge.isLimited() && (hinge.limit_low_deg > 0.0 || hinge.limit_high_deg < 0.0))
+        warning(path + "/limit_low_deg", hinge.source,
+                what + ": the initial pose (angle 0) is outside the limits [" + formatNumber(hinge.limit_low_deg) +
+                    ", " + formatNumber(hinge.limit_high_deg) + "] degrees; the limit pushes the joint in at the start");
       positive(hinge.max_force, path + "/max_force", hinge.source, what + ": max force");
     }
     for (std::size_t i = 0; i < structure.fixed_joints.size(); ++i) {
@@ -334,7 +327,7 @@ class ProjectValidator {
       const std::string path = indexed("/task/key_poses", i);
       const std::string what = "key-pose " + std::to_string(i + 1);
       if (finite(pose.time, path + "/time", pose.source, what + ": time")) {
-        if (pose.time <= 0.0 || pose.time > duration)
+        if (!(pose.time > kSameInstant) || pose.time > duration + kSameInstant)
           error(path + "/time", pose.source,
                 what + ": time " + formatNumber(pose.time) + " s is outside (0, " + formatNumber(duration) +
                     "] s, the animation's duration");
@@ -365,7 +358,6 @@ class ProjectValidator {
     finite(evolution.camera.yaw_deg, "/evolution/camera/yaw_deg", {}, "camera yaw");
     finite(evolution.structure_position, "/evolution/structure_position", {}, "structure position");
     checkGa(evolution.ga);
-    checkCmaes(evolution.ga);
     checkAnimationGenome(evolution.animation_genome);
   }
 
@@ -390,73 +382,68 @@ class ProjectValidator {
   void checkGa(const GaSettings& ga) {
     const std::string base = "/evolution/ga/";
     const std::size_t genome_length = project_.task.genomeLength();
-    if (ga.genotype_dimension < 0) atLeast(ga.genotype_dimension, 0, base + "genotype_dimension", "genotype dimension");
-    else if (ga.genotype_dimension != 0 && static_cast<std::size_t>(ga.genotype_dimension) != genome_length)
+    if (ga.genotype_dimension > 0 && static_cast<std::size_t>(ga.genotype_dimension) != genome_length)
       error(base + "genotype_dimension", {},
             "genotype_dimension is " + std::to_string(ga.genotype_dimension) + " but the task needs " +
                 std::to_string(genome_length) + " (" + describeGenomeLength(project_.task) + ")");
-    atLeast(ga.number_of_individuals, 2, base + "number_of_individuals", "population size (number_of_individuals)");
-    atLeast(ga.number_of_generations, 1, base + "number_of_generations", "number_of_generations");
-    probability(ga.selection_rate, base + "selection_rate", "selection_rate");
-    probability(ga.discard_rate, base + "discard_rate", "discard_rate");
-    if (ga.selection_rate + ga.discard_rate > 1.0)
-      error(base + "discard_rate", {},
-            "selection_rate + discard_rate must not exceed 1, got " + formatNumber(ga.selection_rate + ga.discard_rate));
-    probability(ga.mutation_probability, base + "mutation_probability", "mutation_probability");
-    probability(ga.min_mutation_probability, base + "min_mutation_probability", "min_mutation_probability");
-    probability(ga.max_mutation_probability, base + "max_mutation_probability", "max_mutation_probability");
-    if (ga.min_mutation_probability > ga.max_mutation_probability)
-      error(base + "min_mutation_probability", {},
-            "min_mutation_probability " + formatNumber(ga.min_mutation_probability) + " is above max_mutation_probability " +
-                formatNumber(ga.max_mutation_probability));
-    positive(ga.mutation_probability_normalizer, base + "mutation_probability_normalizer", {}, "mutation_probability_normalizer");
-    finite(ga.good_solution_value, base + "good_solution_value", {}, "a_good_solution_value");
-    if (ga.load_generation && ga.generation_file.empty())
-      error(base + "generation_file", {}, "load_generation is on but no generation file is named");
-    atLeast(ga.threads, 0, base + "threads", "threads");
-    if (finite(ga.first_generation_factor, base + "first_generation_factor", {}, "first_generation_factor") &&
-        ga.first_generation_factor < 1.0)
-      error(base + "first_generation_factor", {},
-            "first_generation_factor must be at least 1, got " + formatNumber(ga.first_generation_factor));
-    if (finite(ga.mutation_range, base + "mutation_range", {}, "mutation_range") &&
-        (ga.mutation_range <= 0.0 || ga.mutation_range > 1.0))
-      error(base + "mutation_range", {}, "mutation_range must lie in (0, 1], got " + formatNumber(ga.mutation_range));
-    nonNegative(ga.elite_similarity_threshold, base + "elite_similarity_threshold", {}, "elite_similarity_threshold");
-    checkSinusoidRanges(ga.gene_ranges, base + "gene_ranges", "gene ranges");
+    for (const SettingProblem& problem : gaSettingsProblems(ga)) error(problem.path, {}, problem.message);
     for (const auto& [joint, ranges] : ga.joint_gene_ranges) {
       const std::string path = base + "joint_gene_ranges/" + jsonPointerToken(joint);
       if (!project_.structure.findHinge(joint)) error(path, {}, "gene ranges name a missing revolute joint " + quoted(joint));
-      checkSinusoidRanges(ranges, path, "gene ranges of joint " + quoted(joint));
+      else if (!isControlled(joint))
+        warning(path, {}, "gene ranges for " + quoted(joint) + ", which is not a controlled joint, are not used");
     }
   }
 
-  // CMA-ES's settings live beside the GA's in files: /evolution/optimiser, /evolution/cmaes.
-  void checkCmaes(const GaSettings& ga) {
-    const std::string base = "/evolution/cmaes/";
-    const CmaesSettings& cmaes = ga.cmaes;
-    if (cmaes.population != 0 && cmaes.population < 2)
-      error(base + "population", {},
-            "CMA-ES population must be 0 (4 + floor(3 ln n)) or at least 2, got " + std::to_string(cmaes.population));
-    if (finite(cmaes.initial_step_size, base + "initial_step_size", {}, "CMA-ES initial_step_size") &&
-        (cmaes.initial_step_size <= 0.0 || cmaes.initial_step_size > 1.0))
-      error(base + "initial_step_size", {},
-            "CMA-ES initial_step_size must lie in (0, 1] (gene units), got " + formatNumber(cmaes.initial_step_size));
-    if (cmaes.max_restarts < 0 || cmaes.max_restarts > kMaxCmaesRestarts)
-      error(base + "max_restarts", {},
-            "CMA-ES max_restarts must be between 0 and " + std::to_string(kMaxCmaesRestarts) + ", got " +
-                std::to_string(cmaes.max_restarts));
+  bool isControlled(const std::string& joint) const {
+    const auto& controlled = project_.task.controlled_joints;
+    return std::find(controlled.begin(), controlled.end(), joint) != controlled.end();
   }
 
-  void checkSinusoidRanges(const SinusoidRanges& ranges, const std::string& path, const std::string& what) {
-    checkRange(ranges.amplitude_deg, path + "/amplitude_deg", what + ": amplitude");
-    checkRange(ranges.frequency_rad_per_s, path + "/frequency_rad_per_s", what + ": frequency");
-    checkRange(ranges.phase_deg, path + "/phase_deg", what + ": phase");
+  // --- the gait controller (the thesis controller has no settings) ------------------------
+  void checkController() {
+    const ControllerSettings& controller = project_.task.controller;
+    if (controller.kind != ControllerKind::Gait) return;
+    const std::string base = "/task/controller";
+    nonNegative(controller.tracking_gain, base + "/tracking_gain", {}, "tracking gain");
+    nonNegative(controller.ramp_seconds, base + "/ramp_seconds", {}, "ramp time");
+    for (std::size_t i = 0; i < controller.mirrored.size(); ++i) {
+      const MirroredJoints& pair = controller.mirrored[i];
+      const std::string path = indexed(base + "/mirrored", i);
+      for (const auto& [key, name] : {std::pair{"/left", &pair.left}, std::pair{"/right", &pair.right}}) {
+        if (!project_.structure.findHinge(*name))
+          error(path + key, {}, "mirrored joint " + quoted(*name) + " names no revolute joint of the structure");
+        else if (!isControlled(*name))
+          warning(path + key, {}, "mirrored joint " + quoted(*name) + " is not controlled; the pair is ignored");
+      }
+      if (pair.left == pair.right) error(path + "/right", {}, "a joint cannot mirror itself (" + quoted(pair.left) + ")");
+    }
+    checkMirroredGeneRanges();
+    const BalanceFeedback& balance = controller.balance;
+    if (balance.body.empty()) return;
+    const auto body = project_.structure.findBody(balance.body);
+    if (!body || project_.structure.bodies[*body].is_static)
+      error(base + "/balance/body", {}, "balance body " + quoted(balance.body) + " is not a moving body");
+    positive(balance.max_gain, base + "/balance/max_gain", {}, "the largest balance gain");
+    finite(balance.forward_speed, base + "/balance/forward_speed", {}, "the forward speed");
   }
 
-  void checkRange(const GeneRange& range, const std::string& path, const std::string& what) {
-    if (finite(range.min, path + "/min", {}, what + " min") && finite(range.max, path + "/max", {}, what + " max") &&
-        range.min > range.max)
-      error(path + "/min", {}, what + " min " + formatNumber(range.min) + " is above max " + formatNumber(range.max));
+  /// A mirrored joint moves with its driver's genes, so ranges of its own are not used.
+  void checkMirroredGeneRanges() {
+    const GenomeLayout layout = genomeLayout(project_.task);
+    const auto& joints = project_.task.controlled_joints;
+    const GaSettings& ga = project_.evolution.ga;
+    auto rangesOf = [&](const std::string& joint) {
+      const auto found = ga.joint_gene_ranges.find(joint);
+      return found == ga.joint_gene_ranges.end() ? ga.gene_ranges : found->second;
+    };
+    for (std::size_t j = 0; j < layout.joints && j < joints.size(); ++j) {
+      if (!layout.mirrored[j]) continue;
+      const std::string& driver = joints[layout.driver_joint[layout.driver_of[j]]];
+      if (!(rangesOf(joints[j]) == rangesOf(driver)))
+        warning("/task/controller/mirrored", {},
+                "mirrored joint " + quoted(joints[j]) + " has gene ranges of its own; it uses those of " + quoted(driver));
+    }
   }
 
   // --- scene and view ----------------------------------------------------------------------
@@ -469,14 +456,29 @@ class ProjectValidator {
         (scene.ground_restitution < 0.0 || scene.ground_restitution > 1.0))
       error("/scene/ground_restitution", {},
             "ground restitution must lie in [0, 1], got " + formatNumber(scene.ground_restitution));
-    positive(scene.physics_step, "/scene/physics_step", {}, "physics step");
+    const bool step_valid = finite(scene.physics_step, "/scene/physics_step", {}, "physics step") &&
+                            scene.physics_step > 0.0 && scene.physics_step <= kMaxPhysicsStep;
+    if (std::isfinite(scene.physics_step) && !step_valid)
+      error("/scene/physics_step", {},
+            "physics step must be in (0, " + formatNumber(kMaxPhysicsStep) + "] seconds, got " +
+                formatNumber(scene.physics_step));
     positive(scene.control_interval, "/scene/control_interval", {}, "control interval");
-    if (std::isfinite(scene.physics_step) && std::isfinite(scene.control_interval) && scene.physics_step > 0.0 &&
-        scene.control_interval > 0.0 && scene.control_interval < scene.physics_step)
-      warning("/scene/control_interval", {},
-              "control interval " + formatNumber(scene.control_interval) + " s is shorter than the physics step " +
-                  formatNumber(scene.physics_step) + " s");
-    atLeast(scene.solver_iterations, 1, "/scene/solver_iterations", "solver iterations");
+    if (step_valid && std::isfinite(scene.control_interval) && scene.control_interval > 0.0) {
+      const int steps = controlSteps(scene);
+      if (scene.control_interval < scene.physics_step)
+        warning("/scene/control_interval", {},
+                "control interval " + formatNumber(scene.control_interval) + " s is shorter than the physics step " +
+                    formatNumber(scene.physics_step) + " s; the controller acts every step");
+      else if (std::abs(scene.control_interval / scene.physics_step - steps) > 1e-6 * steps)
+        warning("/scene/control_interval", {},
+                "control interval " + formatNumber(scene.control_interval) +
+                    " s is not a whole number of physics steps; using " + std::to_string(steps) + " steps (" +
+                    formatNumber(steps * scene.physics_step) + " s)");
+    }
+    if (scene.solver_iterations < 1 || scene.solver_iterations > kMaxSolverIterations)
+      error("/scene/solver_iterations", {},
+            "solver iterations must be in [1, " + std::to_string(kMaxSolverIterations) + "], got " +
+                std::to_string(scene.solver_iterations));
     positive(scene.playback_rate, "/scene/playback_rate", {}, "playback rate");
     positive(scene.blow_up_speed, "/scene/blow_up_speed", {}, "blow-up speed");
   }

@@ -1,5 +1,5 @@
 #pragma once
-// Project -> Model: validation of everything the simulation relies on, then precomputation.
+// Project -> Model: names resolved to indices, units converted, the multibody trees laid out.
 
 #include "core/model/project.hpp"
 #include "core/sim/model.hpp"
@@ -7,8 +7,9 @@
 
 namespace gac::sim {
 
-/// Validates `project` and builds its Model; on failure returns every problem found, each
-/// at its element's SourceRef (or at the element's model path when it has none).
+/// Builds `project`'s Model. It runs validateProject first (core/model/validation holds every
+/// rule) and fails with its problems, each at the element's SourceRef or model path, if it
+/// finds an error; a compiled Model carries no diagnostics (the loader reported the warnings).
 Result<Model> compile(const Project& project);
 
 }  // namespace gac::sim

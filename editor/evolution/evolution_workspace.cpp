@@ -4,7 +4,7 @@
 
 #include "core/evolution/run_session.hpp"
 #include "core/evolution/trajectory_recorder.hpp"
-#include "core/ga/settings_validation.hpp"
+#include "core/model/settings_validation.hpp"
 
 namespace gac::editor {
 
@@ -29,7 +29,7 @@ bool EvolutionWorkspace::start(const Project& project, const RunPlan& plan) {
     return false;
   }
   if (!plan.resume) {
-    Diagnostics problems = ga::validateGaSettings(project.evolution.ga);
+    Diagnostics problems = validateGaSettings(project.evolution.ga);
     if (problems.hasErrors()) {
       error = problems.toString();
       return false;

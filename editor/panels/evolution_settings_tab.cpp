@@ -9,7 +9,7 @@
 #include <cstdint>
 #include <string>
 
-#include "core/ga/settings_validation.hpp"
+#include "core/model/settings_validation.hpp"
 #include "core/model/genome_layout.hpp"
 #include "editor/gui/property_widgets.hpp"
 #include "editor/gui/widgets.hpp"
@@ -179,7 +179,7 @@ void drawEvolutionSettingsTab(EditorState& state, EvolutionWorkspace& workspace)
   ImGui::PopItemWidth();
   if (changed) state.noteEdit("Change evolution settings");
 
-  Diagnostics problems = ga::validateGaSettings(ga);
+  Diagnostics problems = validateGaSettings(ga);
   for (const Diagnostic& problem : problems.items())
     ImGui::TextColored(kErrorColour, "%s: %s", problem.where.element.c_str(), problem.message.c_str());
   // Valid GA changes go to a running evolution at once (it applies them between generations).

@@ -19,7 +19,7 @@
 #include "core/ga/genetic_algorithm.hpp"
 #include "core/ga/optimiser.hpp"
 #include "core/util/hashing.hpp"
-#include "core/ga/settings_validation.hpp"
+#include "core/model/settings_validation.hpp"
 #include "core/io/generation_file.hpp"
 #include "core/model/enum_names.hpp"
 #include "core/util/number_format.hpp"
@@ -237,7 +237,7 @@ int runBenchGa(const BenchGaOptions& options) {
   settings.optimiser = *parseOptimiserKind(options.optimiser);
   if (settings.optimiser == OptimiserKind::Cmaes && options.population_given)
     settings.cmaes.population = settings.number_of_individuals;
-  Diagnostics problems = ga::validateGaSettings(settings, {"command line", 0, ""});
+  Diagnostics problems = validateGaSettings(settings, {"command line", 0, ""});
   if (options.dimension < 1) problems.error({"command line", 0, "--dim"}, "must be at least 1");
   if (problems.hasErrors()) {
     std::cerr << problems.toString();

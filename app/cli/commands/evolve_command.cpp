@@ -10,7 +10,6 @@
 #include <cstdlib>
 #include <cstdio>
 #include <ctime>
-#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -31,8 +30,6 @@
 namespace gac::cli {
 
 namespace {
-
-namespace fs = std::filesystem;
 
 struct EvolveOptions {
   std::string project_path;
@@ -77,9 +74,7 @@ std::optional<Project> loadNewProject(const EvolveOptions& options) {
   if (!loaded) return std::nullopt;
   Project project = std::move(loaded).value();
   applyOverrides(options, project);
-  const fs::path base = fs::is_directory(options.project_path) ? fs::path(options.project_path)
-                                                               : fs::path(options.project_path).parent_path();
-  evolution::makeEnvironmentFileAbsolute(project, base);
+  evolution::makeEnvironmentFileAbsolute(project, io::projectFolder(options.project_path));
   return project;
 }
 

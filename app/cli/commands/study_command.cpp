@@ -158,8 +158,7 @@ std::optional<std::vector<StudyProject>> loadProjects(const StudyOptions& option
       return std::nullopt;
     }
     study.project = std::move(loaded).value();
-    const fs::path base = fs::is_directory(split.path) ? fs::path(split.path) : fs::path(split.path).parent_path();
-    evolution::makeEnvironmentFileAbsolute(study.project, base);
+    evolution::makeEnvironmentFileAbsolute(study.project, io::projectFolder(split.path));
     if (options.threads) study.project.evolution.ga.threads = *options.threads;
     study.threads = evolution::resolvedThreadCount(study.project.evolution.ga.threads);
     const std::optional<double> seconds = split.seconds ? split.seconds : options.budget_seconds;

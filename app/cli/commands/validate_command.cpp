@@ -1,6 +1,8 @@
 // `gac validate PATH...`: loads each project (a .gac.json, a folder holding one, or a thesis
-// folder) and prints every problem as FILE:LINE: ELEMENT: message. Exit 0 when all are
-// valid, 1 when any is not, 2 for usage errors.
+// folder) and prints every problem as FILE:LINE: ELEMENT: message. Then it does all that
+// `gac simulate` and `gac evolve` do before their first step (compile the model, build the
+// valuation plan, read the start state file), so a project it calls valid runs. Exit 0 when
+// all are valid, 1 when any is not, 2 for usage errors.
 
 #include <iostream>
 #include <memory>
@@ -8,6 +10,7 @@
 #include <vector>
 
 #include "app/cli/command.hpp"
+#include "core/evolution/run_session.hpp"
 #include "core/io/project_files.hpp"
 
 namespace gac::cli {
@@ -21,11 +24,20 @@ std::string plural(std::size_t count, const std::string& word, const std::string
 
 /// Validates one path, printing its problems and a verdict line; true when valid.
 bool validateOne(const std::string& path, bool quiet) {
-  const Result<Project> loaded = io::loadProject(path);
-  const Diagnostics& diagnostics = loaded.diagnostics();
-  if (!quiet || !loaded.ok()) std::cout << diagnostics.toString();
+  Result<Project> loaded = io::loadProject(path);
+  Diagnostics diagnostics = loaded.diagnostics();
+  bool valid = loaded.ok();
+  if (valid) {
+    // As `gac evolve` prepares a run: the start state file is named relative to the project.
+    Project project = loaded.value();
+    evolution::makeEnvironmentFileAbsolute(project, io::projectFolder(path));
+    const auto problem = evolution::createRunProblem(project);
+    diagnostics.append(problem.diagnostics());
+    valid = problem.ok();
+  }
+  if (!quiet || !valid) std::cout << diagnostics.toString();
   const std::size_t warnings = diagnostics.items().size() - diagnostics.errorCount();
-  if (!loaded.ok()) {
+  if (!valid) {
     std::cout << path << ": invalid (" << plural(diagnostics.errorCount(), "error") << ", "
               << plural(warnings, "warning") << ")\n";
     return false;

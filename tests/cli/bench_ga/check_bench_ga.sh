@@ -65,12 +65,12 @@ case $case_name in
     [[ $(wc -l <"$work/log.csv") == 301 ]] || fail "log has $(wc -l <"$work/log.csv") lines, want header + 300"
     err=$("$gac" bench-ga --optimiser cmaes --sigma0 0 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "sigma0 0 exit $code"
-    grep -q "command line:0: Optimiser/initial_step_size: must be in (0, 1]" <<<"$err" || fail "message: $err"
+    grep -q "command line:0: /evolution/cmaes/initial_step_size: CMA-ES initial_step_size must lie in (0, 1]" <<<"$err" || fail "message: $err"
     ;;
   bad-input)
     err=$("$gac" bench-ga --population 1 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "population 1 exit $code"
-    grep -q "command line:0: GA_settings/number_of_individuals: must be at least 2" <<<"$err" || fail "message: $err"
+    grep -q "command line:0: /evolution/ga/number_of_individuals: population size (number_of_individuals) must be at least 2" <<<"$err" || fail "message: $err"
     echo '{"format": "gac-generation", "format_version": 1}' >"$work/broken.json"
     err=$("$gac" bench-ga --resume "$work/broken.json" 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "broken resume exit $code"

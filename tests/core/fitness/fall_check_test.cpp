@@ -133,13 +133,10 @@ TEST(FallCheck, AbortModeAbortsAtTheFirstFall) {
   EXPECT_NEAR(termOf(plan, valuation, "fall_penalty"), kAbortPenalty * 1.6, 1e-3);
 }
 
-TEST(FallCheck, PlanRejectsBadRequirements) {
+TEST(FallCheck, PlanRejectsAnUprightBodyTheWorldLacks) {
+  // The requirement's values are validation's (core/model/validation); the plan resolves names.
   Task task = walkTask();
   task.upright = {UprightRequirement{"nobody", 30.0, 0.0, {}}};
-  EXPECT_FALSE(ValuationPlan::compile(task, {"torso", "hand"}).ok());
-  task.upright = {UprightRequirement{"torso", 0.0, 0.0, {}}};
-  EXPECT_FALSE(ValuationPlan::compile(task, {"torso", "hand"}).ok());
-  task.upright = {UprightRequirement{"torso", 30.0, -1.0, {}}};
   EXPECT_FALSE(ValuationPlan::compile(task, {"torso", "hand"}).ok());
 }
 

@@ -44,17 +44,6 @@ TEST(ValuationPlan, ReportsUnknownBodiesWithTheirSource) {
   EXPECT_THAT(plan.diagnostics().toString(), HasSubstr("unknown body 'hand'"));
 }
 
-TEST(ValuationPlan, RejectsNonPositiveStandardisingValuesAndKeyPosesOutsideTheAnimation) {
-  Task task;
-  task.standard_distance = 0.0;
-  task.key_poses.push_back(keyPose(6.0, {}));
-  auto plan = ValuationPlan::compile(task, kBodies);
-  ASSERT_FALSE(plan.ok());
-  EXPECT_EQ(plan.diagnostics().errorCount(), 2u);
-  EXPECT_THAT(plan.diagnostics().toString(), HasSubstr("standardising distance"));
-  EXPECT_THAT(plan.diagnostics().toString(), HasSubstr("key-pose time 6 s"));
-}
-
 TEST(ValuationPlan, NotAccurateAxesWidenTheToleranceAndAreNeverChecked) {
   Task task;
   PositionGoal goal = positionGoal("foot", {0, 0, 10});

@@ -12,7 +12,7 @@
 #include "core/ga/analytic_problems.hpp"
 #include "core/ga/cmaes.hpp"
 #include "core/ga/cmaes_parameters.hpp"
-#include "core/ga/settings_validation.hpp"
+#include "core/model/settings_validation.hpp"
 #include "core/io/generation_file.hpp"
 
 namespace gac::ga {
@@ -255,7 +255,7 @@ TEST(Cmaes, SettingsAreValidated) {
   settings.cmaes.max_restarts = -1;
   const Diagnostics problems = validateGaSettings(settings);
   EXPECT_EQ(problems.errorCount(), 3u) << problems.toString();
-  EXPECT_NE(problems.toString().find("Optimiser/initial_step_size"), std::string::npos) << problems.toString();
+  EXPECT_NE(problems.toString().find("/evolution/cmaes/initial_step_size"), std::string::npos) << problems.toString();
   AnalyticProblem sphere(sphereFunction, 4);
   EXPECT_THROW(CmaesOptimiser(sphere, settings, 1), std::invalid_argument);
 }

@@ -231,7 +231,7 @@ TEST(GeneticAlgorithm, UpdatedSettingsApplyFromTheNextGeneration) {
   invalid.selection_rate = 1.5;
   const Diagnostics rejected = algorithm.updateSettings(invalid);
   ASSERT_TRUE(rejected.hasErrors());
-  EXPECT_NE(rejected.toString().find("GA_settings/selection_rate"), std::string::npos);
+  EXPECT_NE(rejected.toString().find("/evolution/ga/selection_rate"), std::string::npos);
   EXPECT_DOUBLE_EQ(algorithm.settings().selection_rate, 0.1);
 }
 

@@ -72,7 +72,10 @@ const char* kTwoBodies = R"(<?xml version="1.0" ?>
 TEST(ThesisXml, AppendixExamplesLoadUnchanged) {
   auto loaded = loadThesisFolder(kAppendix);
   ASSERT_TRUE(loaded.ok()) << loaded.diagnostics().toString();
-  EXPECT_EQ(loaded.diagnostics().toString(), "");
+  // The example's knee starts outside its limits: the one warning (the simulation pushes it in).
+  EXPECT_EQ(loaded.diagnostics().toString(),
+            kAppendix.string() + "/Structure.xml:51: Limits: warning: joint \"Leg_1_pitch\": the initial pose (angle 0) is "
+            "outside the limits [5, 60] degrees; the limit pushes the joint in at the start\n");
   const Project& project = loaded.value();
   ASSERT_EQ(project.structure.bodies.size(), 3u);
   const Body& sphere = project.structure.bodies[0];
@@ -194,7 +197,12 @@ TEST(ThesisXml, GaitControllerRoundTripsThroughJsonAndXml) {
   ASSERT_FALSE(saveThesisFolder(original, folder.path()).hasErrors());
   auto from_xml = loadThesisFolder(folder.path());
   ASSERT_TRUE(from_xml.ok()) << from_xml.diagnostics().toString();
-  EXPECT_EQ(from_xml.diagnostics().toString(), "");
+  // The test's mirrored joint keeps ranges of its own, which the gait controller ignores.
+  EXPECT_NE(from_xml.diagnostics().toString().find(
+                "warning: mirrored joint \"Hip2\" has gene ranges of its own; it uses those of \"Hip\""),
+            std::string::npos)
+      << from_xml.diagnostics().toString();
+  EXPECT_EQ(from_xml.diagnostics().errorCount(), 0u);
   EXPECT_EQ(projectToJson(from_xml.value()), projectToJson(original));
   auto phenotype = readTextFile(folder.path() / "Phenotype.xml");
   ASSERT_TRUE(phenotype.ok());

@@ -210,8 +210,75 @@ TEST(Validation, ScenePhysicsValues) {
   project.scene.ground_restitution = 2.0;
   EXPECT_EQ(problems(project),
             "<input>:0: /scene/ground_restitution: ground restitution must lie in [0, 1], got 2\n"
-            "<input>:0: /scene/physics_step: physics step must be positive, got 0\n"
-            "<input>:0: /scene/solver_iterations: solver iterations must be at least 1, got 0\n");
+            "<input>:0: /scene/physics_step: physics step must be in (0, 0.1] seconds, got 0\n"
+            "<input>:0: /scene/solver_iterations: solver iterations must be in [1, 1000], got 0\n");
+  project = twoBoxes();
+  project.scene.physics_step = 0.5;
+  project.scene.control_interval = 0.5;
+  project.scene.solver_iterations = 100000;
+  EXPECT_EQ(problems(project),
+            "<input>:0: /scene/physics_step: physics step must be in (0, 0.1] seconds, got 0.5\n"
+            "<input>:0: /scene/solver_iterations: solver iterations must be in [1, 1000], got 100000\n");
+}
+
+TEST(Validation, ControlIntervalsAreWholePhysicsSteps) {
+  Project project = twoBoxes();
+  project.scene.physics_step = 0.01;
+  project.scene.control_interval = 0.025;
+  EXPECT_EQ(problems(project),
+            "<input>:0: /scene/control_interval: warning: control interval 0.025 s is not a whole number of physics "
+            "steps; using 3 steps (0.03 s)\n");
+  EXPECT_EQ(controlSteps(project.scene), 3);
+}
+
+TEST(Validation, StaticBodiesCannotBeJoined) {
+  Project project = twoBoxes();
+  project.structure.bodies[1].is_static = true;
+  EXPECT_EQ(problems(project),
+            "<input>:0: /structure/hinges/0/body1: joint \"Knee\": static body \"Lower\" cannot be part of a "
+            "character (make it dynamic or remove the joint)\n");
+}
+
+TEST(Validation, GaitControllerSettings) {
+  Project project = twoBoxes();
+  ControllerSettings& controller = project.task.controller;
+  controller.kind = ControllerKind::Gait;
+  controller.tracking_gain = -1.0;
+  controller.ramp_seconds = -0.5;
+  controller.mirrored = {{"Knee", "Knee"}, {"Knee", "Ghost"}};
+  controller.balance.body = "Ghost";
+  controller.balance.max_gain = 0.0;
+  EXPECT_EQ(problems(project),
+            "<input>:0: /task/controller/tracking_gain: tracking gain must not be negative, got -1\n"
+            "<input>:0: /task/controller/ramp_seconds: ramp time must not be negative, got -0.5\n"
+            "<input>:0: /task/controller/mirrored/0/right: a joint cannot mirror itself (\"Knee\")\n"
+            "<input>:0: /task/controller/mirrored/1/right: mirrored joint \"Ghost\" names no revolute joint of the "
+            "structure\n"
+            "<input>:0: /task/controller/balance/body: balance body \"Ghost\" is not a moving body\n"
+            "<input>:0: /task/controller/balance/max_gain: the largest balance gain must be positive, got 0\n");
+  // The thesis controller has no such settings: the same values are not looked at.
+  controller.kind = ControllerKind::Thesis;
+  EXPECT_EQ(problems(project), "");
+}
+
+TEST(Validation, UprightRequirementsAndStandardisingValues) {
+  Project project = twoBoxes();
+  project.task.upright = {UprightRequirement{"Upper", 0.0, -1.0, {}}};
+  project.task.standard_distance = 0.0;
+  EXPECT_EQ(problems(project),
+            "<input>:0: /task/standard_distance: standardizing distance must be positive, got 0\n"
+            "<input>:0: /task/upright/0/max_tilt_deg: upright requirement's max tilt must be in (0, 180] degrees\n"
+            "<input>:0: /task/upright/0/min_height: upright requirement's min height must not be negative, got -1\n");
+}
+
+TEST(Validation, KeyPoseAtTheEndWithinRoundingIsInside) {
+  Project project = twoBoxes();
+  project.task.time_steps = {0.7, 0.1};  // 0.7999999999999999 s
+  KeyPose pose;
+  pose.time = 0.8;
+  pose.targets.push_back(KeyPoseTarget{});
+  project.task.key_poses = {pose};
+  EXPECT_EQ(problems(project), "");
 }
 
 TEST(Validation, UsesTheSourceIndexAndElementSources) {

@@ -1,5 +1,7 @@
 #include "core/sim/compile.hpp"
 
+#include "core/model/validation.hpp"
+
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -83,15 +85,15 @@ TEST(Compile, ReportsEveryBodyProblemWithItsSource) {
   project.structure.bodies[1].half_extents = {0, 1, 1};
   const std::string errors = errorsOf(project);
   EXPECT_THAT(errors, HasSubstr("Structure.xml:12: Body: body \"left\": mass must be positive"));
-  EXPECT_THAT(errors, HasSubstr("/structure/bodies/1: body \"right\": box dimensions must be positive"));
+  EXPECT_THAT(errors, HasSubstr("/structure/bodies/1/half_extents: body \"right\": size must be positive"));
 }
 
 TEST(Compile, RejectsDuplicateAndMissingNames) {
   Project project = test::twoBodyHinge();
   project.structure.bodies[1].name = "left";
   const std::string errors = errorsOf(project);
-  EXPECT_THAT(errors, HasSubstr("another body has the same name"));
-  EXPECT_THAT(errors, HasSubstr("actor1 \"right\" is not a body of the structure"));
+  EXPECT_THAT(errors, HasSubstr("duplicate body name \"left\""));
+  EXPECT_THAT(errors, HasSubstr("no body named \"right\""));
 }
 
 TEST(Compile, RejectsBadHinges) {
@@ -106,11 +108,11 @@ TEST(Compile, RejectsBadHinges) {
   h.push_back(inverted);
   h.push_back(hinge("middle", "left", "right", {0, 2, 0}, {1, 0, 0}));
   const std::string errors = errorsOf(project);
-  EXPECT_THAT(errors, HasSubstr("hinge \"middle\": axis is zero"));
-  EXPECT_THAT(errors, HasSubstr("hinge \"self\": joins body \"left\" to itself"));
-  EXPECT_THAT(errors, HasSubstr("hinge \"inverted\": low limit 30 is above high limit -30"));
-  EXPECT_THAT(errors, HasSubstr("hinge \"inverted\": max force must be finite and not negative"));
-  EXPECT_THAT(errors, HasSubstr("hinge \"middle\": another hinge has the same name"));
+  EXPECT_THAT(errors, HasSubstr("joint \"middle\": axis has zero length"));
+  EXPECT_THAT(errors, HasSubstr("joint \"self\" joins body \"left\" to itself"));
+  EXPECT_THAT(errors, HasSubstr("joint \"inverted\": low limit 30 is above high limit -30"));
+  EXPECT_THAT(errors, HasSubstr("joint \"inverted\": max force must be positive"));
+  EXPECT_THAT(errors, HasSubstr("duplicate joint name \"middle\""));
 }
 
 TEST(Compile, RejectsLoopsOfJoints) {
@@ -118,7 +120,7 @@ TEST(Compile, RejectsLoopsOfJoints) {
   project.structure.bodies.push_back(box("top", {0, 4, 0}, {0.2, 0.2, 0.2}, 1));
   project.structure.hinges.push_back(hinge("left_top", "left", "top", {-1, 3, 0}, {0, 0, 1}));
   project.structure.hinges.push_back(hinge("right_top", "right", "top", {1, 3, 0}, {0, 0, 1}));
-  EXPECT_THAT(errorsOf(project), HasSubstr("hinge \"right_top\": closes a loop of joints between \"right\" and \"top\""));
+  EXPECT_THAT(errorsOf(project), HasSubstr("joint \"right_top\" closes a loop: \"right\" and \"top\" are already connected"));
 
   Project doubled = test::twoBodyHinge();
   FixedJoint weld;
@@ -126,7 +128,7 @@ TEST(Compile, RejectsLoopsOfJoints) {
   weld.body1 = "right";
   weld.source = SourceRef{"Structure.xml", 40, "Joint"};
   doubled.structure.fixed_joints.push_back(weld);
-  EXPECT_THAT(errorsOf(doubled), HasSubstr("Structure.xml:40: Joint: fixed joint 0: closes a loop"));
+  EXPECT_THAT(errorsOf(doubled), HasSubstr("Structure.xml:40: Joint: fixed joint 1 closes a loop"));
 }
 
 TEST(Compile, RejectsStaticBodiesInsideCharacters) {
@@ -152,19 +154,19 @@ TEST(Compile, RejectsBadTaskAndSettings) {
   project.scene.physics_step = 0;
   const std::string errors = errorsOf(project);
   EXPECT_THAT(errors, HasSubstr("/task/controlled_joints/0: controlled joint \"weld\" is a fixed joint"));
-  EXPECT_THAT(errors, HasSubstr("/task/controlled_joints/1: controlled joint \"nope\" is not a hinge"));
-  EXPECT_THAT(errors, HasSubstr("/task/time_steps/1: time step 2 must last a positive number of seconds"));
-  EXPECT_THAT(errors, HasSubstr("foot body \"ghost\" is not a body"));
-  EXPECT_THAT(errors, HasSubstr("/evolution/ga/gene_ranges/amplitude_deg: amplitude_deg range [10, 5]"));
-  EXPECT_THAT(errors, HasSubstr("gene ranges for \"nothing\", which is not a hinge"));
-  EXPECT_THAT(errors, HasSubstr("genotype dimension 7 does not match 2 controlled joints x 3 x 2 time steps = 12"));
+  EXPECT_THAT(errors, HasSubstr("/task/controlled_joints/1: controlled joint \"nope\" names no revolute joint"));
+  EXPECT_THAT(errors, HasSubstr("/task/time_steps/1: time step 2 duration must be positive"));
+  EXPECT_THAT(errors, HasSubstr("foot body names a missing body \"ghost\""));
+  EXPECT_THAT(errors, HasSubstr("/evolution/ga/gene_ranges/amplitude_deg/min: gene ranges: amplitude min 10 is above max 5"));
+  EXPECT_THAT(errors, HasSubstr("gene ranges name a missing revolute joint \"nothing\""));
+  EXPECT_THAT(errors, HasSubstr("genotype_dimension is 7 but the task needs 12"));
   EXPECT_THAT(errors, HasSubstr("/scene/physics_step: physics step must be in (0, 0.1] seconds"));
 }
 
 TEST(Compile, RejectsDuplicateControlledJoints) {
   Project project = test::twoBodyHinge();
   project.task.controlled_joints = {"middle", "middle"};
-  EXPECT_THAT(errorsOf(project), HasSubstr("controlled joint \"middle\" is listed twice"));
+  EXPECT_THAT(errorsOf(project), HasSubstr("joint \"middle\" is controlled twice"));
 }
 
 TEST(Compile, WarnsButCompilesWhenTheStartIsOutsideLimitsOrTimingRounds) {
@@ -172,12 +174,27 @@ TEST(Compile, WarnsButCompilesWhenTheStartIsOutsideLimitsOrTimingRounds) {
   project.structure.hinges[0].limit_low_deg = 5;
   project.structure.hinges[0].limit_high_deg = 60;
   project.scene.control_interval = 0.03;
-  const auto result = compile(project);
-  ASSERT_TRUE(result.ok());
-  const std::string warnings = result.diagnostics().toString();
+  // Validation warns (the loaders print it); the compiled model rounds to whole steps.
+  const std::string warnings = validateProject(project).toString();
   EXPECT_THAT(warnings, HasSubstr("outside the limits [5, 60]"));
   EXPECT_THAT(warnings, HasSubstr("using 7 steps"));
+  const auto result = compile(project);
+  ASSERT_TRUE(result.ok());
+  EXPECT_TRUE(result.diagnostics().items().empty()) << result.diagnostics().toString();
   EXPECT_EQ(result->steps_per_control, 7);
+}
+
+TEST(Compile, RefusesWhatValidationRefuses) {
+  // Rules that once lived only in the compiler, now validation's: compile() refuses them
+  // with validation's message.
+  Project long_step = test::twoBodyHinge();
+  long_step.scene.physics_step = 0.5;
+  EXPECT_THAT(errorsOf(long_step), HasSubstr("/scene/physics_step: physics step must be in (0, 0.1] seconds, got 0.5"));
+  EXPECT_TRUE(validateProject(long_step).hasErrors());
+  Project many_iterations = test::twoBodyHinge();
+  many_iterations.scene.solver_iterations = 100000;
+  EXPECT_THAT(errorsOf(many_iterations), HasSubstr("solver iterations must be in [1, 1000], got 100000"));
+  EXPECT_TRUE(validateProject(many_iterations).hasErrors());
 }
 
 TEST(Compile, GeneRangesConvertToRadiansWithPerJointOverrides) {
