@@ -42,7 +42,8 @@ class SettingsChecker {
 
 void checkGa(const GaSettings& ga, SettingsChecker& check) {
   const std::string base = "/evolution/ga/";
-  if (ga.genotype_dimension < 0) check.atLeast(ga.genotype_dimension, 0, base + "genotype_dimension", "genotype dimension");
+  if (ga.genotype_dimension < 0)
+    check.atLeast(ga.genotype_dimension, 0, base + "genotype_dimension", "genotype dimension");
   check.atLeast(ga.number_of_individuals, 2, base + "number_of_individuals", "population size (number_of_individuals)");
   check.atLeast(ga.number_of_generations, 1, base + "number_of_generations", "number_of_generations");
   check.probability(ga.selection_rate, base + "selection_rate", "selection_rate");
@@ -60,10 +61,11 @@ void checkGa(const GaSettings& ga, SettingsChecker& check) {
   if (check.finite(ga.mutation_probability_normalizer, base + "mutation_probability_normalizer",
                    "mutation_probability_normalizer") &&
       ga.mutation_probability_normalizer <= 0.0)
-    check.fail(base + "mutation_probability_normalizer",
-               "mutation_probability_normalizer must be positive, got " + formatNumber(ga.mutation_probability_normalizer));
+    check.fail(base + "mutation_probability_normalizer", "mutation_probability_normalizer must be positive, got " +
+                                                             formatNumber(ga.mutation_probability_normalizer));
   // Infinity is a stopping value too: -inf never stops early (`gac bench-ga` uses it).
-  if (std::isnan(ga.good_solution_value)) check.fail(base + "good_solution_value", "a_good_solution_value must be a number");
+  if (std::isnan(ga.good_solution_value))
+    check.fail(base + "good_solution_value", "a_good_solution_value must be a number");
   if (ga.load_generation && ga.generation_file.empty())
     check.fail(base + "generation_file", "load_generation is on but no generation file is named");
   check.atLeast(ga.threads, 0, base + "threads", "threads (0: every core)");
@@ -88,8 +90,8 @@ void checkGa(const GaSettings& ga, SettingsChecker& check) {
 void checkCmaes(const CmaesSettings& cmaes, SettingsChecker& check) {
   const std::string base = "/evolution/cmaes/";
   if (cmaes.population != 0 && cmaes.population < 2)
-    check.fail(base + "population",
-               "CMA-ES population must be 0 (4 + floor(3 ln n)) or at least 2, got " + std::to_string(cmaes.population));
+    check.fail(base + "population", "CMA-ES population must be 0 (4 + floor(3 ln n)) or at least 2, got " +
+                                        std::to_string(cmaes.population));
   if (check.finite(cmaes.initial_step_size, base + "initial_step_size", "CMA-ES initial_step_size") &&
       (cmaes.initial_step_size <= 0.0 || cmaes.initial_step_size > 1.0))
     check.fail(base + "initial_step_size", "CMA-ES initial_step_size must lie in (0, 1] (gene units), got " +

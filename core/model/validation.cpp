@@ -191,7 +191,8 @@ class ProjectValidator {
       else if (limits_finite && hinge.isLimited() && (hinge.limit_low_deg > 0.0 || hinge.limit_high_deg < 0.0))
         warning(path + "/limit_low_deg", hinge.source,
                 what + ": the initial pose (angle 0) is outside the limits [" + formatNumber(hinge.limit_low_deg) +
-                    ", " + formatNumber(hinge.limit_high_deg) + "] degrees; the limit pushes the joint in at the start");
+                    ", " + formatNumber(hinge.limit_high_deg) +
+                    "] degrees; the limit pushes the joint in at the start");
       positive(hinge.max_force, path + "/max_force", hinge.source, what + ": max force");
     }
     for (std::size_t i = 0; i < structure.fixed_joints.size(); ++i) {
@@ -416,7 +417,8 @@ class ProjectValidator {
         else if (!isControlled(*name))
           warning(path + key, {}, "mirrored joint " + quoted(*name) + " is not controlled; the pair is ignored");
       }
-      if (pair.left == pair.right) error(path + "/right", {}, "a joint cannot mirror itself (" + quoted(pair.left) + ")");
+      if (pair.left == pair.right)
+        error(path + "/right", {}, "a joint cannot mirror itself (" + quoted(pair.left) + ")");
     }
     checkMirroredGeneRanges();
     const BalanceFeedback& balance = controller.balance;
@@ -441,8 +443,9 @@ class ProjectValidator {
       if (!layout.mirrored[j]) continue;
       const std::string& driver = joints[layout.driver_joint[layout.driver_of[j]]];
       if (!(rangesOf(joints[j]) == rangesOf(driver)))
-        warning("/task/controller/mirrored", {},
-                "mirrored joint " + quoted(joints[j]) + " has gene ranges of its own; it uses those of " + quoted(driver));
+        warning(
+            "/task/controller/mirrored", {},
+            "mirrored joint " + quoted(joints[j]) + " has gene ranges of its own; it uses those of " + quoted(driver));
     }
   }
 

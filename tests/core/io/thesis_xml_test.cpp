@@ -74,8 +74,9 @@ TEST(ThesisXml, AppendixExamplesLoadUnchanged) {
   ASSERT_TRUE(loaded.ok()) << loaded.diagnostics().toString();
   // The example's knee starts outside its limits: the one warning (the simulation pushes it in).
   EXPECT_EQ(loaded.diagnostics().toString(),
-            kAppendix.string() + "/Structure.xml:51: Limits: warning: joint \"Leg_1_pitch\": the initial pose (angle 0) is "
-            "outside the limits [5, 60] degrees; the limit pushes the joint in at the start\n");
+            kAppendix.string() +
+                "/Structure.xml:51: Limits: warning: joint \"Leg_1_pitch\": the initial pose (angle 0) is "
+                "outside the limits [5, 60] degrees; the limit pushes the joint in at the start\n");
   const Project& project = loaded.value();
   ASSERT_EQ(project.structure.bodies.size(), 3u);
   const Body& sphere = project.structure.bodies[0];

@@ -120,7 +120,8 @@ TEST(Compile, RejectsLoopsOfJoints) {
   project.structure.bodies.push_back(box("top", {0, 4, 0}, {0.2, 0.2, 0.2}, 1));
   project.structure.hinges.push_back(hinge("left_top", "left", "top", {-1, 3, 0}, {0, 0, 1}));
   project.structure.hinges.push_back(hinge("right_top", "right", "top", {1, 3, 0}, {0, 0, 1}));
-  EXPECT_THAT(errorsOf(project), HasSubstr("joint \"right_top\" closes a loop: \"right\" and \"top\" are already connected"));
+  EXPECT_THAT(errorsOf(project),
+              HasSubstr("joint \"right_top\" closes a loop: \"right\" and \"top\" are already connected"));
 
   Project doubled = test::twoBodyHinge();
   FixedJoint weld;
@@ -157,7 +158,8 @@ TEST(Compile, RejectsBadTaskAndSettings) {
   EXPECT_THAT(errors, HasSubstr("/task/controlled_joints/1: controlled joint \"nope\" names no revolute joint"));
   EXPECT_THAT(errors, HasSubstr("/task/time_steps/1: time step 2 duration must be positive"));
   EXPECT_THAT(errors, HasSubstr("foot body names a missing body \"ghost\""));
-  EXPECT_THAT(errors, HasSubstr("/evolution/ga/gene_ranges/amplitude_deg/min: gene ranges: amplitude min 10 is above max 5"));
+  EXPECT_THAT(errors,
+              HasSubstr("/evolution/ga/gene_ranges/amplitude_deg/min: gene ranges: amplitude min 10 is above max 5"));
   EXPECT_THAT(errors, HasSubstr("gene ranges name a missing revolute joint \"nothing\""));
   EXPECT_THAT(errors, HasSubstr("genotype_dimension is 7 but the task needs 12"));
   EXPECT_THAT(errors, HasSubstr("/scene/physics_step: physics step must be in (0, 0.1] seconds"));

@@ -164,7 +164,11 @@ TEST(GaitController, CompileRejectsBadSettings) {
   const auto model = compile(project);
   ASSERT_FALSE(model.ok());
   const std::string errors = model.diagnostics().toString();
-  EXPECT_NE(errors.find("/task/controller/mirrored/2/right: mirrored joint \"nothing\" names no revolute joint of the structure"), std::string::npos) << errors;
+  EXPECT_NE(
+      errors.find(
+          "/task/controller/mirrored/2/right: mirrored joint \"nothing\" names no revolute joint of the structure"),
+      std::string::npos)
+      << errors;
   EXPECT_NE(errors.find("/task/controller/balance/body: balance body \"ghost\" is not a moving body"), std::string::npos) << errors;
   EXPECT_NE(errors.find("/task/controller/tracking_gain"), std::string::npos) << errors;
 }
