@@ -3,8 +3,9 @@
 
 SAMPLE ?= samples/15dof-humanoid
 JOBS ?= $(shell nproc)
+FUZZ_SECONDS ?= 60
 
-.PHONY: deps build run test bench asan tsan clean
+.PHONY: deps build run test bench asan tsan fuzz clean
 
 deps:
 	@bash scripts/install-deps
@@ -29,8 +30,14 @@ tsan: deps
 	@cmake --build --preset tsan -j $(JOBS) --target gac_core_tests
 	@build-tsan/bin/gac_core_tests --gtest_filter='EvolutionRunner*:TrajectoryRecorder*:WorkerPool*:GeneticAlgorithm*'
 
+# Every reader under libFuzzer (clang, ASan + UBSan) for FUZZ_SECONDS each (scripts/run-fuzzers).
+fuzz: deps
+	@cmake --preset fuzz >/dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash scripts/run-fuzzers
+
 bench: build
 	@bash scripts/run-benchmarks
 
 clean:
-	rm -rf build build-debug build-asan build-tsan
+	rm -rf build build-debug build-asan build-tsan build-fuzz

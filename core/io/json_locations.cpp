@@ -1,7 +1,11 @@
 #include "core/io/json_locations.hpp"
 
 #include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdlib>
 #include <set>
+#include <string>
 
 #include "core/util/json_pointer.hpp"
 
@@ -181,6 +185,31 @@ int JsonLocations::lineOf(const std::string& pointer) const {
     if (auto found = lines.find(probe); found != lines.end()) return found->second;
     if (probe.empty()) return 0;
   }
+}
+
+int lineOfFirstOverflowingNumber(std::string_view text) {
+  bool in_string = false;
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    const char c = text[i];
+    if (in_string) {
+      if (c == '\\') ++i;
+      else if (c == '"') in_string = false;
+      continue;
+    }
+    if (c == '"') {
+      in_string = true;
+      continue;
+    }
+    if (c != '-' && !std::isdigit(static_cast<unsigned char>(c))) continue;
+    std::size_t end = i;
+    while (end < text.size() && (std::isdigit(static_cast<unsigned char>(text[end])) || text[end] == '-' ||
+                                 text[end] == '+' || text[end] == '.' || text[end] == 'e' || text[end] == 'E'))
+      ++end;
+    const std::string number(text.substr(i, end - i));
+    if (std::isinf(std::strtod(number.c_str(), nullptr))) return lineOfOffset(text, i);
+    i = end - 1;
+  }
+  return 0;
 }
 
 }  // namespace gac::io

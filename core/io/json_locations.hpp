@@ -25,4 +25,8 @@ JsonLocations locateJsonValues(std::string_view text, std::size_t max_depth = 64
 /// The 1-based line holding byte `offset` of `text`.
 int lineOfOffset(std::string_view text, std::size_t offset);
 
+/// The 1-based line of the first number in `text` too large for a double (e.g. 1e999), or 0:
+/// nlohmann refuses such a number with an out_of_range exception that has no position.
+int lineOfFirstOverflowingNumber(std::string_view text);
+
 }  // namespace gac::io

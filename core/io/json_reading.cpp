@@ -13,6 +13,9 @@ JsonDocumentReader::JsonDocumentReader(std::string_view text, std::string file) 
     diagnostics_.error({file_, lineOfOffset(text, e.byte == 0 ? 0 : e.byte - 1), ""},
                        std::string("not valid JSON: ") + e.what());
     return;
+  } catch (const nlohmann::json::exception& e) {  // out_of_range: a number too large for a double
+    diagnostics_.error({file_, lineOfFirstOverflowingNumber(text), ""}, std::string("not valid JSON: ") + e.what());
+    return;
   }
   locations_ = locateJsonValues(text);
   parsed_ = true;

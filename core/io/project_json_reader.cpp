@@ -609,8 +609,9 @@ ParsedProject readProjectJson(std::string_view text, const std::string& file_nam
                              "malformed JSON: " + describeParseError(e.what()));
     return parsed;
   } catch (const Json::exception& e) {
-    // e.g. out_of_range for an integer too large for 64 bits; nlohmann gives no position.
-    parsed.diagnostics.error({file_name, 0, ""}, "malformed JSON: " + describeJsonException(e.what()));
+    // out_of_range: a number too large for a double; nlohmann gives no position.
+    parsed.diagnostics.error({file_name, lineOfFirstOverflowingNumber(text), ""},
+                             "malformed JSON: " + describeJsonException(e.what()));
     return parsed;
   }
   const JsonLocations locations = locateJsonValues(text);

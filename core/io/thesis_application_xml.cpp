@@ -38,12 +38,15 @@ void readSinusoidRanges(ElementReader& element, const std::string& path, Sinusoi
       {"Amplitude", {&ranges.amplitude_deg, "/amplitude_deg"}},
       {"Frequency", {&ranges.frequency_rad_per_s, "/frequency_rad_per_s"}},
       {"Phase", {&ranges.phase_deg, "/phase_deg"}}};
-  for (const auto& [name, target] : parts) {
-    readChild(element, name, path + target.second, [&](ElementReader& r) {
-      r.number("min", target.first->min);
-      r.number("max", target.first->max);
-      r.file().record(path + target.second + "/min", r.at("min"));
-      r.file().record(path + target.second + "/max", r.at("max"));
+  for (const auto& part : parts) {
+    // Not a structured binding: clang 14 (the fuzz build) cannot capture one in a lambda.
+    GeneRange& range = *part.second.first;
+    const std::string range_path = path + part.second.second;
+    readChild(element, part.first, range_path, [&](ElementReader& r) {
+      r.number("min", range.min);
+      r.number("max", range.max);
+      r.file().record(range_path + "/min", r.at("min"));
+      r.file().record(range_path + "/max", r.at("max"));
     });
   }
 }
