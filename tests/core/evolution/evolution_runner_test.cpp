@@ -24,6 +24,8 @@ class SphereWithTerms : public ga::Problem {
   std::size_t dimension() const override { return dimension_; }
   std::vector<std::string> termNames() const override { return {"sphere"}; }
   std::unique_ptr<ga::ProblemContext> makeContext() const override { return std::make_unique<Context>(*this); }
+  /// Every evaluation so far, on any thread.
+  std::uint64_t evaluations() const { return evaluations_.load(); }
 
  private:
   class Context : public ga::ProblemContext {
@@ -31,6 +33,7 @@ class SphereWithTerms : public ga::Problem {
     explicit Context(const SphereWithTerms& problem) : problem_(problem) {}
     ga::FitnessResult evaluate(std::span<const double> genome) override {
       const double f = ga::sphereFunction(genome);
+      ++problem_.evaluations_;
       if (problem_.throw_at_ >= 0 && ++count_ > problem_.throw_at_) throw std::runtime_error("physics exploded");
       return {f, {f}};
     }
@@ -41,6 +44,7 @@ class SphereWithTerms : public ga::Problem {
   };
   std::size_t dimension_;
   int throw_at_;
+  mutable std::atomic<std::uint64_t> evaluations_{0};
 };
 
 GaSettings smallSettings(int generations) {
@@ -109,8 +113,14 @@ TEST(EvolutionRunner, PausesBetweenGenerationsAndResumes) {
   runner.pause();
   ASSERT_TRUE(eventually([&] { return runner.status().state == RunnerState::Paused; }));
   const int paused_at = runner.status().generation;
+  // Paused means between generations: not one evaluation beyond the last finished one, which
+  // a runner that only reported the pause and went on would already have started.
+  ASSERT_TRUE(runner.snapshot());
+  EXPECT_EQ(runner.snapshot()->stats.generation, paused_at);
+  EXPECT_EQ(problem.evaluations(), runner.snapshot()->stats.evaluations);
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(runner.status().generation, paused_at);  // nothing runs while paused
+  EXPECT_EQ(runner.status().generation, paused_at);  // and nothing runs while it stays paused
+  EXPECT_EQ(problem.evaluations(), runner.snapshot()->stats.evaluations);
   runner.resume();
   runner.waitForGeneration(paused_at + 2);
   EXPECT_GE(runner.status().generation, paused_at + 2);
