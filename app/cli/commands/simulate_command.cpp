@@ -8,7 +8,7 @@
 
 #include "app/cli/command.hpp"
 #include "app/cli/commands/sim_command_support.hpp"
-#include "core/ga/hashing.hpp"
+#include "core/util/hashing.hpp"
 #include "core/io/environment_state_file.hpp"
 #include "core/io/simulation_report.hpp"
 #include "core/io/trajectory_file.hpp"
@@ -102,7 +102,7 @@ int runSimulate(const SimulateOptions& options) {
             << "control ticks with a non-foot body on the ground: " << report.non_foot_ground_contacts << "\n";
   for (const auto& [name, p] : report.final_positions)
     std::cout << "  " << name << ": " << p.x << " " << p.y << " " << p.z << "\n";
-  std::cout << "state hash: " << ga::toHex(report.state_hash) << "\n";
+  std::cout << "state hash: " << toHex(report.state_hash) << "\n";
   return 0;
 }
 
