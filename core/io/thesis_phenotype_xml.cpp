@@ -383,7 +383,8 @@ void writePhenotypeXml(const Task& task, tinyxml2::XMLDocument& document) {
     XMLElement* check = addElement(*root, "Fall_check");
     check->SetAttribute("only_feet_touch_ground", xmlBool(task.only_feet_touch_ground));
     check->SetAttribute("end_when_fallen", xmlBool(task.end_when_fallen));
-    check->SetAttribute("penalty_per_violation", xmlNumber(task.fall_penalty_per_violation).c_str());
+    if (task.fall_penalty_per_violation != defaults.fall_penalty_per_violation)
+      check->SetAttribute("penalty_per_violation", xmlNumber(task.fall_penalty_per_violation).c_str());
     for (const UprightRequirement& requirement : task.upright) {
       XMLElement* upright = addElement(*check, "Upright");
       upright->SetAttribute("body", requirement.body.c_str());

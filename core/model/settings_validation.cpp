@@ -67,10 +67,11 @@ void checkGa(const GaSettings& ga, SettingsChecker& check) {
   if (std::isnan(ga.good_solution_value))
     check.fail(base + "good_solution_value", "a_good_solution_value must be a number");
   if (ga.good_solution_error_percent &&
-      check.finite(*ga.good_solution_error_percent, base + "good_solution_error_percent", "good_solution_error_percent") &&
+      check.finite(*ga.good_solution_error_percent, base + "good_solution_error_percent",
+                   "good_solution_error_percent") &&
       *ga.good_solution_error_percent < 0.0)
-    check.fail(base + "good_solution_error_percent",
-               "good_solution_error_percent must not be negative, got " + formatNumber(*ga.good_solution_error_percent));
+    check.fail(base + "good_solution_error_percent", "good_solution_error_percent must not be negative, got " +
+                                                         formatNumber(*ga.good_solution_error_percent));
   if (ga.load_generation && ga.generation_file.empty())
     check.fail(base + "generation_file", "load_generation is on but no generation file is named");
   check.atLeast(ga.threads, 0, base + "threads", "threads (0: every core)");
