@@ -2,9 +2,9 @@
 # least two of three must end upright below the stated final error. Deterministic and slow
 # (labels "slow;walker"; the ASan preset leaves them out: they test results, not memory).
 # The stated errors are what main reached when the checks were written (a regression guard,
-# not the goal of < 1 %): 5dof 86/92/95 %, 3dof 88/88/99 % with only seed 3 upright (seeds 1
-# and 2 pass a hip limit by 3.3 degrees), so the 3dof check is registered as a known failure
-# (WILL_FAIL): it starts failing, i.e. tells us to tighten it, once two seeds walk upright.
+# not the goal of < 1 %): 5dof 86/92/95 %, 3dof 88/88/99 %. Since the joint limit rows
+# (core/sim/joint_limit) the 3dof keeps its hip limits: 89.6/97.3/87.6 %, all three upright,
+# so its check, a known failure until then, is an ordinary one.
 # name | evaluations per seed | stated final error (%)
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"
@@ -23,4 +23,3 @@ foreach(check ${GAC_WALKER_CHECKS})
                    ${evaluations} ${max_error})
   set_tests_properties(walker.${name} PROPERTIES LABELS "slow;walker" TIMEOUT 900)
 endforeach()
-set_tests_properties(walker.3dof PROPERTIES WILL_FAIL TRUE)

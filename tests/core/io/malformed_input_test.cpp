@@ -52,7 +52,7 @@ TEST(MalformedInput, DamagedJsonGivesErrorsNotCrashes) {
 TEST(MalformedInput, NumberOverflowIsAnError) {
   auto parsed = parseProjectJson("{\"format_version\": 1, \"evolution\": {\"ga\": {\"mutation_range\": 1e999}}}", "big.gac.json");
   ASSERT_FALSE(parsed.ok());
-  EXPECT_EQ(parsed.diagnostics().toString(), "big.gac.json:0: malformed JSON: number overflow parsing '1e999'\n");
+  EXPECT_EQ(parsed.diagnostics().toString(), "big.gac.json:1: malformed JSON: number overflow parsing '1e999'\n");
 }
 
 TEST(MalformedInput, DamagedXmlGivesErrorsNotCrashes) {
