@@ -113,6 +113,12 @@ void drawPoseInspector(EditorState& state) {
   }
 }
 
+const std::string& selectedOrFirstBodyName(const EditorState& state) {
+  const auto& bodies = state.project.structure.bodies;
+  const std::size_t* selected = state.selection.primaryBody();
+  return selected ? bodies[*selected].name : bodies.front().name;
+}
+
 void drawTaskInspector(EditorState& state) {
   Project& project = state.project;
   Task& task = project.task;
@@ -191,8 +197,7 @@ void drawTaskInspector(EditorState& state) {
   }
   if (ImGui::SmallButton("Add velocity goal") && !project.structure.bodies.empty()) {
     VelocityGoal goal;
-    goal.body = state.selection.primaryBody() ? project.structure.bodies[*state.selection.primaryBody()].name
-                                              : project.structure.bodies.front().name;
+    goal.body = selectedOrFirstBodyName(state);
     task.body_velocity_goals.push_back(goal);
     state.noteEdit("Add velocity goal");
   }

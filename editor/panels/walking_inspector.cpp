@@ -10,6 +10,7 @@
 #include "core/model/enum_names.hpp"
 #include "editor/gui/property_widgets.hpp"
 #include "editor/gui/widgets.hpp"
+#include "editor/panels/goal_inspector.hpp"
 
 namespace gac::editor {
 
@@ -185,9 +186,10 @@ void drawControllerInspector(EditorState& state) {
 void drawFallCheckInspector(EditorState& state) {
   Task& task = state.project.task;
   ImGui::TextDisabled("What counts as a fall");
-  gui::helpMarker("When a character counts as fallen: a body tilted too far from upright or too low, or a body that "
-                    "is not a foot touching the ground. Each check (every check interval) that finds it fallen adds "
-                    "the fall penalty.");
+  gui::helpMarker(
+      "When a character counts as fallen: a body tilted too far from upright or too low, or a body that "
+      "is not a foot touching the ground. Each check (every check interval) that finds it fallen adds "
+      "the fall penalty.");
   for (std::size_t i = 0; i < task.upright.size(); ++i) {
     UprightRequirement& requirement = task.upright[i];
     ImGui::PushID(static_cast<int>(i));
@@ -205,8 +207,7 @@ void drawFallCheckInspector(EditorState& state) {
   }
   if (gui::button("Add upright requirement") && !state.project.structure.bodies.empty()) {
     UprightRequirement requirement;
-    requirement.body = state.selection.primaryBody() ? state.project.structure.bodies[*state.selection.primaryBody()].name
-                                                     : state.project.structure.bodies.front().name;
+    requirement.body = selectedOrFirstBodyName(state);
     task.upright.push_back(requirement);
     state.noteEdit("Add upright requirement");
   }
