@@ -371,6 +371,7 @@ void readController(ObjectReader& fields, ControllerSettings& controller) {
     }
     balance_fields.number("max_gain", controller.balance.max_gain);
     balance_fields.number("forward_speed", controller.balance.forward_speed);
+    balance_fields.boolean("by_leg", controller.balance.by_leg);
   }
 }
 

@@ -111,7 +111,8 @@ Json toJson(const ControllerSettings& controller) {
               {"balance", Json{{"body", controller.balance.body},
                                {"signals", signals},
                                {"max_gain", controller.balance.max_gain},
-                               {"forward_speed", controller.balance.forward_speed}}}};
+                               {"forward_speed", controller.balance.forward_speed},
+                               {"by_leg", controller.balance.by_leg}}}};
 }
 
 Json toJson(const Task& task) {

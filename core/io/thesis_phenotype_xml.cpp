@@ -159,6 +159,7 @@ void readController(ElementReader& r, ControllerSettings& controller) {
   }
   balance.number("max_gain", controller.balance.max_gain, Need::Optional);
   balance.number("forward_speed", controller.balance.forward_speed, Need::Optional);
+  balance.boolean("by_leg", controller.balance.by_leg, Need::Optional);
 }
 
 void writeController(XMLElement& root, const ControllerSettings& controller) {
@@ -182,6 +183,7 @@ void writeController(XMLElement& root, const ControllerSettings& controller) {
   balance->SetAttribute("signals", signals.c_str());
   balance->SetAttribute("max_gain", xmlNumber(controller.balance.max_gain).c_str());
   balance->SetAttribute("forward_speed", xmlNumber(controller.balance.forward_speed).c_str());
+  if (controller.balance.by_leg) balance->SetAttribute("by_leg", xmlBool(true));
 }
 
 // --- writing --------------------------------------------------------------------------------

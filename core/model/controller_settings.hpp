@@ -9,8 +9,11 @@
 //   a mirrored joint (the right of a left/right pair) uses its partner's genes half a cycle
 //   later (p + 180 deg), so the gait is symmetric by construction;
 //   feedback = sum over the balance signals of gain x signal (torso pitch, its rate, forward
-//   speed error, roll, its rate), the gains genes of their own (a mirrored joint uses its
-//   partner's, with the roll terms negated: left and right react oppositely to a sideways lean);
+//   speed error, roll, its rate, the COM's offset ahead of the feet, its distance ahead of
+//   schedule), the gains genes of their
+//   own (a mirrored joint uses its partner's, with the roll terms negated: left and right react
+//   oppositely to a sideways lean); with `by_leg`, a leg joint uses the lean signals only in
+//   stance and the others only in swing;
 //   ramp(t) eases the pattern in from the start pose over ramp_seconds;
 //   the motor's velocity target follows theta_d and closes tracking_gain x (theta_d - theta)
 //   per second, so the joint keeps to its pattern under load instead of drifting.
@@ -22,8 +25,18 @@ namespace gac {
 
 enum class ControllerKind { Thesis, Gait };
 
-/// What a balance gain multiplies (radians, rad/s, units/s), read from the balance body.
-enum class BalanceSignal { Pitch, PitchRate, SpeedError, Roll, RollRate };
+/// What a balance gain multiplies (radians, rad/s, units/s), read from the balance body;
+/// ComOffset: how far (units along +Z) the COM is ahead of the feet on the ground;
+/// DistanceError: how far the COM is ahead of where the wanted speed would have taken it.
+enum class BalanceSignal { Pitch, PitchRate, SpeedError, Roll, RollRate, ComOffset, DistanceError };
+
+/// Whether a signal says how the body leans (pitch, roll and their rates) rather than where
+/// the COM goes (speed and distance error, COM offset): split between stance and swing legs
+/// by `by_leg`.
+inline bool isLeanSignal(BalanceSignal signal) {
+  return signal == BalanceSignal::Pitch || signal == BalanceSignal::PitchRate || signal == BalanceSignal::Roll ||
+         signal == BalanceSignal::RollRate;
+}
 
 /// Two joints that move alike half a cycle apart: `right` uses `left`'s genes.
 struct MirroredJoints {
@@ -37,6 +50,10 @@ struct BalanceFeedback {
   std::vector<BalanceSignal> signals{BalanceSignal::Pitch, BalanceSignal::PitchRate, BalanceSignal::SpeedError};
   double max_gain = 2.0;                 // every gain gene maps onto [-max_gain, max_gain]
   double forward_speed = 0.0;            // units/s along +Z the speed error is measured against
+  // SIMBICON's split: a leg joint (one foot below it) feeds back the lean while its foot is on
+  // the ground (the stance hip keeps the torso up) and the COM's speed and offset while it is
+  // not (the swing leg places the foot); other joints feed back every signal.
+  bool by_leg = false;
   friend bool operator==(const BalanceFeedback&, const BalanceFeedback&) = default;
 };
 

@@ -39,6 +39,7 @@ class Compiler {
     compileGeneRanges();
     compileController();
     buildGroups();
+    findLegFeet();
     computeComAndCollisions();
     return std::move(model_);
   }
@@ -271,6 +272,40 @@ class Compiler {
     link.parent_com_to_pivot = rotate(to_parent, joint.anchor - p.com_position);
     link.pivot_to_com = rotate(to_child, c.com_position - joint.anchor);
     return link;
+  }
+
+  /// Per controlled joint, its leg's foot: the joint splits its character in two, and the
+  /// lighter side (the limb, whichever body is the root) must hold exactly one foot.
+  void findLegFeet() {
+    auto mass = [&](const std::vector<int>& bodies) {
+      double sum = 0.0;
+      for (int body : bodies) sum += model_.bodies[static_cast<std::size_t>(body)].mass;
+      return sum;
+    };
+    for (int hinge : model_.controlled_hinges) {
+      const ModelHinge& joint = model_.hinges[static_cast<std::size_t>(hinge)];
+      const std::vector<int> side1 = bodiesBeyond(joint.body1, hinge);
+      const std::vector<int> side0 = bodiesBeyond(joint.body0, hinge);
+      const std::vector<int>& limb = mass(side1) <= mass(side0) ? side1 : side0;
+      std::vector<int> feet;
+      for (int body : limb)
+        if (model_.is_foot[static_cast<std::size_t>(body)]) feet.push_back(body);
+      model_.leg_foot.push_back(feet.size() == 1 ? feet.front() : -1);
+    }
+  }
+
+  /// The bodies reached from `start` through the joints (fixed ones too), never through hinge `cut`.
+  std::vector<int> bodiesBeyond(int start, int cut) const {
+    std::vector<int> reached{start};
+    std::vector<char> seen(model_.bodies.size(), 0);
+    seen[static_cast<std::size_t>(start)] = 1;
+    for (std::size_t k = 0; k < reached.size(); ++k)
+      for (const Edge& edge : edges_[static_cast<std::size_t>(reached[k])])
+        if (edge.hinge != cut && !seen[static_cast<std::size_t>(edge.other)]) {
+          seen[static_cast<std::size_t>(edge.other)] = 1;
+          reached.push_back(edge.other);
+        }
+    return reached;
   }
 
   void computeComAndCollisions() {

@@ -62,11 +62,29 @@ double gaitPatternAngle(const Sinusoid& s, double t, double ramp_seconds) {
   return ramp * (s.offset + s.amplitude * std::sin(s.frequency * t + s.phase));
 }
 
-std::array<double, 5> balanceSignals(const SimFrame& frame, int body, double forward_speed) {
+BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int body, double forward_speed) {
   const Vec3 up = upAxis(frame.orientations[body]);
   const Vec3& omega = frame.angular_velocities[body];
+  double feet_z = 0.0;
+  int feet_down = 0;
+  for (std::size_t b = 0; b < model.is_foot.size(); ++b)
+    if (model.is_foot[b] && frame.ground_contact[b]) {
+      feet_z += frame.positions[b].z;
+      ++feet_down;
+    }
+  const double com_offset = feet_down > 0 ? frame.com.z - feet_z / feet_down : 0.0;
   // Turning about +X tips the up axis toward +Z; turning about -Z tips it toward +X.
-  return {std::atan2(up.z, up.y), omega.x, frame.com_velocity.z - forward_speed, std::atan2(up.x, up.y), -omega.z};
+  const double distance_error = frame.com.z - (model.initial_com.z + forward_speed * frame.time);
+  return {std::atan2(up.z, up.y), omega.x, frame.com_velocity.z - forward_speed, std::atan2(up.x, up.y), -omega.z,
+          com_offset, distance_error};
+}
+
+bool balanceSignalActs(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame) {
+  if (!model.controller.balance.by_leg) return true;
+  const int foot = model.leg_foot[joint];
+  if (foot < 0) return true;
+  const bool stance = frame.ground_contact[static_cast<std::size_t>(foot)] != 0;
+  return stance == isLeanSignal(signal);
 }
 
 std::size_t timeStepAt(const Model& model, double t) {

@@ -55,10 +55,19 @@ double sinusoidDisplacement(const Sinusoid& sinusoid, double t);
 /// The gait controller's pattern at time t, before feedback: ramp(t) (offset + a sin(w t + p)).
 double gaitPatternAngle(const Sinusoid& sinusoid, double t, double ramp_seconds);
 
+using BalanceSignals = std::array<double, 7>;
+
 /// The balance signals (BalanceSignal order) of `body` in `frame`: pitch (rad, forward lean
 /// toward +Z positive), its rate, the COM's speed along +Z minus `forward_speed`, roll (rad,
-/// lean toward +X, the character's left, positive), its rate.
-std::array<double, 5> balanceSignals(const SimFrame& frame, int body, double forward_speed);
+/// lean toward +X, the character's left, positive), its rate, the COM's distance along +Z
+/// ahead of the mean position of the feet on the ground (0 when none is), and its distance
+/// along +Z ahead of its start moved on at `forward_speed` for the frame's time.
+BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int body, double forward_speed);
+
+/// Whether a gait joint's gain for `signal` acts now: always, unless the feedback is split by
+/// leg and the joint has a foot below it (Model::leg_foot), which must then be on the ground
+/// for a lean signal (stance) and off it for the others (swing).
+bool balanceSignalActs(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame);
 
 /// Index of the time step that contains time t (seconds from the start; past the end: the last).
 std::size_t timeStepAt(const Model& model, double t);

@@ -104,6 +104,7 @@ struct Model {
   Vec3 initial_com;                          // world, over com_bodies
   double total_mass = 0.0;                   // kg, over com_bodies
   std::vector<std::uint8_t> is_foot;         // per body: allowed to touch the ground (Task::foot_bodies)
+  std::vector<int> leg_foot;                 // per controlled joint: the one foot below it, -1 if none or several
   std::vector<std::uint8_t> collision_excluded;  // bodies x bodies: never collide (joined or overlapping at start)
 
   /// Genome length (core/model/genome_layout.hpp).

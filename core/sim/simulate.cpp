@@ -29,14 +29,17 @@ void applyController(const Model& model, const JointPatterns& patterns, double t
     return;
   }
   const ControllerSettings& gait = model.controller;
-  std::array<double, 5> signals{};
-  if (model.balance_body >= 0) signals = balanceSignals(frame, model.balance_body, gait.balance.forward_speed);
+  BalanceSignals signals{};
+  if (model.balance_body >= 0) signals = balanceSignals(model, frame, model.balance_body, gait.balance.forward_speed);
   const std::size_t gains = model.layout.signals;
   for (std::size_t j = 0; j < joints; ++j) {
     const Sinusoid& sinusoid = patterns.sinusoids[step * joints + j];
     double feedback = 0.0;
-    for (std::size_t k = 0; k < gains; ++k)
-      feedback += patterns.gains[j * gains + k] * signals[static_cast<std::size_t>(model.balance_signals[k])];
+    for (std::size_t k = 0; k < gains; ++k) {
+      const BalanceSignal signal = model.balance_signals[k];
+      if (balanceSignalActs(model, j, signal, frame))
+        feedback += patterns.gains[j * gains + k] * signals[static_cast<std::size_t>(signal)];
+    }
     const int hinge = model.controlled_hinges[j];
     // Never aim past a limit: a motor driving into its stop pushes the joint through it.
     const ModelHinge& joint = model.hinges[static_cast<std::size_t>(hinge)];

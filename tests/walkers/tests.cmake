@@ -4,7 +4,9 @@
 # The stated errors are what main reached when the checks were written (a regression guard,
 # not the goal of < 1 %): 5dof 86/92/95 %, 3dof 88/88/99 %. Since the joint limit rows
 # (core/sim/joint_limit) the 3dof keeps its hip limits: 89.6/97.3/87.6 %, all three upright,
-# so its check, a known failure until then, is an ordinary one.
+# so its check, a known failure until then, is an ordinary one. With stance and swing legs,
+# the COM offset and the lighter fall weight (docs/results.md) the 3dof reaches
+# 68.4/79.6/62.3 %, two of three upright.
 # name | evaluations per seed | stated final error (%)
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"

@@ -188,9 +188,10 @@ TEST(ThesisXml, GaitControllerRoundTripsThroughJsonAndXml) {
   controller.ramp_seconds = 0.25;
   controller.mirrored = {MirroredJoints{"Hip", "Hip2"}};
   controller.balance.body = "Torso";
-  controller.balance.signals = {BalanceSignal::Roll, BalanceSignal::SpeedError};
+  controller.balance.signals = {BalanceSignal::Roll, BalanceSignal::SpeedError, BalanceSignal::ComOffset};
   controller.balance.max_gain = 1.5;
   controller.balance.forward_speed = 2.0;
+  controller.balance.by_leg = true;
   original.evolution.ga.genotype_dimension = 0;
   auto from_json = parseProjectJson(projectToJson(original), "gait.gac.json");
   ASSERT_TRUE(from_json.ok()) << from_json.diagnostics().toString();
@@ -208,7 +209,8 @@ TEST(ThesisXml, GaitControllerRoundTripsThroughJsonAndXml) {
   auto phenotype = readTextFile(folder.path() / "Phenotype.xml");
   ASSERT_TRUE(phenotype.ok());
   EXPECT_NE(phenotype.value().find("<Controller kind=\"gait\""), std::string::npos);
-  EXPECT_NE(phenotype.value().find("signals=\"roll speed_error\""), std::string::npos);
+  EXPECT_NE(phenotype.value().find("signals=\"roll speed_error com_offset\""), std::string::npos);
+  EXPECT_NE(phenotype.value().find("by_leg=\"true\""), std::string::npos);
   EXPECT_NE(phenotype.value().find("<Fall_check only_feet_touch_ground=\"true\" end_when_fallen=\"true\" penalty_per_violation=\"0.02\">"),
             std::string::npos);
 }

@@ -103,15 +103,94 @@ TEST(GaitController, BalanceSignalsReadPitchRollTheirRatesAndTheSpeedError) {
   frame.orientations = {quatFromAxisAngle({1, 0, 0}, 0.3), quatFromAxisAngle({0, 0, -1}, 0.2)};
   frame.angular_velocities = {Vec3{0.5, 0.0, 0.0}, Vec3{0.0, 0.0, -0.7}};
   frame.com_velocity = {0.0, 0.0, 2.5};
-  const auto pitched = balanceSignals(frame, 0, 2.0);
+  const auto pitched = balanceSignals(Model{}, frame, 0, 2.0);
   EXPECT_NEAR(pitched[0], 0.3, 1e-12);  // leaning forward, toward +Z
   EXPECT_NEAR(pitched[1], 0.5, 1e-12);
   EXPECT_NEAR(pitched[2], 0.5, 1e-12);
   EXPECT_NEAR(pitched[3], 0.0, 1e-12);
-  const auto rolled = balanceSignals(frame, 1, 2.0);
+  const auto rolled = balanceSignals(Model{}, frame, 1, 2.0);
   EXPECT_NEAR(rolled[3], 0.2, 1e-12);  // leaning to its left, toward +X
   EXPECT_NEAR(rolled[4], 0.7, 1e-12);
   EXPECT_NEAR(rolled[0], 0.0, 1e-12);
+}
+
+TEST(GaitController, ComOffsetIsHowFarTheComIsAheadOfTheFeetOnTheGround) {
+  const Model model = test::compiled(gaitWalker(true));
+  SimFrame frame;
+  frame.resize(model);
+  frame.orientations.assign(model.bodies.size(), Quat{});
+  const int left = *model.findBody("left_foot");
+  const int right = *model.findBody("right_foot");
+  frame.positions[static_cast<std::size_t>(left)] = {0.0, 0.0, 1.0};
+  frame.positions[static_cast<std::size_t>(right)] = {0.0, 0.0, 3.0};
+  frame.com = {0.0, 2.0, 2.5};
+  EXPECT_DOUBLE_EQ(balanceSignals(model, frame, 0, 0.0)[5], 0.0);  // no foot down: nothing to be ahead of
+  frame.ground_contact[static_cast<std::size_t>(left)] = 1;
+  EXPECT_DOUBLE_EQ(balanceSignals(model, frame, 0, 0.0)[5], 1.5);
+  frame.ground_contact[static_cast<std::size_t>(right)] = 1;
+  EXPECT_DOUBLE_EQ(balanceSignals(model, frame, 0, 0.0)[5], 0.5);  // ahead of their midpoint
+}
+
+TEST(GaitController, DistanceErrorIsHowFarTheComIsAheadOfItsSchedule) {
+  const Model model = test::compiled(gaitWalker(true));
+  SimFrame frame;
+  frame.resize(model);
+  frame.orientations.assign(model.bodies.size(), Quat{});
+  frame.time = 2.0;
+  frame.com = model.initial_com + Vec3{0.0, 0.0, 2.5};
+  const auto index = static_cast<std::size_t>(BalanceSignal::DistanceError);
+  EXPECT_NEAR(balanceSignals(model, frame, 0, 1.5)[index], -0.5, 1e-12);  // 2 s at 1.5 units/s: 3 units
+  EXPECT_NEAR(balanceSignals(model, frame, 0, 1.0)[index], 0.5, 1e-12);
+}
+
+TEST(GaitController, EveryLegJointKnowsTheOneFootBelowIt) {
+  Project project = gaitWalker(true);
+  const Model model = test::compiled(project);
+  const std::vector<std::string> expected{"left_foot", "left_foot", "right_foot", "right_foot"};
+  ASSERT_EQ(model.leg_foot.size(), project.task.controlled_joints.size());
+  for (std::size_t j = 0; j < expected.size(); ++j) {
+    SCOPED_TRACE(project.task.controlled_joints[j]);
+    ASSERT_GE(model.leg_foot[j], 0);
+    EXPECT_EQ(model.bodies[static_cast<std::size_t>(model.leg_foot[j])].name, expected[j]);
+  }
+  project.task.foot_bodies.clear();
+  for (int foot : test::compiled(project).leg_foot) EXPECT_EQ(foot, -1);
+}
+
+// SIMBICON's split: the stance leg keeps the torso up, the swing leg places the foot.
+TEST(GaitController, ByLegFeedsTheLeanToAStanceLegAndTheComToASwingLeg) {
+  Project project = gaitWalker(true);
+  project.task.controller.balance.by_leg = true;
+  const Model model = test::compiled(project);
+  SimFrame frame;
+  frame.resize(model);
+  const std::size_t left_hip = 0;
+  frame.ground_contact[static_cast<std::size_t>(model.leg_foot[left_hip])] = 1;
+  EXPECT_TRUE(balanceSignalActs(model, left_hip, BalanceSignal::Pitch, frame));
+  EXPECT_TRUE(balanceSignalActs(model, left_hip, BalanceSignal::RollRate, frame));
+  EXPECT_FALSE(balanceSignalActs(model, left_hip, BalanceSignal::SpeedError, frame));
+  EXPECT_FALSE(balanceSignalActs(model, left_hip, BalanceSignal::ComOffset, frame));
+  frame.ground_contact[static_cast<std::size_t>(model.leg_foot[left_hip])] = 0;
+  EXPECT_FALSE(balanceSignalActs(model, left_hip, BalanceSignal::Pitch, frame));
+  EXPECT_TRUE(balanceSignalActs(model, left_hip, BalanceSignal::ComOffset, frame));
+
+  project.task.controller.balance.by_leg = false;
+  const Model unsplit = test::compiled(project);
+  EXPECT_TRUE(balanceSignalActs(unsplit, left_hip, BalanceSignal::Pitch, frame));
+  EXPECT_TRUE(balanceSignalActs(unsplit, left_hip, BalanceSignal::SpeedError, frame));
+}
+
+TEST(GaitController, ByLegChangesTheMotionOfAWalkerWithFeedback) {
+  Project project = gaitWalker(true);
+  project.task.controller.balance.signals = {BalanceSignal::Pitch, BalanceSignal::SpeedError, BalanceSignal::ComOffset};
+  const Model unsplit = test::compiled(project);
+  project.task.controller.balance.by_leg = true;
+  const Model split = test::compiled(project);
+  const std::vector<double> genome(unsplit.genomeLength(), 0.8);
+  SimState a(unsplit), b(split);
+  const SimResult ra = simulate(unsplit, genome, a, {});
+  const SimResult rb = simulate(split, genome, b, {});
+  EXPECT_GT(length(ra.final_frame.positions[0] - rb.final_frame.positions[0]), 1e-3);
 }
 
 // With nothing in the way the joint keeps to its pattern, offset included, within 1 degree.

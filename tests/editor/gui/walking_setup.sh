@@ -37,9 +37,18 @@ click Balance feedback
 frames 2
 click roll
 frames 2
+click com offset
+frames 2
 click Pair left and right by name
 frames 2
+move 1080 450
+wheel -5
+frames 2
+click Stance and swing legs
+frames 2
 screenshot $WORK/controller.png
+wheel 10
+frames 2
 click Controller
 frames 2
 click Fall check
@@ -63,7 +72,8 @@ saved="$WORK/walker.gac.json"
 expect_json "$saved" '.task.controller.kind' gait
 expect_json "$saved" '.task.controller.mirrored | tostring' '[{"left":"LeftHip","right":"RightHip"}]'
 expect_json "$saved" '.task.controller.balance.body' Torso
-expect_json "$saved" '.task.controller.balance.signals | tostring' '["pitch","pitch_rate","speed_error","roll"]'
+expect_json "$saved" '.task.controller.balance.signals | tostring' '["pitch","pitch_rate","speed_error","roll","com_offset"]'
+expect_json "$saved" '.task.controller.balance.by_leg' true
 expect_json "$saved" '.task.upright | tostring' '[{"body":"Torso","max_tilt_deg":25,"min_height":0}]'
 expect_json "$saved" '.task.only_feet_touch_ground' true
 expect_json "$saved" '.task.foot_bodies | tostring' '["LeftLeg","RightLeg"]'
@@ -71,9 +81,9 @@ expect_json "$saved" '.task.end_when_fallen' true
 expect_json "$saved" '.task.fall_penalty_per_violation' 0.02
 
 "$GAC" validate "$saved" >"$WORK/validate.txt" 2>&1 || { cat "$WORK/validate.txt"; fail "gac validate refused the walker"; }
-# One frequency, the left hip's amplitude, offset and phase, and 4 balance gains.
+# One frequency, the left hip's amplitude, offset and phase, and 5 balance gains.
 "$GAC" info "$saved" >"$WORK/info.txt"
-grep -Eq "^genome length: +8 " "$WORK/info.txt" || { cat "$WORK/info.txt"; fail "gac info does not count the gait genome of 8 genes"; }
+grep -Eq "^genome length: +9 " "$WORK/info.txt" || { cat "$WORK/info.txt"; fail "gac info does not count the gait genome of 9 genes"; }
 "$GAC" evolve "$saved" --out "$WORK/run" --generations 2 --population 10 --threads 1 --quiet ||
   fail "gac evolve failed on the walker"
 jq -e '.best_terms | has("fall_penalty")' "$WORK/run/summary.json" >/dev/null || fail "the run has no fall penalty term"
