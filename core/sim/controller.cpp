@@ -75,8 +75,9 @@ BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int bod
   const double com_offset = feet_down > 0 ? frame.com.z - feet_z / feet_down : 0.0;
   // Turning about +X tips the up axis toward +Z; turning about -Z tips it toward +X.
   const double distance_error = frame.com.z - (model.initial_com.z + forward_speed * frame.time);
-  return {std::atan2(up.z, up.y), omega.x, frame.com_velocity.z - forward_speed, std::atan2(up.x, up.y), -omega.z,
-          com_offset, distance_error};
+  return {std::atan2(up.z, up.y), omega.x,  frame.com_velocity.z - forward_speed,
+          std::atan2(up.x, up.y), -omega.z, com_offset,
+          distance_error};
 }
 
 bool balanceSignalActs(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame) {

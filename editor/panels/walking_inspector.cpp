@@ -112,15 +112,16 @@ void drawBalance(EditorState& state) {
     balance.body = !on ? "" : torso != bodies.end() ? torso->name : bodies.empty() ? "" : bodies.front().name;
     state.noteEdit("Toggle balance feedback");
   }
-  gui::helpMarker("Every joint adds gain x signal to its pattern, each gain a gene: the body's forward lean (pitch), "
-                  "its rate, the forward speed minus the wanted speed, its sideways lean (roll) and its rate, how far "
-                  "the centre of mass is ahead of the feet on the ground, and how far it is ahead of where the wanted "
-                  "speed would have taken it (distance error). This is what keeps a walker from falling "
-                  "once it moves.");
+  gui::helpMarker(
+      "Every joint adds gain x signal to its pattern, each gain a gene: the body's forward lean (pitch), "
+      "its rate, the forward speed minus the wanted speed, its sideways lean (roll) and its rate, how far "
+      "the centre of mass is ahead of the feet on the ground, and how far it is ahead of where the wanted "
+      "speed would have taken it (distance error). This is what keeps a walker from falling "
+      "once it moves.");
   if (balance.body.empty()) return;
   bool changed = gui::editBodyReference("Balance body", balance.body, state.project.structure, false);
-  const BalanceSignal all[] = {BalanceSignal::Pitch, BalanceSignal::PitchRate, BalanceSignal::SpeedError,
-                               BalanceSignal::Roll, BalanceSignal::RollRate, BalanceSignal::ComOffset,
+  const BalanceSignal all[] = {BalanceSignal::Pitch,        BalanceSignal::PitchRate, BalanceSignal::SpeedError,
+                               BalanceSignal::Roll,         BalanceSignal::RollRate,  BalanceSignal::ComOffset,
                                BalanceSignal::DistanceError};
   ImGui::TextUnformatted("Feed back:");
   for (BalanceSignal signal : all) {
@@ -139,9 +140,10 @@ void drawBalance(EditorState& state) {
   changed |= gui::editDouble("Largest gain", balance.max_gain, 0.01f, 0.0, 1000.0);
   changed |= gui::editDouble("Wanted forward speed (m/s)", balance.forward_speed, 0.05f, -1000.0, 1000.0);
   changed |= gui::checkbox("Stance and swing legs", &balance.by_leg);
-  gui::helpMarker("A leg's joints (the joints with one foot below them) feed back the lean while the foot is on the "
-                  "ground, keeping the torso up, and the speed and centre-of-mass offset while it swings, placing the "
-                  "foot (as SIMBICON does). Joints without a foot below feed back every signal.");
+  gui::helpMarker(
+      "A leg's joints (the joints with one foot below them) feed back the lean while the foot is on the "
+      "ground, keeping the torso up, and the speed and centre-of-mass offset while it swings, placing the "
+      "foot (as SIMBICON does). Joints without a foot below feed back every signal.");
   if (changed) state.noteEdit("Change balance feedback");
 }
 
