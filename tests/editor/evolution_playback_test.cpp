@@ -86,18 +86,19 @@ TEST(GeneLayout, NamesTheGaitControllersSharedFrequencyOffsetsAndGains) {
   auto model = sim::compile(project.value());
   ASSERT_TRUE(model.ok()) << model.diagnostics().toString();
   const auto genes = describeGenes(model.value());
-  // abdomen and left hip drive (the right hip mirrors the left): 1 + 2 x 3 + 2 x 3 gains.
-  ASSERT_EQ(genes.size(), 13u);
+  // abdomen and left hip drive (the right hip mirrors the left): 1 + 2 x 3 + 2 x 4 gains.
+  ASSERT_EQ(genes.size(), 15u);
   EXPECT_EQ(genes[0].kind, GeneKind::Frequency);
   EXPECT_EQ(genes[0].joint, "every joint");
   EXPECT_EQ(genes[5].kind, GeneKind::Offset);
   EXPECT_EQ(genes[5].joint, "left_hip_pitch");
   EXPECT_DOUBLE_EQ(genes[5].min, -30.0);  // the hip's limits
   EXPECT_DOUBLE_EQ(genes[5].max, 90.0);
-  EXPECT_EQ(genes[12].kind, GeneKind::Gain);
-  EXPECT_EQ(genes[12].signal, "speed_error");
-  EXPECT_EQ(genes[12].joint, "left_hip_pitch");
-  EXPECT_DOUBLE_EQ(geneToRealUnits(genes[12], 0.75), 0.5);  // gains span [-1, 1]
+  EXPECT_EQ(genes[13].kind, GeneKind::Gain);
+  EXPECT_EQ(genes[13].signal, "speed_error");
+  EXPECT_EQ(genes[13].joint, "left_hip_pitch");
+  EXPECT_EQ(genes[14].signal, "com_offset");
+  EXPECT_DOUBLE_EQ(geneToRealUnits(genes[13], 0.75), 0.5);  // gains span [-1, 1]
   EXPECT_STREQ(geneUnit(GeneKind::Gain), "");
 }
 
