@@ -1,9 +1,7 @@
 #include "editor/app/editor_app.hpp"
 
-#include <epoxy/gl.h>
 #include <imgui.h>
 #include <imgui_internal.h>
-#include <backends/imgui_impl_opengl3.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -13,6 +11,7 @@
 #include <sstream>
 
 #include "editor/app/frame_pacing.hpp"
+#include "editor/app/frame_painter.hpp"
 #include "editor/app/frame_stats.hpp"
 #include "editor/app/ini_settings.hpp"
 #include "editor/app/platform.hpp"
@@ -138,10 +137,12 @@ int runEditor(const EditorOptions& options) {
   std::string session_written = sessionText(session);
   // GL objects must go before the context that owns them: the renderer before the platform.
   auto renderer = std::make_unique<SceneRenderer>();
+  auto painter = std::make_unique<FramePainter>(options.full_redraw);
   auto shut_down = [&] {
     cancelAnimationExport(state);  // its GL objects go while the context is there
     if (std::string problem = saveIniSettingsIfWanted(ini_path, true); !problem.empty())
       std::cerr << "gac-editor: the window layout was not kept: " << problem;
+    painter.reset();
     renderer.reset();
     io.UserData = nullptr;
     platform.reset();
@@ -168,6 +169,7 @@ int runEditor(const EditorOptions& options) {
   if (options.project_path.empty()) offerRecoveryIfNewer(state);  // an untitled document's autosave
 
   std::vector<double> frame_ms;
+  std::vector<double> repainted_shares;  // of the window's pixels, per frame
   long frame = 0;
   int exit_code = kExitOk;
   std::string title;
@@ -223,13 +225,12 @@ int runEditor(const EditorOptions& options) {
 
     platform->bindFramebuffer();
     int fb_width = platform->framebufferWidth(), fb_height = platform->framebufferHeight();
-    glViewport(0, 0, fb_width, fb_height);
-    glDisable(GL_SCISSOR_TEST);
-    glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     std::vector<BodyPlacement> placements = shownPlacements(state);
-    renderer->render(buildRenderList(state, placements.empty() ? nullptr : &placements), state.camera, state.viewport_rect, fb_height, platform->pixelScale());
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    painter->paint(*ImGui::GetDrawData(),
+                   {buildRenderList(state, placements.empty() ? nullptr : &placements), state.camera, state.viewport_rect,
+                    platform->pixelScale()},
+                   *renderer, fb_width, fb_height);
+    if (frame >= kWarmUpFrames) repainted_shares.push_back(painter->lastRepaintedShare());
 
     auto screenshot = [&](const std::string& path) {
       std::string problem;
@@ -268,7 +269,7 @@ int runEditor(const EditorOptions& options) {
   if (!options.dump_state_path.empty() && !writeOutput(options.dump_state_path, stateDumpJson(state, &registry)))
     exit_code = std::max(exit_code, static_cast<int>(kExitFailure));
   if (!options.frame_stats_path.empty() &&
-      !writeOutput(options.frame_stats_path, frameStatsJson(computeFrameStats(frame_ms))))
+      !writeOutput(options.frame_stats_path, frameStatsJson(computeFrameStats(frame_ms, repainted_shares))))
     exit_code = std::max(exit_code, static_cast<int>(kExitFailure));
   shut_down();
   return exit_code;

@@ -59,6 +59,8 @@ struct CommandLine {
         ->type_name("WxH")
         ->check(CLI::Validator(checkSize, ""));
     app.add_flag("--headless", options.headless, "render without a display (EGL surfaceless)");
+    app.add_flag("--full-redraw", options.full_redraw,
+                 "repaint the whole window every frame (default: only what changed, to spare the CPU with software GL)");
     app.add_option("--config-dir", options.config_dir,
                    "where recent files, recovery files and imgui.ini go (default $XDG_CONFIG_HOME/gac or "
                    "~/.config/gac; scripted runs: none)")

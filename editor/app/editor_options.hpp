@@ -19,6 +19,7 @@ struct EditorOptions {
   std::optional<double> autosave_seconds;  // --autosave-seconds S: autosave interval (default 120 s)
   int width = 1280;               // window pixels
   int height = 720;
+  bool full_redraw = false;       // --full-redraw: every frame repaints the whole window (frame_painter.hpp)
   bool size_given = false;        // --size: the window's size from the last session is not used
   bool show_help = false;
 

@@ -20,6 +20,7 @@ class Framebuffer {
   /// False if the driver refused the attachments.
   bool complete() const;
   void bind() const { glBindFramebuffer(GL_FRAMEBUFFER, framebuffer_); }
+  GLuint id() const { return framebuffer_; }
   int width() const { return width_; }
   int height() const { return height_; }
   /// The pixels as RGB, top row first (GL stores the bottom row first).

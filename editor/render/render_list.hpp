@@ -13,6 +13,7 @@ enum class MeshKind { Box, Sphere };
 
 struct RgbaColour {
   float r = 1.0f, g = 1.0f, b = 1.0f, a = 1.0f;
+  friend bool operator==(const RgbaColour&, const RgbaColour&) = default;
 };
 
 struct MeshInstance {
@@ -23,12 +24,14 @@ struct MeshInstance {
   RgbaColour colour;              // alpha < 1 draws translucent, after the opaque shapes
   bool outlined = false;          // the selection outline
   bool lit = true;                // false: flat colour (markers)
+  friend bool operator==(const MeshInstance&, const MeshInstance&) = default;
 };
 
 /// A soft contact shadow on the ground under a shape.
 struct ShadowCaster {
   Vec3 position;
   double radius = 0.5;  // horizontal extent
+  friend bool operator==(const ShadowCaster&, const ShadowCaster&) = default;
 };
 
 struct RenderList {
@@ -37,6 +40,7 @@ struct RenderList {
   bool show_ground = true;
   bool show_grid = true;
   RgbaColour outline_colour{1.0f, 0.62f, 0.1f, 1.0f};
+  friend bool operator==(const RenderList&, const RenderList&) = default;
 };
 
 }  // namespace gac::editor

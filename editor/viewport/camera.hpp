@@ -11,6 +11,7 @@ namespace gac::editor {
 struct PixelRect {
   double x = 0.0, y = 0.0, width = 1.0, height = 1.0;
   bool contains(double px, double py) const { return px >= x && py >= y && px < x + width && py < y + height; }
+  friend bool operator==(const PixelRect&, const PixelRect&) = default;
 };
 
 struct OrbitCamera {
@@ -19,6 +20,7 @@ struct OrbitCamera {
   double yaw_deg = 45.0;      // about +Y, 0 = looking along -Z from +Z
   double pitch_deg = 20.0;    // above the horizon, clamped to (-89, 89)
   double fov_y_deg = 45.0;
+  friend bool operator==(const OrbitCamera&, const OrbitCamera&) = default;
 
   /// Where the eye is.
   Vec3 eye() const;
