@@ -128,6 +128,8 @@ struct EditorState {
   int evolving_frame_rate = kDefaultEvolvingFrameRate;  // frames per second while an evolution runs (0: no cap)
   std::vector<std::string> recent_files;  // most recent first
   std::string export_folder;              // where Export animation... opens (the last export's folder)
+  std::string runs_folder;  // where this document's runs go, as the user chose it ("": beside it; runs_folder.hpp)
+  std::string runs_folder_field;  // the Run tab's Runs folder text as it is being typed
   std::shared_ptr<AnimationExportJob> export_job;  // a video export in progress
   std::string status_message;
   double status_message_time = 0.0;  // seconds of application time it was set at

@@ -6,6 +6,7 @@
 #include "core/model/enum_names.hpp"
 #include "editor/app/json_writer.hpp"
 #include "editor/evolution/evolution_workspace.hpp"
+#include "editor/evolution/runs_folder.hpp"
 #include "editor/evolution/run_actions.hpp"
 
 namespace gac::editor {
@@ -61,6 +62,7 @@ EvolutionWorkspace& evolutionWorkspace(EditorState& state) {
 void updateEvolution(EditorState& state, double real_seconds) {
   if (state.evolution.document_serial != state.document_serial) {
     state.evolution.document_serial = state.document_serial;
+    loadRunsFolder(state);
     if (state.evolution_workspace || !state.project.evolution.animation_genome.empty()) playKeptAnimation(state);
   }
   if (!state.evolution_workspace) return;
@@ -113,6 +115,7 @@ std::vector<BodyPlacement> evolutionPlacements(const EditorState& state) {
 
 void writeEvolutionDump(JsonWriter& json, const EditorState& state) {
   writeNumbers(json, "animation_genome", state.project.evolution.animation_genome);
+  json.value("runs_folder", runsFolder(state));
   if (!state.evolution_workspace) {
     json.value("evolution_state", "not_started");
     return;

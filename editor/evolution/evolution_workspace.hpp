@@ -70,8 +70,6 @@ class EvolutionWorkspace {
   const std::string& loadedLabel() const { return loaded_label_; }
   /// Forgets the run and the shown individual (a new document); false while a run is going.
   bool reset();
-  /// The Run folder field: where the next Start writes ("" = the default next to the document).
-  std::string next_run_directory;
   /// Why the last start() failed ("" if it did not).
   const std::string& startError() const { return start_error_; }
   /// Records why a start was refused before start() was called (the document has errors).

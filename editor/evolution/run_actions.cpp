@@ -1,6 +1,5 @@
 #include "editor/evolution/run_actions.hpp"
 
-#include <ctime>
 #include <filesystem>
 
 #include "core/evolution/run_directory.hpp"
@@ -9,6 +8,7 @@
 #include "core/io/run_files.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/evolution/evolution_workspace.hpp"
+#include "editor/evolution/runs_folder.hpp"
 #include "editor/validation_view.hpp"
 
 namespace gac::editor {
@@ -16,18 +16,6 @@ namespace gac::editor {
 namespace {
 
 namespace fs = std::filesystem;
-
-/// The folder the document's relative paths start from.
-fs::path documentFolder(const EditorState& state) {
-  if (state.document_path.empty()) return fs::current_path();
-  return fs::absolute(state.document_path).parent_path();
-}
-
-/// Where an untitled document's runs go: the user directory, or the system's temporary one.
-fs::path untitledRunsFolder(const EditorState& state) {
-  if (!state.user_paths.config_dir.empty()) return fs::path(state.user_paths.config_dir) / "runs";
-  return fs::temp_directory_path() / "gac-runs";
-}
 
 /// The document as a run stores it: its environment file absolute, and no element citing
 /// the file line it was once read from (problems then name the element as edited).
@@ -52,26 +40,6 @@ void afterStart(EditorState& state, EvolutionWorkspace& workspace, const std::st
 
 }  // namespace
 
-std::string defaultRunDirectory(const EditorState& state) {
-  std::string name = state.document_path.empty() ? "untitled" : fs::path(state.document_path).filename().string();
-  for (const char* suffix : {".gac.json", ".json"})
-    if (name.size() > std::string(suffix).size() && name.ends_with(suffix)) {
-      name.resize(name.size() - std::string(suffix).size());
-      break;
-    }
-  const std::time_t now = std::time(nullptr);
-  std::tm local{};
-  localtime_r(&now, &local);
-  char stamp[32];
-  std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
-  const fs::path runs = state.document_path.empty() ? untitledRunsFolder(state) / name : documentFolder(state) / (name + ".runs");
-  const std::string leaf = std::string(stamp) + "-seed" + std::to_string(state.project.evolution.ga.seed);
-  // Two starts within a second get their own folders.
-  fs::path directory = runs / leaf;
-  for (int extra = 2; fs::exists(directory); ++extra) directory = runs / (leaf + "-" + std::to_string(extra));
-  return directory.lexically_normal().string();
-}
-
 void startEvolutionAction(EditorState& state) {
   EvolutionWorkspace& workspace = evolutionWorkspace(state);
   state.commitPendingEdit(false);
@@ -84,11 +52,7 @@ void startEvolutionAction(EditorState& state) {
     afterStart(state, workspace, "start the evolution", "");
     return;
   }
-  const std::string directory =
-      workspace.next_run_directory.empty() ? defaultRunDirectory(state) : workspace.next_run_directory;
-  workspace.start(projectToRun(state), {directory, false});
-  // The field names one run; the next Start picks a new folder unless the user types one.
-  if (workspace.running()) workspace.next_run_directory.clear();
+  workspace.start(projectToRun(state), {newRunDirectory(state), false});
   afterStart(state, workspace, "start the evolution", "Evolution started");
 }
 

@@ -1,6 +1,6 @@
 #pragma once
-// What the user does with evolution results: where a run's directory goes (next to the
-// document by default), continuing a run, keeping the shown animation in the document,
+// What the user does with evolution results: starting a run (its directory: runs_folder.hpp),
+// continuing a run, keeping the shown animation in the document,
 // and opening a run directory (exporting the shown animation: editor/export/export_actions.hpp).
 
 #include <string>
@@ -9,11 +9,8 @@
 
 namespace gac::editor {
 
-/// Where the next Start writes when the Run folder field is empty:
-/// `<folder of the document>/<name>.runs/<YYYYmmdd-HHMMSS>-seed<seed>` (untitled:
-/// `<user directory or the temporary directory>/gac-runs|runs/untitled/...`).
-std::string defaultRunDirectory(const EditorState& state);
-/// Starts evolving the open document into a new run directory; says why not in the status bar.
+/// Starts evolving the open document into a new run directory in the runs folder; says why
+/// not in the status bar.
 void startEvolutionAction(EditorState& state);
 /// Continues the workspace's run directory (after Stop, or once a run was opened).
 void continueRunAction(EditorState& state);

@@ -2,6 +2,7 @@
 // plays (with its scrubber and speed), and the progress plots.
 
 #include <imgui.h>
+#include <imgui_internal.h>  // GetActiveID: the Runs folder field is being typed in
 #include <imgui_stdlib.h>
 
 #include <cmath>
@@ -11,6 +12,7 @@
 #include "editor/app/frame_pacing.hpp"
 #include "editor/evolution/evolution_hooks.hpp"
 #include "editor/evolution/run_actions.hpp"
+#include "editor/evolution/runs_folder.hpp"
 #include "editor/export/export_actions.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/gui/widgets.hpp"
@@ -72,18 +74,36 @@ void drawRunButtons(EditorState& state, EvolutionWorkspace& workspace) {
     ImGui::SetTooltip("Resume the run directory below from its generation file (like gac evolve --resume)");
 }
 
-/// Where the run writes (gac evolve's run directory) and where the next Start will.
-void drawRunDirectory(EditorState& state, EvolutionWorkspace& workspace) {
-  const std::string current = workspace.runDirectory().string();
-  // One line whatever the state, so that the widgets below never move under the mouse.
-  if (current.empty()) ImGui::TextDisabled("Run directory: none yet (Start writes one)");
-  else ImGui::TextDisabled("Run directory: %s", current.c_str());
-  if (!current.empty() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", current.c_str());
-  const std::string hint = defaultRunDirectory(state);
-  ImGui::SetNextItemWidth(-95.0f);
-  ImGui::InputTextWithHint("Run folder", hint.c_str(), &workspace.next_run_directory);
-  gui::recordLastItem("Run folder");
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Where the next Start writes its run directory (empty: %s)", hint.c_str());
+/// The one place runs go (runs_folder.hpp), shown before the first Start, and which of its
+/// run directories this run writes.
+void drawRunsFolder(EditorState& state, EvolutionWorkspace& workspace) {
+  const std::string folder = runsFolder(state);
+  ImGui::AlignTextToFramePadding();
+  ImGui::TextUnformatted("Runs folder");
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-1.0f);
+  const bool editing = ImGui::GetActiveID() == ImGui::GetID("##runs_folder");
+  if (!editing) state.runs_folder_field = folder;
+  ImGui::InputText("##runs_folder", &state.runs_folder_field);
+  gui::recordLastItem("Runs folder");
+  if (ImGui::IsItemDeactivatedAfterEdit()) chooseRunsFolder(state, state.runs_folder_field);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("%s\nEach Start writes a new run directory (gac evolve's) in this folder.\n%s\nEmpty: back to %s",
+                      folder.c_str(),
+                      state.runs_folder.empty() ? "The default, beside the document." : "Your choice, remembered for this document.",
+                      defaultRunsFolder(state).c_str());
+  // One short line whatever the state (the widgets below never move under the mouse), ending
+  // in the folder's own name: the field may be too narrow to show the end of the path.
+  const std::filesystem::path current = workspace.runDirectory();
+  const std::string folder_name = std::filesystem::path(folder).filename().string();
+  if (current.empty()) {
+    ImGui::TextDisabled("Next run: %s/<date>-<time>-seed%s", folder_name.c_str(),
+                        std::to_string(state.project.evolution.ga.seed).c_str());
+  } else {
+    const bool inside = current.parent_path() == std::filesystem::path(folder);
+    ImGui::TextDisabled("This run: %s", inside ? (folder_name + "/" + current.filename().string()).c_str() : current.c_str());
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", current.c_str());
+  }
   if (!workspace.status().file_errors.empty()) {
     ImGui::PushTextWrapPos(0.0f);
     ImGui::TextColored(kErrorColour, "%s", workspace.status().file_errors.c_str());
@@ -236,7 +256,7 @@ void drawPlayback(EditorState& state, EvolutionWorkspace& workspace) {
 
 void drawEvolutionRunTab(EditorState& state, EvolutionWorkspace& workspace) {
   drawRunButtons(state, workspace);
-  drawRunDirectory(state, workspace);
+  drawRunsFolder(state, workspace);
   drawLiveNumbers(workspace);
   drawPlayback(state, workspace);
   drawEvolutionPlots(workspace);

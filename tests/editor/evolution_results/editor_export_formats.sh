@@ -4,11 +4,11 @@
 # dialog opens in the last export's folder, also in the next session.
 source "$(dirname "$0")/results_lib.sh"
 tiny_sample "$WORK/tiny.gac.json"
-RUN="$WORK/run"
+RUNS="$WORK/runs"
 OUT="$WORK/exports"
 CONFIG="$WORK/config"
 mkdir -p "$OUT"
-{ start_run_lines "$RUN"; kept_animation_lines "$WORK/kept.gac.json"; cat <<SCRIPT
+{ start_run_lines "$RUNS"; kept_animation_lines "$WORK/kept.gac.json"; cat <<SCRIPT
 type $OUT/walk.glb
 frames 1
 click Export

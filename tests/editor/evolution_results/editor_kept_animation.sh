@@ -3,8 +3,8 @@
 # simulate --genome` of the kept genome reproduces), and reopening the document plays it.
 source "$(dirname "$0")/results_lib.sh"
 tiny_sample "$WORK/tiny.gac.json"
-RUN="$WORK/run"
-{ start_run_lines "$RUN"; kept_animation_lines "$WORK/kept.gac.json"; cat <<SCRIPT
+RUNS="$WORK/runs"
+{ start_run_lines "$RUNS"; kept_animation_lines "$WORK/kept.gac.json"; cat <<SCRIPT
 type $WORK/animation.json
 frames 1
 click Export

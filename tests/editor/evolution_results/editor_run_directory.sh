@@ -2,8 +2,8 @@
 # Stop, `gac replay` reproduces its best bit for bit and `gac evolve --resume` continues it.
 source "$(dirname "$0")/results_lib.sh"
 tiny_sample "$WORK/tiny.gac.json"
-RUN="$WORK/run"
-{ start_run_lines "$RUN"; cat <<SCRIPT
+RUNS="$WORK/runs"
+{ start_run_lines "$RUNS"; cat <<SCRIPT
 click Stop
 frames 2
 screenshot $WORK/stopped.png
@@ -11,6 +11,8 @@ SCRIPT
 } >"$WORK/evolve.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/evolve.txt" --dump-state "$WORK/dump.json"
 expect_true "$WORK/dump.json" '.generation >= 2'
+RUN="$(json_value "$WORK/dump.json" .run_directory)"
+[ "$(dirname "$RUN")" = "$RUNS" ] || fail "the run directory $RUN is not in the Runs folder $RUNS"
 for file in project.gac.json generation log.csv best.genome.json summary.json; do
   [ -s "$RUN/$file" ] || fail "the editor's run directory has no $file"
 done

@@ -16,7 +16,7 @@ same_numbers() {
      and ([range(\$x | length) | (\$x[.] - \$y[.]) | fabs < 1e-9] | all)" >/dev/null
 }
 
-# start_run_lines RUN: script lines that open the Run tab, set the Run folder to RUN, start
+# start_run_lines RUN: script lines that open the Run tab, set the Runs folder to RUN (each run a new directory in it), start
 # the evolution and wait for generation 2.
 start_run_lines() {
   cat <<SCRIPT
@@ -24,7 +24,8 @@ click Evolution
 frames 2
 click Run
 frames 2
-click Run folder
+click Runs folder
+key ctrl+a
 type $1
 key enter
 frames 1
