@@ -9,8 +9,11 @@
 #                    frame pacing of a person's session): the viewport plays the best, the
 #                    camera is orbited by 30 drags, then it plays on until generation 3
 # and the evaluations/s ratio: the humanoid's evolution in workbench-humanoid against headless
-# `gac evolve` with the same settings, both from their log.csv (generations 1 to 3), run in
+# `gac evolve` of the same document, both from their log.csv (generations 1 to 3), run in
 # pairs (headless, editor) ROUNDS times (default 2) so that the others' load hits both alike.
+# Both evolve the same genomes: headless runs the document's own number of generations (the
+# dynamic mutation probability depends on it; `--generations 3` would evolve other, cheaper
+# individuals) and is ended once generation 3 is logged; the bench checks both logs' bests agree.
 # Headless runs 10 nicer, as the editor's workers do (EvolutionWorkspace::kWorkerNiceIncrement):
 # on a shared machine the others' load would otherwise starve only the editor's workers.
 # Usage: bench/editor_frames.sh [BUILD_DIR] [OUT_DIR]; prints one line per case and writes
@@ -52,7 +55,7 @@ run evolve-1dof 'click Evolution\nclick Start evolution\nframes 900\n' "$(sample
 # Evaluations per second from a run's log.csv between generation 1 and the last one logged
 # (the first generation, twice as large and with the set-up, is the start line).
 log_rate() {
-  awk -F, 'NR > 1 { if (!first) { e0 = $7; s0 = $8; first = 1 } e = $7; s = $8 }
+  awk -F, 'NR > 1 && $1 <= 3 { if (!first) { e0 = $7; s0 = $8; first = 1 } e = $7; s = $8 }
            END { if (s > s0) printf "%.2f", (e - e0) / (s - s0); else print "null" }' "$1"
 }
 # The humanoid's evolution as a person watches it, paired with headless gac evolve.
@@ -62,10 +65,22 @@ workbench+='wait_until generation 3 timeout 900\n'
 ratios=""
 for round in $(seq "$ROUNDS"); do
   rm -rf "$OUT/headless-$round" "$OUT"/15dof-humanoid.runs
-  nice -n 10 "$GAC" evolve "$SOURCE/samples/15dof-humanoid" --out "$OUT/headless-$round" --seed 1 --generations 3 --quiet
+  nice -n 10 "$GAC" evolve "$SOURCE/samples/15dof-humanoid/15dof-humanoid.gac.json" --out "$OUT/headless-$round" \
+    --seed 1 --quiet &
+  headless=$!
+  until awk -F, '$1 == 3 { found = 1 } END { exit !found }' "$OUT/headless-$round/log.csv" 2>/dev/null; do
+    kill -0 "$headless" 2>/dev/null || { echo "editor_frames: headless gac evolve ended early" >&2; exit 1; }
+    sleep 0.2
+  done
+  kill "$headless"
+  wait "$headless" 2>/dev/null || true
   headless_rate="$(log_rate "$OUT/headless-$round/log.csv")"
   run workbench-humanoid "$workbench" "$(sample 15dof-humanoid)"
-  editor_rate="$(log_rate "$(jq -r .run_directory "$OUT/workbench-humanoid-state.json")/log.csv")"
+  editor_log="$(jq -r .run_directory "$OUT/workbench-humanoid-state.json")/log.csv"
+  editor_rate="$(log_rate "$editor_log")"
+  bests() { awk -F, 'NR > 1 && $1 <= 3 { print $2 }' "$1"; }
+  [ "$(bests "$OUT/headless-$round/log.csv")" = "$(bests "$editor_log")" ] ||
+    echo "editor_frames: round $round: the editor and headless evolved different bests (not the same evolution)" >&2
   ratio="$(awk -v a="$editor_rate" -v b="$headless_rate" 'BEGIN { printf "%.2f", a / b }')"
   printf 'round %s: headless %s evaluations/s, editor %s evaluations/s, ratio %s (load %s)\n' "$round" \
     "$headless_rate" "$editor_rate" "$ratio" "$(cut -d' ' -f1-3 /proc/loadavg)"
@@ -78,17 +93,18 @@ cases="idle-empty idle-humanoid debug-humanoid evolve-humanoid evolve-1dof workb
   echo "{"
   separator=""
   for case in $cases; do
-    printf '%s  "%s": {"median_ms": %s, "p95_ms": %s, "max_ms": %s, "frames": %s, "generation_reached": %s}' \
+    printf '%s  "%s": {"median_ms": %s, "p95_ms": %s, "max_ms": %s, "frames": %s, "repainted_share": %s, "generation_reached": %s}' \
       "$separator" "$case" "$(field "$OUT/$case.json" median_ms)" "$(field "$OUT/$case.json" p95_ms)" \
-      "$(field "$OUT/$case.json" max_ms)" "$(field "$OUT/$case.json" frames)" \
+      "$(field "$OUT/$case.json" max_ms)" "$(field "$OUT/$case.json" frames)" "$(field "$OUT/$case.json" repainted_share)" \
       "$(field "$OUT/$case-state.json" generation)"
     separator=$',\n'
   done
   printf ',\n  "evaluations_per_second_ratio": [%s]\n}\n' "$ratios"
 } >"$OUT/editor_frames.json"
 for case in $cases; do
-  printf '%-16s median %6s ms  p95 %6s ms  max %7s ms  (%s frames, %s cores, generation %s)\n' "$case" \
+  printf '%-16s median %6s ms  p95 %6s ms  max %7s ms  (%s frames, %s repainted, %s cores, generation %s)\n' "$case" \
     "$(field "$OUT/$case.json" median_ms)" "$(field "$OUT/$case.json" p95_ms)" "$(field "$OUT/$case.json" max_ms)" \
-    "$(field "$OUT/$case.json" frames)" "$(nproc)" "$(field "$OUT/$case-state.json" generation)"
+    "$(field "$OUT/$case.json" frames)" "$(field "$OUT/$case.json" repainted_share)" "$(nproc)" \
+    "$(field "$OUT/$case-state.json" generation)"
 done
 echo "evaluations/s ratio, editor watching against headless gac evolve (one per round): $ratios"

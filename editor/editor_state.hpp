@@ -30,6 +30,7 @@ struct EvolutionStatusView {
   std::optional<double> best_fitness;
   int document_serial = 0;  // EditorState::document_serial the evolution last followed
   double timeline_synced = -1.0;  // the timeline time the playback last set (< 0: not watching)
+  bool animation_playing = false;  // the viewport plays an animation whose recording is ready
 };
 
 /// The file browser dialog: what it is choosing a path for.

@@ -87,6 +87,7 @@ void updateEvolution(EditorState& state, double real_seconds) {
   } else {
     state.evolution.timeline_synced = -1.0;
   }
+  state.evolution.animation_playing = evolutionFrameNeeds(state).animation_rate_hz > 0.0;
   if (const auto* snapshot = workspace.snapshot()) {
     state.evolution.generation = snapshot->stats.generation;
     state.evolution.best_fitness = snapshot->stats.best;

@@ -2,7 +2,8 @@
 // The editor's automation language: one command per line, `#` starts a comment.
 //   frames N | click LABEL | ctrl+click LABEL | shift+click LABEL | click_at X Y | move X Y
 //   drag X1 Y1 X2 Y2 | key COMBO | type TEXT | screenshot PATH | save PATH
-//   wait_until generation N [timeout SECONDS] | wait_until stopped [timeout SECONDS] | drop PATH | close
+//   wait_until generation N [timeout SECONDS] | wait_until stopped [timeout SECONDS] |
+//   wait_until playing [timeout SECONDS] | drop PATH | close
 //   real_time | wheel N
 
 #include <optional>
@@ -26,7 +27,7 @@ struct KeyCombo {
 /// Parses "ctrl+z", "f5", "1", "pagedown", "shift+up" (case-insensitive).
 std::optional<KeyCombo> parseKeyCombo(std::string_view text);
 
-enum class ScriptCommandKind { Frames, Click, ClickAt, Move, Drag, Key, Type, Screenshot, Save, WaitUntilGeneration, WaitUntilStopped, Drop, Close, RealTime, Wheel };
+enum class ScriptCommandKind { Frames, Click, ClickAt, Move, Drag, Key, Type, Screenshot, Save, WaitUntilGeneration, WaitUntilStopped, WaitUntilPlaying, Drop, Close, RealTime, Wheel };
 
 struct ScriptCommand {
   ScriptCommandKind kind = ScriptCommandKind::Frames;

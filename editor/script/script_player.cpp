@@ -158,6 +158,20 @@ ScriptFrameActions ScriptPlayer::beginFrame(ImGuiIO& io, const WidgetRegistry& r
       }
       break;
     }
+    case ScriptCommandKind::WaitUntilPlaying: {
+      auto now = std::chrono::steady_clock::now();
+      if (!wait_started_) wait_started_ = now;
+      if (evolution.animation_playing) {
+        finishCommand();
+        return beginFrame(io, registry, evolution);
+      }
+      if (std::chrono::duration<double>(now - *wait_started_).count() > command.timeout_seconds) {
+        fail("wait_until playing: no animation plays after " + std::to_string(static_cast<int>(command.timeout_seconds)) +
+             " s");
+        return actions;
+      }
+      break;
+    }
     case ScriptCommandKind::WaitUntilGeneration: {
       auto now = std::chrono::steady_clock::now();
       if (!wait_started_) wait_started_ = now;

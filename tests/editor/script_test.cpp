@@ -80,6 +80,14 @@ TEST(Script, WaitsUntilTheEvolutionStopped) {
   EXPECT_EQ(script.value()[1].timeout_seconds, 5.0);
 }
 
+TEST(Script, WaitsUntilAnAnimationPlays) {
+  auto script = parseScript("wait_until playing\nwait_until playing timeout 30\n", "s.txt");
+  ASSERT_TRUE(script) << script.diagnostics().toString();
+  ASSERT_EQ(script.value().size(), 2u);
+  EXPECT_EQ(script.value()[0].kind, ScriptCommandKind::WaitUntilPlaying);
+  EXPECT_EQ(script.value()[1].timeout_seconds, 30.0);
+}
+
 TEST(Script, MovesThePointerWithoutPressing) {
   auto script = parseScript("move 120 340.5\n", "s.txt");
   ASSERT_TRUE(script) << script.diagnostics().toString();
@@ -92,7 +100,7 @@ TEST(Script, MovesThePointerWithoutPressing) {
 TEST(Script, RejectsMalformedArguments) {
   for (const char* line : {"frames x", "frames -1", "click_at 1", "move 1", "move a b", "drag 1 2 3", "key ctrl+nothing", "click",
                            "wait_until generation", "wait_until fitness 2", "wait_until generation 2 timeout -1",
-                           "wait_until stopped 3", "wait_until stopped timeout", "screenshot"})
+                           "wait_until stopped 3", "wait_until stopped timeout", "wait_until playing 2", "screenshot"})
     EXPECT_FALSE(parseScript(line, "s")) << line;
 }
 
