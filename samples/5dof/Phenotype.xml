@@ -29,13 +29,12 @@
         <Body name="left_foot"/>
         <Body name="right_foot"/>
     </Foot_bodies>
-    <Penalties mode="additive" check_interval="0.1" per_violation="0.02"/>
     <Controller kind="gait" tracking_gain="10.0" ramp_seconds="0.5">
         <Mirrored left="left_hip_pitch" right="right_hip_pitch"/>
         <Mirrored left="left_knee_pitch" right="right_knee_pitch"/>
-        <Balance body="torso" signals="pitch pitch_rate speed_error com_offset" max_gain="1.0" forward_speed="2.0" by_leg="true"/>
+        <Balance body="torso" signals="pitch pitch_rate speed_error" max_gain="1.0" forward_speed="2.0"/>
     </Controller>
-    <Fall_check only_feet_touch_ground="true" end_when_fallen="true" penalty_per_violation="0.02">
+    <Fall_check only_feet_touch_ground="true" end_when_fallen="true">
         <Upright body="torso" max_tilt_deg="30.0" min_height="0.0"/>
     </Fall_check>
 </Phenotype>

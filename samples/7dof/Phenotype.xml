@@ -36,7 +36,7 @@
         <Mirrored left="left_hip_pitch" right="right_hip_pitch"/>
         <Mirrored left="left_knee_pitch" right="right_knee_pitch"/>
         <Mirrored left="left_ankle_pitch" right="right_ankle_pitch"/>
-        <Balance body="torso" signals="pitch pitch_rate speed_error" max_gain="1.0" forward_speed="2.0" by_leg="true"/>
+        <Balance body="torso" signals="pitch pitch_rate speed_error" max_gain="1.0" forward_speed="2.0"/>
     </Controller>
     <Fall_check only_feet_touch_ground="true" end_when_fallen="true" penalty_per_violation="0.02">
         <Upright body="torso" max_tilt_deg="30.0" min_height="0.0"/>

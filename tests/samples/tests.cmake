@@ -14,7 +14,7 @@ set_tests_properties(samples.validate_all PROPERTIES LABELS "cli;samples" FAIL_R
 set(GAC_SAMPLE_FACTS
   "1dof|2|1|0|3|1.49|1.51"
   "3dof|8|3|4|15|35.99|36.01"
-  "5dof|8|5|2|22|35.99|36.01"
+  "5dof|8|5|2|19|35.99|36.01"
   "7dof|8|7|0|25|35.99|36.01"
   "7dof-ball-kick|11|7|0|21|36.49|36.51"
   "11dof|13|11|1|37|44.39|44.41"
