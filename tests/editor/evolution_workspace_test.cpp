@@ -95,12 +95,18 @@ TEST(EvolutionWorkspace, PausesAndResumes) {
   ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
   workspace.pause();
   ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.paused(); }));
-  int held = generation(workspace);
-  for (int frame = 0; frame < 20; ++frame) {
-    workspace.update(1.0 / 60.0);
-    std::this_thread::sleep_for(10ms);
+  const int held = generation(workspace);
+  // Two settings changes in turn, each waited for: a run that went on after the first would
+  // show a later generation in the second one's snapshot (no sleep to hope for it).
+  GaSettings settings = tinyRun().evolution.ga;
+  for (int generations : {5000, 6000}) {
+    settings.number_of_generations = generations;
+    workspace.updateSettings(settings);
+    ASSERT_TRUE(
+        updateUntil(workspace, [&] { return workspace.snapshot()->settings.number_of_generations == generations; }));
+    EXPECT_EQ(generation(workspace), held);
+    EXPECT_TRUE(workspace.paused());
   }
-  EXPECT_EQ(generation(workspace), held);
   EXPECT_TRUE(workspace.running());  // paused counts as an evolution in progress
   workspace.resume();
   ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) > held; }));

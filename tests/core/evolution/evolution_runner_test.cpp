@@ -118,8 +118,17 @@ TEST(EvolutionRunner, PausesBetweenGenerationsAndResumes) {
   ASSERT_TRUE(runner.snapshot());
   EXPECT_EQ(runner.snapshot()->stats.generation, paused_at);
   EXPECT_EQ(problem.evaluations(), runner.snapshot()->stats.evaluations);
-  std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_EQ(runner.status().generation, paused_at);  // and nothing runs while it stays paused
+  // And it stays paused: woken by a command, it applies it, publishes and waits again. Two
+  // round trips in turn, so a runner that went on to a generation after the first command
+  // would show it in the second command's snapshot, whatever the timing.
+  for (double range : {0.3, 0.4}) {
+    GaSettings changed = smallSettings(1000000);
+    changed.mutation_range = range;
+    runner.updateSettings(changed);
+    ASSERT_TRUE(eventually([&] { return runner.snapshot()->settings.mutation_range == range; }));
+    EXPECT_EQ(runner.snapshot()->stats.generation, paused_at);
+    EXPECT_EQ(runner.status().state, RunnerState::Paused);
+  }
   EXPECT_EQ(problem.evaluations(), runner.snapshot()->stats.evaluations);
   runner.resume();
   runner.waitForGeneration(paused_at + 2);
