@@ -166,7 +166,7 @@ void EvolutionRunner::publish(std::shared_ptr<const EvolutionSnapshot> snapshot)
   changed_.notify_all();
 }
 
-void EvolutionRunner::publishGeneration(std::shared_ptr<const EvolutionSnapshot> snapshot, bool finished) {
+void EvolutionRunner::publishGeneration(const std::shared_ptr<const EvolutionSnapshot>& snapshot, bool finished) {
   publish(snapshot);
   if (!options_.after_generation) return;
   const Diagnostics problems = options_.after_generation(*snapshot, finished);

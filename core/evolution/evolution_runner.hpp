@@ -117,7 +117,7 @@ class EvolutionRunner {
   void publish(std::shared_ptr<const EvolutionSnapshot> snapshot);
   void noteCommandErrors(const std::string& errors);
   // Publishes a generation's snapshot and hands it to the after_generation hook.
-  void publishGeneration(std::shared_ptr<const EvolutionSnapshot> snapshot, bool finished);
+  void publishGeneration(const std::shared_ptr<const EvolutionSnapshot>& snapshot, bool finished);
 
   const ga::Problem& problem_;
   RunnerOptions options_;

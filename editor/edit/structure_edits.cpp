@@ -280,7 +280,7 @@ void deleteFixedJoint(Project& project, std::size_t joint) {
   structure.fixed_joints.erase(structure.fixed_joints.begin() + static_cast<std::ptrdiff_t>(joint));
 }
 
-void deleteBodies(Project& project, std::vector<std::size_t> bodies) {
+void deleteBodies(Project& project, const std::vector<std::size_t>& bodies) {
   Structure& structure = project.structure;
   std::set<std::string> names;
   for (std::size_t index : bodies)

@@ -47,7 +47,7 @@ bool renameBody(Project& project, std::size_t body, const std::string& name);
 /// Renames a hinge; the controlled-joint list follows. False if the name is taken or empty.
 bool renameHinge(Project& project, std::size_t hinge, const std::string& name);
 /// Removes bodies and everything that refers to them (joints, goals, weights).
-void deleteBodies(Project& project, std::vector<std::size_t> bodies);
+void deleteBodies(Project& project, const std::vector<std::size_t>& bodies);
 void deleteHinge(Project& project, std::size_t hinge);
 void deleteFixedJoint(Project& project, std::size_t joint);
 /// Copies bodies (and the joints among them) beside the originals; the copies' indices.

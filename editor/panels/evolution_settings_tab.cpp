@@ -13,7 +13,6 @@
 #include "core/model/genome_layout.hpp"
 #include "editor/gui/property_widgets.hpp"
 #include "editor/gui/widgets.hpp"
-#include "core/model/genome_layout.hpp"
 #include "editor/panels/evolution_tabs.hpp"
 
 namespace gac::editor {

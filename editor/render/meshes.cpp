@@ -17,7 +17,8 @@ void GpuMesh::upload(const float* vertices, int vertex_count, const unsigned* in
   glGenBuffers(1, &ebo_);
   glBindVertexArray(vao_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(vertex_count * 6 * sizeof(float)), vertices, GL_STATIC_DRAW);
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(sizeof(float) * 6 * static_cast<std::size_t>(vertex_count)),
+               vertices, GL_STATIC_DRAW);
   glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, ebo_);
   glBufferData(GL_ELEMENT_ARRAY_BUFFER, static_cast<GLsizeiptr>(index_count * sizeof(unsigned)), indices,
                GL_STATIC_DRAW);

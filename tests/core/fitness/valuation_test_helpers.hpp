@@ -1,6 +1,7 @@
 #pragma once
 // Hand-built trajectories for valuation tests.
 
+#include <cmath>
 #include <functional>
 #include <string>
 #include <vector>
@@ -15,7 +16,7 @@ inline std::vector<PoseSample> makeTrajectory(double duration, double dt, std::s
                                               const std::function<Vec3(std::size_t, double)>& position,
                                               const std::function<Vec3(std::size_t, double)>& velocity) {
   std::vector<PoseSample> samples;
-  const int steps = static_cast<int>(duration / dt + 0.5);
+  const int steps = static_cast<int>(std::lround(duration / dt));
   for (int i = 0; i <= steps; ++i) {
     PoseSample sample;
     sample.time = i * dt;

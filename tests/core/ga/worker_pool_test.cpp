@@ -40,8 +40,10 @@ TEST(WorkerPool, ResultsLandAtTheirIndexWithOneContextPerWorker) {
   EXPECT_EQ(pool.size(), 4U);
   EXPECT_EQ(problem.contexts_made.load(), 4);
   std::vector<std::vector<double>> genomes;
+  genomes.reserve(500);
   for (int i = 0; i < 500; ++i) genomes.push_back({double(i)});
   std::vector<const std::vector<double>*> pointers;
+  pointers.reserve(genomes.size());
   for (const auto& genome : genomes) pointers.push_back(&genome);
   for (int batch = 0; batch < 20; ++batch) {
     const auto results = pool.evaluate(pointers);
@@ -56,6 +58,7 @@ TEST(WorkerPool, RethrowsAnEvaluationErrorAndStaysUsable) {
   WorkerPool pool(problem, 3);
   std::vector<std::vector<double>> genomes{{1.0}, {-1.0}, {2.0}, {3.0}};
   std::vector<const std::vector<double>*> pointers;
+  pointers.reserve(genomes.size());
   for (const auto& genome : genomes) pointers.push_back(&genome);
   EXPECT_THROW(pool.evaluate(pointers), std::runtime_error);
   pointers.erase(pointers.begin() + 1);

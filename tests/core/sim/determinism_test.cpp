@@ -51,13 +51,14 @@ TEST_F(Determinism, ThreadsGiveTheSameBitsAsOneThread) {
   for (std::uint64_t seed = 1; seed <= 4; ++seed) expected.push_back(run(alone, seed));
   std::vector<std::uint64_t> got(expected.size());
   std::vector<std::thread> threads;
+  threads.reserve(2);
   for (int t = 0; t < 2; ++t)
     threads.emplace_back([&, t] {
       SimState mine(model);
       // Each thread runs the genomes in a different order.
       for (int k = 0; k < 4; ++k) {
         const int index = t == 0 ? k : 3 - k;
-        const std::uint64_t hash = run(mine, static_cast<std::uint64_t>(index + 1));
+        const std::uint64_t hash = run(mine, static_cast<std::uint64_t>(index) + 1);
         if (t == 0) got[index] = hash;
         else EXPECT_EQ(hash, expected[index]) << "thread 1, genome " << index;
       }
