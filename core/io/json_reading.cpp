@@ -4,6 +4,8 @@
 #include <cstdint>
 #include <limits>
 
+#include "core/util/number_format.hpp"
+
 namespace gac::io {
 
 JsonDocumentReader::JsonDocumentReader(std::string_view text, std::string file) : file_(std::move(file)) {
@@ -124,8 +126,8 @@ bool JsonDocumentReader::checkFormat(const std::string& format, int oldest, int 
   if (version != std::floor(version) || version < oldest || version > newest) {
     const std::string readable =
         oldest == newest ? std::to_string(newest) : std::to_string(oldest) + " to " + std::to_string(newest);
-    error("/format_version", "version " + std::to_string(static_cast<int>(version)) +
-                                 " is not supported (this build reads " + readable + ")");
+    error("/format_version",
+          "version " + formatNumber(version) + " is not supported (this build reads " + readable + ")");
     return false;
   }
   found = static_cast<int>(version);

@@ -43,7 +43,15 @@ std::function<Diagnostics(std::string_view, const std::string&)> diagnosticsOf(P
 
 // Numbers too large for a double (601E688) made nlohmann throw out_of_range, which the
 // JSON readers did not catch: std::terminate.
-TEST(FuzzRegressions, TrajectoryFiles) { EXPECT_EQ(replay("trajectory", diagnosticsOf(parseTrajectory)), 2); }
+// And a format_version beyond int (huge-format-version.json) was cast to int for the
+// message: undefined behaviour, which UBSan stopped at.
+TEST(FuzzRegressions, TrajectoryFiles) { EXPECT_EQ(replay("trajectory", diagnosticsOf(parseTrajectory)), 3); }
+
+TEST(FuzzRegressions, AnUnsupportedFormatVersionIsQuotedAsWritten) {
+  const std::string text = "{\n  \"format\": \"gac-trajectory\",\n  \"format_version\": 1e47\n}\n";
+  const std::string errors = parseTrajectory(text, "t.json").diagnostics().toString();
+  EXPECT_NE(errors.find("t.json:3: /format_version: version 1e+47 is not supported"), std::string::npos) << errors;
+}
 
 TEST(FuzzRegressions, EnvironmentStateFiles) {
   EXPECT_EQ(replay("environment_state", diagnosticsOf(parseEnvironmentState)), 2);
