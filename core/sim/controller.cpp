@@ -80,12 +80,15 @@ BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int bod
           distance_error};
 }
 
-bool balanceSignalActs(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame) {
-  if (!model.controller.balance.by_leg) return true;
+double balanceSignalWeight(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame) {
+  if (!model.controller.balance.by_leg) return 1.0;
   const int foot = model.leg_foot[joint];
-  if (foot < 0) return true;
-  const bool stance = frame.ground_contact[static_cast<std::size_t>(foot)] != 0;
-  return stance == isLeanSignal(signal);
+  if (foot < 0) return 1.0;
+  const ModelBody& body = model.bodies[static_cast<std::size_t>(foot)];
+  const double band = body.shape == BodyShape::Sphere ? body.radius : body.half_extents.y;
+  const double lift = frame.positions[static_cast<std::size_t>(foot)].y - body.position.y;
+  const double stance = std::clamp(1.0 - lift / band, 0.0, 1.0);
+  return isLeanSignal(signal) ? stance : 1.0 - stance;
 }
 
 std::size_t timeStepAt(const Model& model, double t) {

@@ -64,10 +64,12 @@ using BalanceSignals = std::array<double, 7>;
 /// along +Z ahead of its start moved on at `forward_speed` for the frame's time.
 BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int body, double forward_speed);
 
-/// Whether a gait joint's gain for `signal` acts now: always, unless the feedback is split by
-/// leg and the joint has a foot below it (Model::leg_foot), which must then be on the ground
-/// for a lean signal (stance) and off it for the others (swing).
-bool balanceSignalActs(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame);
+/// How much a gait joint's gain for `signal` acts now, in [0, 1]: fully, unless the feedback
+/// is split by leg and the joint has a foot below it (Model::leg_foot). Then the leg stands
+/// by 1 - (the foot's rise above its start height) / (its half-height, or radius), clamped,
+/// and a lean signal acts by that much (stance), the others by the rest (swing). A smooth
+/// measure, not the contact flag: switching on contact made outcomes depend on the step.
+double balanceSignalWeight(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame);
 
 /// Index of the time step that contains time t (seconds from the start; past the end: the last).
 std::size_t timeStepAt(const Model& model, double t);

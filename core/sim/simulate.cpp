@@ -37,8 +37,8 @@ void applyController(const Model& model, const JointPatterns& patterns, double t
     double feedback = 0.0;
     for (std::size_t k = 0; k < gains; ++k) {
       const BalanceSignal signal = model.balance_signals[k];
-      if (balanceSignalActs(model, j, signal, frame))
-        feedback += patterns.gains[j * gains + k] * signals[static_cast<std::size_t>(signal)];
+      feedback += balanceSignalWeight(model, j, signal, frame) * patterns.gains[j * gains + k] *
+                  signals[static_cast<std::size_t>(signal)];
     }
     const int hinge = model.controlled_hinges[j];
     // Never aim past a limit: a motor driving into its stop pushes the joint through it.

@@ -141,9 +141,9 @@ void drawBalance(EditorState& state) {
   changed |= gui::editDouble("Wanted forward speed (m/s)", balance.forward_speed, 0.05f, -1000.0, 1000.0);
   changed |= gui::checkbox("Stance and swing legs", &balance.by_leg);
   gui::helpMarker(
-      "A leg's joints (the joints with one foot below them) feed back the lean while the foot is on the "
-      "ground, keeping the torso up, and the speed and centre-of-mass offset while it swings, placing the "
-      "foot (as SIMBICON does). Joints without a foot below feed back every signal.");
+      "A leg's joints (the joints with one foot below them) feed back the lean while the foot is down, "
+      "keeping the torso up, and the speed and centre-of-mass offset while it is up, placing the foot (as "
+      "SIMBICON does); in between, both in part. Joints without a foot below feed back every signal.");
   if (changed) state.noteEdit("Change balance feedback");
 }
 

@@ -6,7 +6,7 @@
 # (core/sim/joint_limit) the 3dof keeps its hip limits: 89.6/97.3/87.6 %, all three upright,
 # so its check, a known failure until then, is an ordinary one. With stance and swing legs,
 # the COM offset and the lighter fall weight (docs/results.md) the 3dof reaches
-# 68.4/79.6/62.3 %, two of three upright.
+# 78.5/86.6/50.1 %, all three upright.
 # name | evaluations per seed | stated final error (%)
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"

@@ -88,7 +88,7 @@ case $case_name in
     echo '[0.5]' >"$work/short.json"
     err=$("$gac" simulate "$where/3dof" --genome "$work/short.json" 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "short genome exit $code"
-    grep -q "short.json: genome has 1 genes, the project needs 13" <<<"$err" || fail "message: $err"
+    grep -q "short.json: genome has 1 genes, the project needs 15" <<<"$err" || fail "message: $err"
     printf '{\n  "format": "gac-environment-state",\n  "format_version": 1,\n  "time": 1,\n  "bodies": [\n    {"name": 3}\n  ]\n}\n' >"$work/broken.json"
     err=$("$gac" simulate "$where/3dof" --load-state "$work/broken.json" 2>&1 >/dev/null); code=$?
     [[ $code == 1 ]] || fail "broken state exit $code"

@@ -157,7 +157,8 @@ TEST(GaitController, EveryLegJointKnowsTheOneFootBelowIt) {
   for (int foot : test::compiled(project).leg_foot) EXPECT_EQ(foot, -1);
 }
 
-// SIMBICON's split: the stance leg keeps the torso up, the swing leg places the foot.
+// SIMBICON's split: the stance leg keeps the torso up, the swing leg places the foot. How
+// much a leg stands fades out as its foot rises by its own half-height (test walker: 0.05).
 TEST(GaitController, ByLegFeedsTheLeanToAStanceLegAndTheComToASwingLeg) {
   Project project = gaitWalker(true);
   project.task.controller.balance.by_leg = true;
@@ -165,19 +166,23 @@ TEST(GaitController, ByLegFeedsTheLeanToAStanceLegAndTheComToASwingLeg) {
   SimFrame frame;
   frame.resize(model);
   const std::size_t left_hip = 0;
-  frame.ground_contact[static_cast<std::size_t>(model.leg_foot[left_hip])] = 1;
-  EXPECT_TRUE(balanceSignalActs(model, left_hip, BalanceSignal::Pitch, frame));
-  EXPECT_TRUE(balanceSignalActs(model, left_hip, BalanceSignal::RollRate, frame));
-  EXPECT_FALSE(balanceSignalActs(model, left_hip, BalanceSignal::SpeedError, frame));
-  EXPECT_FALSE(balanceSignalActs(model, left_hip, BalanceSignal::ComOffset, frame));
-  frame.ground_contact[static_cast<std::size_t>(model.leg_foot[left_hip])] = 0;
-  EXPECT_FALSE(balanceSignalActs(model, left_hip, BalanceSignal::Pitch, frame));
-  EXPECT_TRUE(balanceSignalActs(model, left_hip, BalanceSignal::ComOffset, frame));
+  const auto foot = static_cast<std::size_t>(model.leg_foot[left_hip]);
+  frame.positions[foot] = model.bodies[foot].position;  // standing where it started
+  EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::Pitch, frame), 1.0);
+  EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::RollRate, frame), 1.0);
+  EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::SpeedError, frame), 0.0);
+  EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::ComOffset, frame), 0.0);
+  frame.positions[foot].y += 0.025;  // half-way up
+  EXPECT_NEAR(balanceSignalWeight(model, left_hip, BalanceSignal::Pitch, frame), 0.5, 1e-9);
+  EXPECT_NEAR(balanceSignalWeight(model, left_hip, BalanceSignal::DistanceError, frame), 0.5, 1e-9);
+  frame.positions[foot].y += 1.0;  // swinging
+  EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::Pitch, frame), 0.0);
+  EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::ComOffset, frame), 1.0);
 
   project.task.controller.balance.by_leg = false;
   const Model unsplit = test::compiled(project);
-  EXPECT_TRUE(balanceSignalActs(unsplit, left_hip, BalanceSignal::Pitch, frame));
-  EXPECT_TRUE(balanceSignalActs(unsplit, left_hip, BalanceSignal::SpeedError, frame));
+  EXPECT_DOUBLE_EQ(balanceSignalWeight(unsplit, left_hip, BalanceSignal::Pitch, frame), 1.0);
+  EXPECT_DOUBLE_EQ(balanceSignalWeight(unsplit, left_hip, BalanceSignal::SpeedError, frame), 1.0);
 }
 
 TEST(GaitController, ByLegChangesTheMotionOfAWalkerWithFeedback) {
