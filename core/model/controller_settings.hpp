@@ -12,8 +12,8 @@
 //   speed error, roll, its rate, the COM's offset ahead of the feet, its distance ahead of
 //   schedule), the gains genes of their
 //   own (a mirrored joint uses its partner's, with the roll terms negated: left and right react
-//   oppositely to a sideways lean); with `by_leg`, a leg joint uses the lean signals only in
-//   stance and the others only in swing;
+//   oppositely to a sideways lean); with `by_leg`, a leg joint weighs the lean signals by how
+//   much its leg stands and the others by how much it swings (core/sim/controller.hpp);
 //   ramp(t) eases the pattern in from the start pose over ramp_seconds;
 //   the motor's velocity target follows theta_d and closes tracking_gain x (theta_d - theta)
 //   per second, so the joint keeps to its pattern under load instead of drifting.
@@ -50,9 +50,10 @@ struct BalanceFeedback {
   std::vector<BalanceSignal> signals{BalanceSignal::Pitch, BalanceSignal::PitchRate, BalanceSignal::SpeedError};
   double max_gain = 2.0;                 // every gain gene maps onto [-max_gain, max_gain]
   double forward_speed = 0.0;            // units/s along +Z the speed error is measured against
-  // SIMBICON's split: a leg joint (one foot below it) feeds back the lean while its foot is on
-  // the ground (the stance hip keeps the torso up) and the COM's speed and offset while it is
-  // not (the swing leg places the foot); other joints feed back every signal.
+  // SIMBICON's split: a leg joint (its lighter side holds one foot) feeds back the lean while
+  // its foot is down (the stance hip keeps the torso up) and the COM's speed, distance and
+  // offset while it is up (the swing leg places the foot), blended in between by the foot's
+  // height (balanceSignalWeight); other joints feed back every signal.
   bool by_leg = false;
   friend bool operator==(const BalanceFeedback&, const BalanceFeedback&) = default;
 };
