@@ -82,14 +82,21 @@ case "$case_name" in
 
   interrupt-twice)
     # A second Ctrl-C leaves at once (exit code 130); the run directory stays resumable.
-    "$gac" evolve "$sample" --out "$work/run" --threads 1 --seed 5 --population 150 --generations 100000 --quiet &
+    "$gac" evolve "$sample" --out "$work/run" --threads 1 --seed 5 --population 150 --generations 100000 \
+      2>"$work/progress" >/dev/null &
     pid=$!
     for _ in $(seq 1 1200); do
       [ -f "$work/run/generation" ] && break
       sleep 0.05
     done
     kill -INT "$pid"
-    sleep 0.2  # two signals sent at once would merge into one
+    # A signal sent while the first is still pending merges with it: send the second only once
+    # gac has taken the first (it says so), however long a loaded machine keeps it waiting.
+    for _ in $(seq 1 1200); do
+      grep -q "Ctrl-C again" "$work/progress" && break
+      sleep 0.05
+    done
+    grep -q "Ctrl-C again" "$work/progress" || fail "gac did not acknowledge the first Ctrl-C"
     kill -INT "$pid"
     status=0
     wait "$pid" || status=$?
