@@ -73,8 +73,8 @@ BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int bod
       ++feet_down;
     }
   const double com_offset = feet_down > 0 ? frame.com.z - feet_z / feet_down : 0.0;
-  // Turning about +X tips the up axis toward +Z; turning about -Z tips it toward +X.
   const double distance_error = frame.com.z - (model.initial_com.z + forward_speed * frame.time);
+  // Turning about +X tips the up axis toward +Z; turning about -Z tips it toward +X.
   return {std::atan2(up.z, up.y), omega.x,  frame.com_velocity.z - forward_speed,
           std::atan2(up.x, up.y), -omega.z, com_offset,
           distance_error};
@@ -85,7 +85,7 @@ double balanceSignalWeight(const Model& model, std::size_t joint, BalanceSignal 
   const int foot = model.leg_foot[joint];
   if (foot < 0) return 1.0;
   const ModelBody& body = model.bodies[static_cast<std::size_t>(foot)];
-  const double band = body.shape == BodyShape::Sphere ? body.radius : body.half_extents.y;
+  const double band = 2.0 * (body.shape == BodyShape::Sphere ? body.radius : body.half_extents.y);
   const double lift = frame.positions[static_cast<std::size_t>(foot)].y - body.position.y;
   const double stance = std::clamp(1.0 - lift / band, 0.0, 1.0);
   return isLeanSignal(signal) ? stance : 1.0 - stance;

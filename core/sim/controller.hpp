@@ -66,9 +66,10 @@ BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int bod
 
 /// How much a gait joint's gain for `signal` acts now, in [0, 1]: fully, unless the feedback
 /// is split by leg and the joint has a foot below it (Model::leg_foot). Then the leg stands
-/// by 1 - (the foot's rise above its start height) / (its half-height, or radius), clamped,
+/// by 1 - (the foot's rise above its start height) / (its full height, or diameter), clamped,
 /// and a lean signal acts by that much (stance), the others by the rest (swing). A smooth
-/// measure, not the contact flag: switching on contact made outcomes depend on the step.
+/// measure, not the contact flag: switching on contact made outcomes depend on the step, and
+/// so did a band of half the foot's height (docs/results.md, the fidelity check).
 double balanceSignalWeight(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame);
 
 /// Index of the time step that contains time t (seconds from the start; past the end: the last).

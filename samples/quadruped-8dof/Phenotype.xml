@@ -39,7 +39,7 @@
         <Mirrored left="Leg_2_knee_pitch" right="Leg_1_knee_pitch"/>
         <Mirrored left="Leg_4_hip_pitch" right="Leg_3_hip_pitch"/>
         <Mirrored left="Leg_4_knee_pitch" right="Leg_3_knee_pitch"/>
-        <Balance body="torso" signals="pitch pitch_rate speed_error" max_gain="1.0" forward_speed="2.0"/>
+        <Balance body="torso" signals="pitch pitch_rate speed_error" max_gain="1.0" forward_speed="2.0" by_leg="true"/>
     </Controller>
     <Fall_check only_feet_touch_ground="true" end_when_fallen="true">
         <Upright body="torso" max_tilt_deg="30.0" min_height="0.0"/>

@@ -6,7 +6,8 @@
 # (core/sim/joint_limit) the 3dof keeps its hip limits: 89.6/97.3/87.6 %, all three upright,
 # so its check, a known failure until then, is an ordinary one. With stance and swing legs,
 # the COM offset and the lighter fall weight (docs/results.md) the 3dof reaches
-# 78.5/86.6/50.1 %, all three upright.
+# 79.6/66.4/44.9 %, all three upright, and with stance and swing legs the quadruped
+# 4.9/11.1/3.3 %, all three upright.
 # name | evaluations per seed | stated final error (%)
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"

@@ -158,7 +158,7 @@ TEST(GaitController, EveryLegJointKnowsTheOneFootBelowIt) {
 }
 
 // SIMBICON's split: the stance leg keeps the torso up, the swing leg places the foot. How
-// much a leg stands fades out as its foot rises by its own half-height (test walker: 0.05).
+// much a leg stands fades out as its foot rises by its own height (test walker: 0.1).
 TEST(GaitController, ByLegFeedsTheLeanToAStanceLegAndTheComToASwingLeg) {
   Project project = gaitWalker(true);
   project.task.controller.balance.by_leg = true;
@@ -172,7 +172,7 @@ TEST(GaitController, ByLegFeedsTheLeanToAStanceLegAndTheComToASwingLeg) {
   EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::RollRate, frame), 1.0);
   EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::SpeedError, frame), 0.0);
   EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::ComOffset, frame), 0.0);
-  frame.positions[foot].y += 0.025;  // half-way up
+  frame.positions[foot].y += 0.05;  // half-way up
   EXPECT_NEAR(balanceSignalWeight(model, left_hip, BalanceSignal::Pitch, frame), 0.5, 1e-9);
   EXPECT_NEAR(balanceSignalWeight(model, left_hip, BalanceSignal::DistanceError, frame), 0.5, 1e-9);
   frame.positions[foot].y += 1.0;  // swinging
