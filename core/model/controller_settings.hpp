@@ -27,15 +27,16 @@ enum class ControllerKind { Thesis, Gait };
 
 /// What a balance gain multiplies (radians, rad/s, units/s), read from the balance body;
 /// ComOffset: how far (units along +Z) the COM is ahead of the feet on the ground;
-/// DistanceError: how far the COM is ahead of where the wanted speed would have taken it.
-enum class BalanceSignal { Pitch, PitchRate, SpeedError, Roll, RollRate, ComOffset, DistanceError };
+/// DistanceError: how far the COM is ahead of where the wanted speed would have taken it;
+/// HeightError: how far the body is above its start height (negative when it sinks).
+enum class BalanceSignal { Pitch, PitchRate, SpeedError, Roll, RollRate, ComOffset, DistanceError, HeightError };
 
-/// Whether a signal says how the body leans (pitch, roll and their rates) rather than where
-/// the COM goes (speed and distance error, COM offset): split between stance and swing legs
-/// by `by_leg`.
-inline bool isLeanSignal(BalanceSignal signal) {
+/// Whether a signal is the stance leg's work under `by_leg`: how the body leans (pitch, roll
+/// and their rates) and how high it is carried, rather than where the COM goes (speed and
+/// distance error, COM offset: the swing leg's).
+inline bool isStanceSignal(BalanceSignal signal) {
   return signal == BalanceSignal::Pitch || signal == BalanceSignal::PitchRate || signal == BalanceSignal::Roll ||
-         signal == BalanceSignal::RollRate;
+         signal == BalanceSignal::RollRate || signal == BalanceSignal::HeightError;
 }
 
 /// Two joints that move alike half a cycle apart: `right` uses `left`'s genes.

@@ -22,13 +22,14 @@ constexpr NameTable<PenaltyMode, 2> kPenaltyModes{{{PenaltyMode::Abort, "abort"}
 constexpr NameTable<UncontrolledJointMode, 2> kUncontrolledModes{
     {{UncontrolledJointMode::Hold, "hold"}, {UncontrolledJointMode::Passive, "passive"}}};
 constexpr NameTable<ControllerKind, 2> kControllerKinds{{{ControllerKind::Thesis, "thesis"}, {ControllerKind::Gait, "gait"}}};
-constexpr NameTable<BalanceSignal, 7> kBalanceSignals{{{BalanceSignal::Pitch, "pitch"},
+constexpr NameTable<BalanceSignal, 8> kBalanceSignals{{{BalanceSignal::Pitch, "pitch"},
                                                        {BalanceSignal::PitchRate, "pitch_rate"},
                                                        {BalanceSignal::SpeedError, "speed_error"},
                                                        {BalanceSignal::Roll, "roll"},
                                                        {BalanceSignal::RollRate, "roll_rate"},
                                                        {BalanceSignal::ComOffset, "com_offset"},
-                                                       {BalanceSignal::DistanceError, "distance_error"}}};
+                                                       {BalanceSignal::DistanceError, "distance_error"},
+                                                       {BalanceSignal::HeightError, "height_error"}}};
 
 template <typename Enum, std::size_t N>
 std::string_view nameOf(const NameTable<Enum, N>& table, Enum value) {
@@ -80,7 +81,7 @@ std::string_view uncontrolledJointModeNames() { return "hold, passive"; }
 
 std::string_view controllerKindNames() { return "thesis, gait"; }
 std::string_view balanceSignalNames() {
-  return "pitch, pitch_rate, speed_error, roll, roll_rate, com_offset, distance_error";
+  return "pitch, pitch_rate, speed_error, roll, roll_rate, com_offset, distance_error, height_error";
 }
 
 }  // namespace gac

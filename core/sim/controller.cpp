@@ -74,10 +74,11 @@ BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int bod
     }
   const double com_offset = feet_down > 0 ? frame.com.z - feet_z / feet_down : 0.0;
   const double distance_error = frame.com.z - (model.initial_com.z + forward_speed * frame.time);
+  const double height_error = frame.positions[body].y - model.bodies[static_cast<std::size_t>(body)].position.y;
   // Turning about +X tips the up axis toward +Z; turning about -Z tips it toward +X.
-  return {std::atan2(up.z, up.y), omega.x,  frame.com_velocity.z - forward_speed,
-          std::atan2(up.x, up.y), -omega.z, com_offset,
-          distance_error};
+  return {std::atan2(up.z, up.y), omega.x,     frame.com_velocity.z - forward_speed,
+          std::atan2(up.x, up.y), -omega.z,    com_offset,
+          distance_error,         height_error};
 }
 
 double balanceSignalWeight(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame) {
@@ -88,7 +89,7 @@ double balanceSignalWeight(const Model& model, std::size_t joint, BalanceSignal 
   const double band = 2.0 * (body.shape == BodyShape::Sphere ? body.radius : body.half_extents.y);
   const double lift = frame.positions[static_cast<std::size_t>(foot)].y - body.position.y;
   const double stance = std::clamp(1.0 - lift / band, 0.0, 1.0);
-  return isLeanSignal(signal) ? stance : 1.0 - stance;
+  return isStanceSignal(signal) ? stance : 1.0 - stance;
 }
 
 std::size_t timeStepAt(const Model& model, double t) {

@@ -55,19 +55,20 @@ double sinusoidDisplacement(const Sinusoid& sinusoid, double t);
 /// The gait controller's pattern at time t, before feedback: ramp(t) (offset + a sin(w t + p)).
 double gaitPatternAngle(const Sinusoid& sinusoid, double t, double ramp_seconds);
 
-using BalanceSignals = std::array<double, 7>;
+using BalanceSignals = std::array<double, 8>;
 
 /// The balance signals (BalanceSignal order) of `body` in `frame`: pitch (rad, forward lean
 /// toward +Z positive), its rate, the COM's speed along +Z minus `forward_speed`, roll (rad,
 /// lean toward +X, the character's left, positive), its rate, the COM's distance along +Z
-/// ahead of the mean position of the feet on the ground (0 when none is), and its distance
-/// along +Z ahead of its start moved on at `forward_speed` for the frame's time.
+/// ahead of the mean position of the feet on the ground (0 when none is), its distance
+/// along +Z ahead of its start moved on at `forward_speed` for the frame's time, and the
+/// body's height above its start height.
 BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int body, double forward_speed);
 
 /// How much a gait joint's gain for `signal` acts now, in [0, 1]: fully, unless the feedback
 /// is split by leg and the joint has a foot below it (Model::leg_foot). Then the leg stands
 /// by 1 - (the foot's rise above its start height) / (its full height, or diameter), clamped,
-/// and a lean signal acts by that much (stance), the others by the rest (swing). A smooth
+/// and a stance signal (isStanceSignal) acts by that much, the others by the rest. A smooth
 /// measure, not the contact flag: switching on contact made outcomes depend on the step, and
 /// so did a band of half the foot's height (docs/results.md, the fidelity check).
 double balanceSignalWeight(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame);

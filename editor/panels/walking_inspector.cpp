@@ -116,13 +116,14 @@ void drawBalance(EditorState& state) {
       "Every joint adds gain x signal to its pattern, each gain a gene: the body's forward lean (pitch), "
       "its rate, the forward speed minus the wanted speed, its sideways lean (roll) and its rate, how far "
       "the centre of mass is ahead of the feet on the ground, and how far it is ahead of where the wanted "
-      "speed would have taken it (distance error). This is what keeps a walker from falling "
+      "speed would have taken it (distance error), and how far the body is above its start height "
+      "(height error). This is what keeps a walker from falling "
       "once it moves.");
   if (balance.body.empty()) return;
   bool changed = gui::editBodyReference("Balance body", balance.body, state.project.structure, false);
-  const BalanceSignal all[] = {BalanceSignal::Pitch,        BalanceSignal::PitchRate, BalanceSignal::SpeedError,
-                               BalanceSignal::Roll,         BalanceSignal::RollRate,  BalanceSignal::ComOffset,
-                               BalanceSignal::DistanceError};
+  const BalanceSignal all[] = {BalanceSignal::Pitch,         BalanceSignal::PitchRate,  BalanceSignal::SpeedError,
+                               BalanceSignal::Roll,          BalanceSignal::RollRate,   BalanceSignal::ComOffset,
+                               BalanceSignal::DistanceError, BalanceSignal::HeightError};
   ImGui::TextUnformatted("Feed back:");
   for (BalanceSignal signal : all) {
     std::string label(toString(signal));

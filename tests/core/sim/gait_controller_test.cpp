@@ -99,16 +99,20 @@ TEST(GaitController, RampStartsFromTheStartPose) {
 }
 
 TEST(GaitController, BalanceSignalsReadPitchRollTheirRatesAndTheSpeedError) {
+  const Model model = test::compiled(gaitWalker(true));
   SimFrame frame;
-  frame.orientations = {quatFromAxisAngle({1, 0, 0}, 0.3), quatFromAxisAngle({0, 0, -1}, 0.2)};
-  frame.angular_velocities = {Vec3{0.5, 0.0, 0.0}, Vec3{0.0, 0.0, -0.7}};
+  frame.resize(model);
+  frame.orientations[0] = quatFromAxisAngle({1, 0, 0}, 0.3);
+  frame.orientations[1] = quatFromAxisAngle({0, 0, -1}, 0.2);
+  frame.angular_velocities[0] = {0.5, 0.0, 0.0};
+  frame.angular_velocities[1] = {0.0, 0.0, -0.7};
   frame.com_velocity = {0.0, 0.0, 2.5};
-  const auto pitched = balanceSignals(Model{}, frame, 0, 2.0);
+  const auto pitched = balanceSignals(model, frame, 0, 2.0);
   EXPECT_NEAR(pitched[0], 0.3, 1e-12);  // leaning forward, toward +Z
   EXPECT_NEAR(pitched[1], 0.5, 1e-12);
   EXPECT_NEAR(pitched[2], 0.5, 1e-12);
   EXPECT_NEAR(pitched[3], 0.0, 1e-12);
-  const auto rolled = balanceSignals(Model{}, frame, 1, 2.0);
+  const auto rolled = balanceSignals(model, frame, 1, 2.0);
   EXPECT_NEAR(rolled[3], 0.2, 1e-12);  // leaning to its left, toward +X
   EXPECT_NEAR(rolled[4], 0.7, 1e-12);
   EXPECT_NEAR(rolled[0], 0.0, 1e-12);
@@ -143,6 +147,18 @@ TEST(GaitController, DistanceErrorIsHowFarTheComIsAheadOfItsSchedule) {
   EXPECT_NEAR(balanceSignals(model, frame, 0, 1.0)[index], 0.5, 1e-12);
 }
 
+TEST(GaitController, HeightErrorIsHowFarTheBodyIsAboveItsStartHeight) {
+  const Model model = test::compiled(gaitWalker(true));
+  SimFrame frame;
+  frame.resize(model);
+  frame.orientations.assign(model.bodies.size(), Quat{});
+  const auto index = static_cast<std::size_t>(BalanceSignal::HeightError);
+  frame.positions[0] = model.bodies[0].position + Vec3{0.3, -0.25, 4.0};  // sunk by 0.25, moved on
+  EXPECT_NEAR(balanceSignals(model, frame, 0, 2.0)[index], -0.25, 1e-12);
+  frame.positions[1] = model.bodies[1].position + Vec3{0.0, 0.1, 0.0};
+  EXPECT_NEAR(balanceSignals(model, frame, 1, 2.0)[index], 0.1, 1e-12);  // the body asked for
+}
+
 TEST(GaitController, EveryLegJointKnowsTheOneFootBelowIt) {
   Project project = gaitWalker(true);
   const Model model = test::compiled(project);
@@ -170,6 +186,7 @@ TEST(GaitController, ByLegFeedsTheLeanToAStanceLegAndTheComToASwingLeg) {
   frame.positions[foot] = model.bodies[foot].position;  // standing where it started
   EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::Pitch, frame), 1.0);
   EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::RollRate, frame), 1.0);
+  EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::HeightError, frame), 1.0);  // a stance job
   EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::SpeedError, frame), 0.0);
   EXPECT_DOUBLE_EQ(balanceSignalWeight(model, left_hip, BalanceSignal::ComOffset, frame), 0.0);
   frame.positions[foot].y += 0.05;  // half-way up
