@@ -1,7 +1,8 @@
 // `gac study PROJECT... --seeds N --budget-seconds S`: the results table. Runs `gac evolve`'s
 // evolution for every project and seed on a budget, measures each run's best genome (final
 // error, upright) and writes DIR/results.json and DIR/results.md; `--operators` compares every
-// selection x crossover x mutation combination on one project instead. See docs/study.md.
+// selection x crossover x mutation combination on one project instead; `--optimisers ga,cmaes`
+// runs every project under each optimiser, a row each. See docs/study.md.
 
 #include <unistd.h>
 
@@ -24,6 +25,7 @@
 #include "core/evolution/study_report.hpp"
 #include "core/evolution/study_run.hpp"
 #include "core/io/project_files.hpp"
+#include "core/model/enum_names.hpp"
 #include "core/util/number_format.hpp"
 
 namespace gac::cli {
@@ -41,13 +43,14 @@ struct StudyOptions {
   long long first_seed = 1;
   std::optional<long long> max_evaluations;
   bool operators = false;
+  std::vector<std::string> optimisers;  // empty: each project's own
   bool quiet = false;
   std::vector<std::string> arguments;  // the command line
 };
 
 /// A project to study, loaded and checked.
 struct StudyProject {
-  std::string name;  // DIR/<name>/
+  std::string name;  // DIR/<name>/, with -OPTIMISER under --optimisers
   std::string path;  // as given
   Project project;
   evolution::RunBudget budget;
@@ -126,6 +129,20 @@ ProjectArgument splitProjectArgument(const std::string& argument) {
 
 bool validSeconds(double seconds) { return std::isfinite(seconds) && seconds >= 0; }
 
+// One copy of `project` per optimiser of --optimisers, each named for its optimiser; without
+// it, the project as it is.
+std::vector<StudyProject> perOptimiser(const StudyProject& project, const std::vector<std::string>& optimisers) {
+  if (optimisers.empty()) return {project};
+  std::vector<StudyProject> copies;
+  for (const std::string& name : optimisers) {
+    StudyProject copy = project;
+    copy.name += "-" + name;
+    copy.project.evolution.ga.optimiser = *parseOptimiserKind(name);
+    copies.push_back(std::move(copy));
+  }
+  return copies;
+}
+
 // Loads and checks every project; nullopt (after saying why) on the first problem.
 std::optional<std::vector<StudyProject>> loadProjects(const StudyOptions& options) {
   std::vector<StudyProject> projects;
@@ -152,11 +169,6 @@ std::optional<std::vector<StudyProject>> loadProjects(const StudyOptions& option
     StudyProject study;
     study.path = split.path;
     study.name = projectName(split.path);
-    if (!names.insert(study.name).second) {
-      refuse("two projects are named " + study.name + " (" + split.path + "); their runs would share " +
-             (fs::path(options.out) / study.name).string());
-      return std::nullopt;
-    }
     study.project = std::move(loaded).value();
     evolution::makeEnvironmentFileAbsolute(study.project, io::projectFolder(split.path));
     if (options.threads) study.project.evolution.ga.threads = *options.threads;
@@ -170,7 +182,14 @@ std::optional<std::vector<StudyProject>> loadProjects(const StudyOptions& option
              "(--budget-seconds 0 means unlimited only with --max-evaluations)");
       return std::nullopt;
     }
-    projects.push_back(std::move(study));
+    for (StudyProject& variant : perOptimiser(study, options.optimisers)) {
+      if (!names.insert(variant.name).second) {
+        refuse("two projects are named " + variant.name + " (" + split.path + "); their runs would share " +
+               (fs::path(options.out) / variant.name).string());
+        return std::nullopt;
+      }
+      projects.push_back(std::move(variant));
+    }
   }
   return projects;
 }
@@ -296,6 +315,8 @@ int runStudy(StudyOptions options) {
   if (options.first_seed < 0) return refuse("--first-seed must be 0 or more, got " + std::to_string(options.first_seed));
   if (options.operators && options.projects.size() != 1)
     return refuse("--operators studies one project, got " + std::to_string(options.projects.size()));
+  if (options.operators && !options.optimisers.empty())
+    return refuse("--operators compares the GA's operators; it cannot be combined with --optimisers");
   if (options.operators && !options.max_evaluations)
     return refuse("--operators needs --max-evaluations (every combination gets the same evaluation budget)");
   if (options.out.empty()) options.out = defaultOutDirectory();
@@ -324,6 +345,11 @@ void registerStudyCommand(CLI::App& app, CommandContext& context) {
                       "Stop a run after the generation in which it reached this many evaluations");
   command->add_flag("--operators", options->operators,
                     "Every selection x crossover x mutation combination on one project (needs --max-evaluations)");
+  command
+      ->add_option("--optimisers", options->optimisers,
+                   "Run every project under each of these optimisers (ga, cmaes), a row each, named PROJECT-OPTIMISER")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"ga", "cmaes"}));
   command->add_flag("--quiet", options->quiet, "No progress lines");
   command->callback([options, &context] {
     options->arguments = context.arguments;

@@ -89,6 +89,11 @@ case $case_name in
     expect_refusal 1 "--operators studies one project, got 2" \
       study "$samples/1dof" "$samples/3dof" --seeds 1 --max-evaluations 10 --operators --out "$out"
     expect_refusal 1 "two projects are named 1dof" study "$samples/1dof" "$samples/1dof" --seeds 1 --max-evaluations 10 --out "$out"
+    expect_refusal 1 "cannot be combined with --optimisers" \
+      study "$samples/1dof" --seeds 1 --max-evaluations 10 --operators --optimisers ga,cmaes --out "$out"
+    expect_refusal 1 "two projects are named 1dof-ga" \
+      study "$samples/1dof" --seeds 1 --max-evaluations 10 --optimisers ga,ga --out "$out"
+    expect_refusal 2 "--optimisers" study "$samples/1dof" --seeds 1 --max-evaluations 10 --optimisers ga,pso --out "$out"
     expect_refusal 2 "--seeds is required" study "$samples/1dof" --max-evaluations 10 --out "$out"
     expect_refusal 2 "" study "$samples/1dof" --seeds many --max-evaluations 10 --out "$out"
     [[ ! -e $out ]] || fail "bad input created $out"
@@ -109,6 +114,26 @@ case $case_name in
     [[ $(jq -r '[.projects[0].runs[].seed] | join(",")' "$out/results.json") == "3,4" ]] || fail "seeds"
     # A second study into the same directory is refused (naming the run).
     expect_refusal 1 "$out/1dof/seed3 already exists" study "$samples/1dof" --seeds 1 --first-seed 3 --max-evaluations 1 --out "$out"
+    ;;
+  optimisers)
+    # Each project under the GA and CMA-ES: a row each, named for the optimiser, and each
+    # run is the one `gac evolve --optimiser` makes with that seed.
+    out="$work/out"
+    "$gac" study "$samples/1dof" --seeds 1 --first-seed 3 --max-evaluations 40 --optimisers ga,cmaes --threads 2 \
+      --out "$out" --quiet || fail "exit $?"
+    results="$out/results.json"
+    [[ $(jq -r '[.projects[].name] | join(",")' "$results") == "1dof-ga,1dof-cmaes" ]] || fail "project names"
+    grep -q '^| 1dof-cmaes |' "$out/results.md" || fail "results.md has no 1dof-cmaes row"
+    for optimiser in ga cmaes; do
+      # The study's run ended after the generation that reached 40 evaluations: so many generations here.
+      generations=$(jq ".generations" "$out/1dof-$optimiser/seed3/summary.json")
+      "$gac" evolve "$samples/1dof" --out "$work/again-$optimiser" --seed 3 --optimiser $optimiser --threads 1 \
+        --generations "$generations" --quiet || fail "evolve $optimiser exit $?"
+      a=$(jq ".best_fitness" "$out/1dof-$optimiser/seed3/summary.json"); b=$(jq ".best_fitness" "$work/again-$optimiser/summary.json")
+      [[ $a == "$b" ]] || fail "$optimiser: study best $a, gac evolve --optimiser $optimiser best $b"
+    done
+    a=$(jq ".best_fitness" "$out/1dof-ga/seed3/summary.json"); b=$(jq ".best_fitness" "$out/1dof-cmaes/seed3/summary.json")
+    [[ $a != "$b" ]] || fail "the GA and CMA-ES rows ran the same search ($a)"
     ;;
   operators)
     out="$work/out"
