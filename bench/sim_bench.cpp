@@ -16,7 +16,6 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
@@ -134,7 +133,7 @@ struct BareWorld {
     dispatcher = std::make_unique<sim::CanonicalDispatcher>(&configuration);
     broadphase = std::make_unique<btDbvtBroadphase>();
     broadphase->getOverlappingPairCache()->setOverlapFilterCallback(&filter);
-    solver = std::make_unique<btMultiBodyConstraintSolver>();
+    solver = std::make_unique<sim::ResponseSolver>();
     world = std::make_unique<sim::CanonicalIslandWorld>(dispatcher.get(), broadphase.get(), solver.get(), &configuration);
     world->setGravity(bt(model.scene.gravity));
     world->getSolverInfo().m_numIterations = model.scene.solver_iterations;
@@ -185,6 +184,7 @@ struct BareWorld {
         collider->setFriction(1);
         collider->setRestitution(group.links.empty() ? 1 : 0);
         collider->setActivationState(DISABLE_DEACTIVATION);
+        collider->setContactProcessingThreshold(btScalar(0.001));  // as core/sim/bullet_world.cpp
         if (link < 0) body->setBaseCollider(collider.get());
         else body->getLink(link).m_collider = collider.get();
         colliders[index] = std::move(collider);
@@ -200,14 +200,14 @@ struct BareWorld {
       const sim::ModelHinge& hinge = model.hinges[h];
       btMultiBody* body = bodies[hinge.group].get();
       if (hinge.limited) {
-        auto limit = std::make_unique<sim::JointLimit>(body, hinge.link, btScalar(hinge.limit_low),
+        auto limit = std::make_unique<sim::JointLimit>(*solver, body, hinge.link, btScalar(hinge.limit_low),
                                                        btScalar(hinge.limit_high));
         limit->setMaxAppliedImpulse(btScalar(1e12));
         world->addMultiBodyConstraint(limit.get());
         limits.push_back(std::move(limit));
       }
       const bool driven = hinge.controlled >= 0 || model.scene.uncontrolled_joints == UncontrolledJointMode::Hold;
-      auto motor = std::make_unique<sim::JointMotor>(body, hinge.link,
+      auto motor = std::make_unique<sim::JointMotor>(*solver, body, hinge.link,
                                                      driven ? btScalar(hinge.max_force * model.scene.physics_step) : 0);
       world->addMultiBodyConstraint(motor.get());
       motors.push_back(std::move(motor));
@@ -241,7 +241,7 @@ struct BareWorld {
   std::vector<std::unique_ptr<btCompoundShape>> shifted_shapes;
   std::unique_ptr<btCollisionDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<sim::ResponseSolver> solver;
   std::unique_ptr<btMultiBodyDynamicsWorld> world;
   std::vector<std::unique_ptr<btMultiBody>> bodies;
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;

@@ -24,6 +24,14 @@ btVector3 fromArray(const std::array<double, 3>& a) {
   return btVector3(btScalar(a[0]), btScalar(a[1]), btScalar(a[2]));
 }
 
+// Solver rows only for contact points that touch (distance up to 1 mm), not for the points a
+// manifold keeps up to its breaking distance: a box lying tilted on an edge has two points
+// that touch and two that hover, and the hovering ones cost rows without pushing. -13 % of
+// a fallen humanoid's instructions, fidelity kept. At 0 (only points at or past contact) a
+// standing humanoid's feet rocked, its held joints at 0.15 rad/s (tests/core/sim/
+// holding_test.cpp); at 1 mm it stands as with every point (docs/simulation.md, "Levers").
+constexpr btScalar kContactProcessingThreshold = btScalar(0.001);
+
 constexpr int kDynamicGroup = btBroadphaseProxy::DefaultFilter;
 constexpr int kStaticGroup = btBroadphaseProxy::StaticFilter;
 constexpr int kDynamicMask = btBroadphaseProxy::AllFilter;
@@ -113,7 +121,7 @@ void BulletWorld::build() {
   dispatcher = std::make_unique<CanonicalDispatcher>(&configuration);
   broadphase = std::make_unique<btDbvtBroadphase>();
   broadphase->getOverlappingPairCache()->setOverlapFilterCallback(&filter);
-  solver = std::make_unique<btMultiBodyConstraintSolver>();
+  solver = std::make_unique<ResponseSolver>();
   dynamics = std::make_unique<CanonicalIslandWorld>(dispatcher.get(), broadphase.get(), solver.get(), &configuration);
   dynamics->setGravity(toBt(model.scene.gravity));
   dynamics->getSolverInfo().m_numIterations = model.scene.solver_iterations;
@@ -194,6 +202,7 @@ void BulletWorld::addGroup(const ModelGroup& group) {
     // bounce (Bullet multiplies restitutions; docs/simulation.md).
     collider->setRestitution(group.links.empty() ? 1 : 0);
     collider->setActivationState(DISABLE_DEACTIVATION);
+    collider->setContactProcessingThreshold(kContactProcessingThreshold);
     if (link < 0) multibody->setBaseCollider(collider.get());
     else multibody->getLink(link).m_collider = collider.get();
     colliders[body] = std::move(collider);
@@ -209,12 +218,12 @@ void BulletWorld::addJointConstraints() {
     btMultiBody* multibody = multibodies[hinge.group].get();
     std::unique_ptr<JointLimit> limit;
     if (hinge.limited) {
-      limit = std::make_unique<JointLimit>(multibody, hinge.link, btScalar(hinge.limit_low), btScalar(hinge.limit_high));
+      limit = std::make_unique<JointLimit>(*solver, multibody, hinge.link, btScalar(hinge.limit_low), btScalar(hinge.limit_high));
       limit->setMaxAppliedImpulse(kLimitMaxImpulse);
       dynamics->addMultiBodyConstraint(limit.get());
     }
     limits.push_back(std::move(limit));
-    auto motor = std::make_unique<JointMotor>(multibody, hinge.link, motorImpulse(static_cast<int>(h)));
+    auto motor = std::make_unique<JointMotor>(*solver, multibody, hinge.link, motorImpulse(static_cast<int>(h)));
     dynamics->addMultiBodyConstraint(motor.get());
     motors.push_back(std::move(motor));
     configureMotor(static_cast<int>(h));

@@ -6,7 +6,6 @@
 #include <btBulletDynamicsCommon.h>
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
-#include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 #include <BulletDynamics/Featherstone/btMultiBodyDynamicsWorld.h>
 #include <BulletDynamics/Featherstone/btMultiBodyLinkCollider.h>
 
@@ -21,6 +20,7 @@
 #include "core/sim/joint_limit.hpp"
 #include "core/sim/joint_motor.hpp"
 #include "core/sim/model.hpp"
+#include "core/sim/response_solver.hpp"
 
 namespace gac::sim {
 
@@ -60,7 +60,7 @@ struct BulletWorld {
 
   std::unique_ptr<CanonicalDispatcher> dispatcher;
   std::unique_ptr<btDbvtBroadphase> broadphase;
-  std::unique_ptr<btMultiBodyConstraintSolver> solver;
+  std::unique_ptr<ResponseSolver> solver;
   std::unique_ptr<CanonicalIslandWorld> dynamics;
   std::vector<std::unique_ptr<btMultiBody>> multibodies;          // per group
   std::vector<std::unique_ptr<btMultiBodyLinkCollider>> colliders;  // per body (null when static)

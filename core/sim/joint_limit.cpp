@@ -2,8 +2,8 @@
 
 namespace gac::sim {
 
-JointLimit::JointLimit(btMultiBody* body, int link, btScalar low, btScalar high)
-    : OneBodyJointConstraint(body, link, 2, MULTIBODY_CONSTRAINT_LIMIT), low_(low), high_(high) {}
+JointLimit::JointLimit(ResponseSolver& solver, btMultiBody* body, int link, btScalar low, btScalar high)
+    : OneBodyJointConstraint(solver, body, link, 2, MULTIBODY_CONSTRAINT_LIMIT), low_(low), high_(high) {}
 
 void JointLimit::finalizeMultiDof() {
   allocateJacobiansMultiDof();
@@ -21,11 +21,8 @@ void JointLimit::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   for (int r = 0; r < 2; ++r) {
     const btScalar gap = gaps[r];
     if (gap > kSpeculativeMargin) continue;
-    btMultiBodySolverConstraint& row = addRow(rows, data);
-    const btVector3 none(0, 0, 0);
-    const btScalar closing = fillMultiBodyConstraint(row, data, jacobianA(r), nullptr, none, none, none, none, 0, info,
-                                                     0, m_maxAppliedImpulse);
-    row.m_orgConstraint = this;
+    btMultiBodySolverConstraint& row = addRow(rows, data, jacobianA(r), 0, m_maxAppliedImpulse, 0);
+    const btScalar closing = rowVelocity(*m_bodyA, jacobianA(r));
     row.m_orgDofIndex = r;
     const btScalar direction = r ? btScalar(-1) : btScalar(1);
     row.m_contactNormal1.setZero();

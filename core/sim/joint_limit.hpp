@@ -21,7 +21,7 @@ class JointLimit final : public OneBodyJointConstraint {
   static constexpr btScalar kSpeculativeMargin = btScalar(0.1);
 
   /// Limits `link`'s joint to [low, high] (radians).
-  JointLimit(btMultiBody* body, int link, btScalar low, btScalar high);
+  JointLimit(ResponseSolver& solver, btMultiBody* body, int link, btScalar low, btScalar high);
 
   void finalizeMultiDof() override;
   void createConstraintRows(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,

@@ -2,8 +2,8 @@
 
 namespace gac::sim {
 
-JointMotor::JointMotor(btMultiBody* body, int link, btScalar max_impulse)
-    : OneBodyJointConstraint(body, link, 1, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
+JointMotor::JointMotor(ResponseSolver& solver, btMultiBody* body, int link, btScalar max_impulse)
+    : OneBodyJointConstraint(solver, body, link, 1, MULTIBODY_CONSTRAINT_1DOF_JOINT_MOTOR) {
   m_maxAppliedImpulse = max_impulse;
 }
 
@@ -23,11 +23,7 @@ void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   const btScalar position_term = (target_angle_ - angle) / info.m_timeStep;
   const btScalar desired = position_gain_ * position_term + velocity + (target_velocity_ - velocity);
 
-  btMultiBodySolverConstraint& row = addRow(rows, data);
-  const btVector3 none(0, 0, 0);
-  fillMultiBodyConstraint(row, data, jacobianA(0), nullptr, none, none, none, none, 0, info, -m_maxAppliedImpulse,
-                          m_maxAppliedImpulse, false, 1, false, desired);
-  row.m_orgConstraint = this;
+  btMultiBodySolverConstraint& row = addRow(rows, data, jacobianA(0), -m_maxAppliedImpulse, m_maxAppliedImpulse, desired);
   row.m_orgDofIndex = 0;
   const btVector3 axis = jointAxisInWorld();
   row.m_contactNormal1.setZero();

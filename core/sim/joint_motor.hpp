@@ -16,7 +16,7 @@ namespace gac::sim {
 class JointMotor final : public OneBodyJointConstraint {
  public:
   /// A motor on `link`'s joint (one degree of freedom), bounded by `max_impulse` per step.
-  JointMotor(btMultiBody* body, int link, btScalar max_impulse);
+  JointMotor(ResponseSolver& solver, btMultiBody* body, int link, btScalar max_impulse);
 
   /// The joint velocity (rad/s) the motor drives towards.
   void setVelocityTarget(btScalar velocity) { target_velocity_ = velocity; }

@@ -15,10 +15,33 @@ btVector3 OneBodyJointConstraint::jointAxisInWorld() const {
 }
 
 btMultiBodySolverConstraint& OneBodyJointConstraint::addRow(btMultiBodyConstraintArray& rows,
-                                                            const btMultiBodyJacobianData& data) {
+                                                            btMultiBodyJacobianData& data, const btScalar* jacobian,
+                                                            btScalar lower, btScalar upper,
+                                                            btScalar desired_velocity) {
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
   row.m_solverBodyIdA = data.m_fixedBodyId;
   row.m_solverBodyIdB = data.m_fixedBodyId;
+  row.m_multiBodyA = m_bodyA;
+  row.m_multiBodyB = nullptr;
+  row.m_linkA = m_linkA;
+  row.m_linkB = -1;
+  row.m_orgConstraint = this;
+  const RowSide side = addRowSide(data, *m_bodyA);
+  for (int i = 0; i < m_bodyA->getNumDofs() + 6; ++i) side.jacobian[i] = jacobian[i];
+  row.m_jacAindex = side.jacobian_index;
+  row.m_deltaVelAindex = side.velocity_index;
+  const btScalar inverse_mass = respond(data, *m_bodyA, side, solver_.responseOf(*m_bodyA));
+  row.m_jacDiagABInv = inverse_mass > SIMD_EPSILON ? btScalar(1) / inverse_mass : btScalar(0);
+  row.m_angularComponentB.setZero();  // the world never moves
+  const btScalar velocity = rowVelocity(*m_bodyA, side.jacobian);
+  row.m_friction = 0;
+  row.m_appliedImpulse = 0;
+  row.m_appliedPushImpulse = 0;
+  row.m_rhs = (desired_velocity - velocity) * row.m_jacDiagABInv;
+  row.m_rhsPenetration = 0;
+  row.m_cfm = 0;
+  row.m_lowerLimit = lower;
+  row.m_upperLimit = upper;
   return row;
 }
 

@@ -34,11 +34,11 @@ case $case_name in
     c=$("$gac" simulate "$sample" --random-genome 5 --json | json_field state_hash) || fail "run c"
     [[ -n $a && $a == "$b" ]] || fail "hashes differ between processes: $a $b"
     [[ $a != "$c" ]] || fail "different genomes gave the same hash $a"
-    # The text report prints the same 16 digits, leading zeros too (genome 8 on the 1dof
-    # sample hashes to 0157...).
-    json=$("$gac" simulate "$where/1dof" --random-genome 8 --json | json_field state_hash)
-    [[ $json == 0* ]] || fail "the 1dof's genome 8 no longer hashes with a leading zero ($json): pick another"
-    grep -qx "state hash: $json" <<<"$("$gac" simulate "$where/1dof" --random-genome 8)" || fail "text hash is not $json"
+    # The text report prints the same 16 digits, leading zeros too (genome 32 on the 1dof
+    # sample hashes to 0116...).
+    json=$("$gac" simulate "$where/1dof" --random-genome 32 --json | json_field state_hash)
+    [[ $json == 0* ]] || fail "the 1dof's genome 32 no longer hashes with a leading zero ($json): pick another"
+    grep -qx "state hash: $json" <<<"$("$gac" simulate "$where/1dof" --random-genome 32)" || fail "text hash is not $json"
     # A genome file (either layout) gives the same result as the genes it holds.
     "$gac" simulate "$where/1dof" --genome /dev/null >/dev/null 2>&1 && fail "empty genome file accepted"
     echo '{"genome": [0.1, 0.9, 0.4]}' >"$work/object.json"
