@@ -103,7 +103,9 @@ def main():
           f"finite: {theirs['finite']})")
     print(f"gac bench-sim: {args.evaluations} evaluations, {1000 * ours['cpu_seconds'] / args.evaluations:.1f} ms CPU "
           f"each, {ours['evaluations_per_cpu_second']:.1f} evaluations per CPU second, {ours['blow_ups']} blow-up(s)")
-    print(f"ratio (gac CPU time per evaluation / MuJoCo's): {ratio:.2f}x")
+    scene = project["scene"]
+    print(f"ratio (gac CPU time per evaluation / MuJoCo's): {ratio:.2f}x, both at the project's step "
+          f"1/{1 / scene['physics_step']:.0f} s (gac: {scene['solver_iterations']} solver iterations)")
     return 0
 
 
