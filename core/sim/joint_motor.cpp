@@ -23,7 +23,8 @@ void JointMotor::createConstraintRows(btMultiBodyConstraintArray& rows, btMultiB
   const btScalar position_term = (target_angle_ - angle) / info.m_timeStep;
   const btScalar desired = position_gain_ * position_term + velocity + (target_velocity_ - velocity);
 
-  btMultiBodySolverConstraint& row = addRow(rows, data, jacobianA(0), -m_maxAppliedImpulse, m_maxAppliedImpulse, desired);
+  btMultiBodySolverConstraint& row =
+      addRow(rows, data, jacobianA(0), -m_maxAppliedImpulse, m_maxAppliedImpulse, desired);
   row.m_orgDofIndex = 0;
   const btVector3 axis = jointAxisInWorld();
   row.m_contactNormal1.setZero();

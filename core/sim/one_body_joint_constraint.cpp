@@ -16,8 +16,7 @@ btVector3 OneBodyJointConstraint::jointAxisInWorld() const {
 
 btMultiBodySolverConstraint& OneBodyJointConstraint::addRow(btMultiBodyConstraintArray& rows,
                                                             btMultiBodyJacobianData& data, const btScalar* jacobian,
-                                                            btScalar lower, btScalar upper,
-                                                            btScalar desired_velocity) {
+                                                            btScalar lower, btScalar upper, btScalar desired_velocity) {
   btMultiBodySolverConstraint& row = rows.expandNonInitializing();
   row.m_solverBodyIdA = data.m_fixedBodyId;
   row.m_solverBodyIdB = data.m_fixedBodyId;

@@ -28,8 +28,9 @@ class OneBodyJointConstraint : public btMultiBodyConstraint {
   /// A new row along `jacobian` (6 + dofs entries) against the world, set up as Bullet's
   /// fillMultiBodyConstraint sets up a row without position error (relaxation 1, no cfm):
   /// impulse within [lower, upper], towards the row velocity `desired_velocity`.
-  btMultiBodySolverConstraint& addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data, const btScalar* jacobian,
-                  btScalar lower, btScalar upper, btScalar desired_velocity);
+  btMultiBodySolverConstraint& addRow(btMultiBodyConstraintArray& rows, btMultiBodyJacobianData& data,
+                                      const btScalar* jacobian, btScalar lower, btScalar upper,
+                                      btScalar desired_velocity);
 
  private:
   ResponseSolver& solver_;

@@ -58,7 +58,8 @@ void ResponseSolver::convertContacts(btPersistentManifold** manifolds, int count
   }
   // Bullet warm-starts these rows only with SOLVER_USE_ARTICULATED_WARMSTARTING, which our
   // worlds leave off (docs/simulation.md, "Levers").
-  for (int r = 0; r < m_multiBodyNonContactConstraints.size(); ++r) m_multiBodyNonContactConstraints[r].m_appliedImpulse = 0;
+  for (int r = 0; r < m_multiBodyNonContactConstraints.size(); ++r)
+    m_multiBodyNonContactConstraints[r].m_appliedImpulse = 0;
 }
 
 void ResponseSolver::convertManifold(btPersistentManifold& manifold, const btContactSolverInfo& info) {
@@ -144,8 +145,9 @@ void ResponseSolver::setUpContactRow(btMultiBodySolverConstraint& row, btPersist
       if (flags & BT_CONTACT_FLAG_HAS_CONTACT_CFM) cfm = point.m_contactCFM;
       if (flags & BT_CONTACT_FLAG_HAS_CONTACT_ERP) erp = point.m_contactERP;
     } else if (flags & BT_CONTACT_FLAG_CONTACT_STIFFNESS_DAMPING) {
-      const btScalar denominator = btMax(
-          info.m_timeStep * point.m_combinedContactStiffness1 + point.m_combinedContactDamping1, btScalar(SIMD_EPSILON));
+      const btScalar denominator =
+          btMax(info.m_timeStep * point.m_combinedContactStiffness1 + point.m_combinedContactDamping1,
+                btScalar(SIMD_EPSILON));
       cfm = btScalar(1) / denominator;
       erp = info.m_timeStep * point.m_combinedContactStiffness1 / denominator;
     }
@@ -153,7 +155,8 @@ void ResponseSolver::setUpContactRow(btMultiBodySolverConstraint& row, btPersist
   cfm *= btScalar(1) / info.m_timeStep;
 
   const btScalar inverse_mass =
-      setUpContactSide(row, false, bodies[0], row.m_linkA, row.m_solverBodyIdA, point.getPositionWorldOnA(), direction) +
+      setUpContactSide(row, false, bodies[0], row.m_linkA, row.m_solverBodyIdA, point.getPositionWorldOnA(),
+                       direction) +
       setUpContactSide(row, true, bodies[1], row.m_linkB, row.m_solverBodyIdB, point.getPositionWorldOnB(), direction);
   const btScalar relaxation = info.m_sor;
   const btScalar d = inverse_mass + cfm;
@@ -172,9 +175,9 @@ void ResponseSolver::setUpContactRow(btMultiBodySolverConstraint& row, btPersist
                                : btScalar(0);
     position_error = -drift * erp / info.m_timeStep;
   } else {
-    const btScalar restitution = btMax(
-        restitutionCurve(relative_velocity, point.m_combinedRestitution, info.m_restitutionVelocityThreshold),
-        btScalar(0));
+    const btScalar restitution =
+        btMax(restitutionCurve(relative_velocity, point.m_combinedRestitution, info.m_restitutionVelocityThreshold),
+              btScalar(0));
     velocity_error = restitution - relative_velocity;
     const btScalar distance = point.getDistance() + info.m_linearSlop;
     if (distance > 0) velocity_error -= distance / info.m_timeStep;  // speculative: may close the gap

@@ -55,8 +55,7 @@ RowSide addRowSide(btMultiBodyJacobianData& data, btMultiBody& body) {
   return side;
 }
 
-btScalar respond(btMultiBodyJacobianData& data, const btMultiBody& body, const RowSide& side,
-                 UnitResponse& response) {
+btScalar respond(btMultiBodyJacobianData& data, const btMultiBody& body, const RowSide& side, UnitResponse& response) {
   const btScalar* jacobian = &data.m_jacobians[side.jacobian_index];
   btScalar* delta = &data.m_deltaVelocitiesUnitImpulse[side.jacobian_index];
   response.apply(jacobian, delta);

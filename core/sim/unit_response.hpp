@@ -50,8 +50,7 @@ RowSide addRowSide(btMultiBodyJacobianData& data, btMultiBody& body);
 
 /// Writes the response to the side's Jacobian beside it; returns Jacobian . response (the
 /// side's share of the row's inverse effective mass).
-btScalar respond(btMultiBodyJacobianData& data, const btMultiBody& body, const RowSide& side,
-                 UnitResponse& response);
+btScalar respond(btMultiBodyJacobianData& data, const btMultiBody& body, const RowSide& side, UnitResponse& response);
 
 /// Jacobian . the body's velocities: the row's relative velocity from this side.
 btScalar rowVelocity(const btMultiBody& body, const btScalar* jacobian);

@@ -31,10 +31,13 @@ struct BoxChain {
       world.addCollisionObject(&plane_object, btBroadphaseProxy::StaticFilter,
                                btBroadphaseProxy::AllFilter ^ btBroadphaseProxy::StaticFilter);
     const btQuaternion same(0, 0, 0, 1);
-    body.setupRevolute(0, 1, inertia, -1, same, btVector3(1, 0, 0), btVector3(0, -0.5f, 0), btVector3(0, -0.5f, 0), true);
-    body.setupRevolute(1, 1, inertia, 0, same, btVector3(0, 0, 1), btVector3(0, -0.5f, 0), btVector3(0, -0.5f, 0), true);
+    body.setupRevolute(0, 1, inertia, -1, same, btVector3(1, 0, 0), btVector3(0, -0.5f, 0), btVector3(0, -0.5f, 0),
+                       true);
+    body.setupRevolute(1, 1, inertia, 0, same, btVector3(0, 0, 1), btVector3(0, -0.5f, 0), btVector3(0, -0.5f, 0),
+                       true);
     body.finalizeMultiDof();
-    body.setBaseWorldTransform(btTransform(btQuaternion(btVector3(0, 0, 1), start.tilt), btVector3(0, start.height, 0)));
+    body.setBaseWorldTransform(
+        btTransform(btQuaternion(btVector3(0, 0, 1), start.tilt), btVector3(0, start.height, 0)));
     body.setBaseVel(start.velocity);
     body.setBaseOmega(start.spin);
     for (int link = 0; link < 2; ++link) body.setJointVel(link, start.joint_speeds[link]);

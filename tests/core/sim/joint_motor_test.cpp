@@ -33,7 +33,8 @@ std::vector<btScalar> run(const MotorCase& c) {
   std::vector<std::unique_ptr<Motor>> motors;
   for (int link = 0; link < 2; ++link) {
     std::unique_ptr<Motor> motor;
-    if constexpr (std::is_same_v<Motor, JointMotor>) motor = std::make_unique<Motor>(solver, &chain.body, link, c.max_impulse);
+    if constexpr (std::is_same_v<Motor, JointMotor>)
+      motor = std::make_unique<Motor>(solver, &chain.body, link, c.max_impulse);
     else motor = std::make_unique<Motor>(&chain.body, link, btScalar(0), c.max_impulse);
     motor->setPositionTarget(btScalar(0.2), c.position_gain);
     chain.world.addMultiBodyConstraint(motor.get());

@@ -50,7 +50,8 @@ TEST(UnitResponse, GivesTheResponseOfBulletsPassOverTheTree) {
     double largest = 0;
     for (btScalar b : bullets) largest = std::max(largest, std::abs(double(b)));
     ASSERT_GT(largest, 0.1);
-    for (int i = 0; i < size; ++i) EXPECT_NEAR(ours[i], bullets[i], 1e-5 * largest) << "trial " << trial << " dof " << i;
+    for (int i = 0; i < size; ++i)
+      EXPECT_NEAR(ours[i], bullets[i], 1e-5 * largest) << "trial " << trial << " dof " << i;
   }
   for (int k = 0; k < size; ++k) {
     std::vector<btScalar> unit(size, 0), ours(size), bullets(size);
