@@ -25,7 +25,9 @@ com() { # DUMP LIST: "X Y" of the masses (rear 1, front 0.5) weighted over LIST'
 }
 read -r shown_x shown_y <<<"$(com "$WORK/held.json" shown_bodies)"
 read -r doc_x doc_y <<<"$(com "$WORK/held.json" bodies)"
-[ $((doc_y - shown_y)) -lt -80 ] || fail "the bodies did not fall on screen (COM at $doc_x,$doc_y -> $shown_x,$shown_y)"
+# The character flails on the ground after landing, so its COM at 3 s sits 0.8-0.9 units up
+# (80-82 px below the document's, 3.41 units up): any drop of 50 px is a fall.
+[ $((doc_y - shown_y)) -lt -50 ] || fail "the bodies did not fall on screen (COM at $doc_x,$doc_y -> $shown_x,$shown_y)"
 # The marker: white quadrants inside a dark disc (radius 7 px).
 probe "$WORK/held.png" $((shown_x - 8)) $((shown_y - 8)) $((shown_x + 8)) $((shown_y + 8)) --colour 255 255 255 40 0.08
 if "$PROBE" "$WORK/held.png" $((doc_x - 8)) $((doc_y - 8)) $((doc_x + 8)) $((doc_y + 8)) --colour 255 255 255 40 0.08 \
