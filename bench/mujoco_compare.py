@@ -2,14 +2,15 @@
 """Evaluations per CPU second of MuJoCo and of `gac bench-sim` on the same humanoid, in one run.
 
 MuJoCo rolls out the MJCF twin (bench/15dof-humanoid.mjcf.xml, written by
-bench/humanoid_mjcf.py) for the project's 5 s at its physics step, one thread, each
-evaluation driven by random sinusoids per joint (amplitude 0-45 deg, frequency 0-10 rad/s,
-phase 0-360 deg, the humanoid's gene ranges) turned into velocity targets every control
-interval as GAC's thesis controller does; `gac bench-sim` runs its random genomes through the
-project's own controller. Both make the humanoid fall within about a second, so both spend
-most of the 5 s lying on the ground with many contacts. The ratio is GAC's CPU time per
-evaluation over MuJoCo's. Skipped (exit 0, with a message) when the `mujoco` module is missing
-(`pip install mujoco`).
+bench/humanoid_mjcf.py) for the project's 5 s at its physics step and at 1/240 s, one
+thread, each evaluation driven by random sinusoids per joint (amplitude 0-45 deg, frequency
+0-10 rad/s, phase 0-360 deg, the humanoid's gene ranges) turned into velocity targets every
+control interval as GAC's thesis controller does; `gac bench-sim` runs its random genomes
+through the project's own controller. Both make the humanoid fall within about a second, so
+both spend most of the 5 s lying on the ground with many contacts. The ratio is GAC's CPU
+time per evaluation over MuJoCo's, printed for each of MuJoCo's steps: only the one at the
+project's step compares like with like. Skipped (exit 0, with a message) when the `mujoco`
+module is missing (`pip install mujoco`).
 
 Usage: mujoco_compare.py [--gac build/bin/gac] [--evaluations 20]
 """
@@ -26,6 +27,7 @@ HERE = pathlib.Path(__file__).resolve().parent
 ROOT = HERE.parent
 SAMPLE = ROOT / "samples" / "15dof-humanoid"
 TWIN = HERE / "15dof-humanoid.mjcf.xml"
+REFERENCE_STEP = 1 / 240  # s
 
 
 def twin_is_current():
@@ -47,14 +49,15 @@ def random_controls(np, evaluations, steps, joints, physics_step, control_interv
     return amplitude * (np.sin(frequency * (tick_times + dt) + phase) - np.sin(frequency * tick_times + phase)) / dt
 
 
-def time_mujoco(mujoco, np, project, evaluations):
+def time_mujoco(mujoco, np, project, evaluations, physics_step):
     from mujoco import rollout
 
     model = mujoco.MjModel.from_xml_path(str(TWIN))
+    model.opt.timestep = physics_step
     data = mujoco.MjData(model)
     scene = project["scene"]
-    steps = round(sum(project["task"]["time_steps"]) / scene["physics_step"])
-    controls = random_controls(np, evaluations, steps, model.nu, scene["physics_step"], scene["control_interval"])
+    steps = round(sum(project["task"]["time_steps"]) / physics_step)
+    controls = random_controls(np, evaluations, steps, model.nu, physics_step, scene["control_interval"])
     spec = mujoco.mjtState.mjSTATE_FULLPHYSICS
     initial = np.zeros((1, mujoco.mj_stateSize(model, spec)))
     mujoco.mj_getState(model, data, initial[0], spec)
@@ -93,19 +96,24 @@ def main():
     if not current:
         print(f"{TWIN} is not what bench/humanoid_mjcf.py writes from the sample: regenerate it", file=sys.stderr)
         return 1
-    theirs = time_mujoco(mujoco, np, project, args.evaluations)
-    ours = time_gac(args.gac, args.evaluations)
-    ratio = theirs["evaluations_per_cpu_second"] / ours["evaluations_per_cpu_second"]
-    print(f"MuJoCo {mujoco.__version__} rollout: {args.evaluations} evaluations, "
-          f"{1000 * theirs['cpu_seconds'] / args.evaluations:.1f} ms CPU each, "
-          f"{theirs['evaluations_per_cpu_second']:.1f} evaluations per CPU second "
-          f"(bit-identical repeat: {theirs['bit_identical_repeat']}, fallen {theirs['fallen']}/{args.evaluations}, "
-          f"finite: {theirs['finite']})")
-    print(f"gac bench-sim: {args.evaluations} evaluations, {1000 * ours['cpu_seconds'] / args.evaluations:.1f} ms CPU "
-          f"each, {ours['evaluations_per_cpu_second']:.1f} evaluations per CPU second, {ours['blow_ups']} blow-up(s)")
     scene = project["scene"]
-    print(f"ratio (gac CPU time per evaluation / MuJoCo's): {ratio:.2f}x, both at the project's step "
-          f"1/{1 / scene['physics_step']:.0f} s (gac: {scene['solver_iterations']} solver iterations)")
+    # MuJoCo at the project's step (the twin's), and at 1/240 s, the step every sample had
+    # before the humanoid's went to 1/120 s: a ratio is only fair at equal steps, so both.
+    steps = sorted({scene["physics_step"], REFERENCE_STEP})
+    theirs = {step: time_mujoco(mujoco, np, project, args.evaluations, step) for step in steps}
+    ours = time_gac(args.gac, args.evaluations)
+    print(f"gac bench-sim at the project's step 1/{1 / scene['physics_step']:.0f} s, {scene['solver_iterations']} "
+          f"solver iterations: {args.evaluations} evaluations, {1000 * ours['cpu_seconds'] / args.evaluations:.1f} ms "
+          f"CPU each, {ours['evaluations_per_cpu_second']:.1f} evaluations per CPU second, {ours['blow_ups']} "
+          f"blow-up(s)")
+    for step, run in theirs.items():
+        ratio = run["evaluations_per_cpu_second"] / ours["evaluations_per_cpu_second"]
+        same = "the same step" if step == scene["physics_step"] else "MuJoCo at a finer step than gac"
+        print(f"MuJoCo {mujoco.__version__} rollout at 1/{1 / step:.0f} s: {args.evaluations} evaluations, "
+              f"{1000 * run['cpu_seconds'] / args.evaluations:.1f} ms CPU each, "
+              f"{run['evaluations_per_cpu_second']:.1f} evaluations per CPU second "
+              f"(bit-identical repeat: {run['bit_identical_repeat']}, fallen {run['fallen']}/{args.evaluations}, "
+              f"finite: {run['finite']}); ratio (gac CPU time per evaluation / MuJoCo's): {ratio:.2f}x ({same})")
     return 0
 
 

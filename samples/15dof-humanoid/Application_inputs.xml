@@ -17,7 +17,7 @@
     <Scene_physics>
         <Gravity x="0.0" y="-9.81" z="0.0"/>
         <Ground present="true" static_friction="0.9" dynamic_friction="0.7" restitution="0.0"/>
-        <Simulation physics_step="0.004166666666666667" control_interval="0.03333333333333333" solver_iterations="7" playback_rate="60.0" blow_up_speed="200.0" uncontrolled_joints="hold"/>
+        <Simulation physics_step="0.008333333333333333" control_interval="0.03333333333333333" solver_iterations="15" playback_rate="60.0" blow_up_speed="200.0" uncontrolled_joints="hold"/>
     </Scene_physics>
     <Editor_view>
         <Orbit_target x="0.0" y="4.13" z="5.0"/>

@@ -16,7 +16,10 @@ case $case_name in
     out=$("$gac" simulate "$where" --random-genome 1 --json) || fail "simulate exit $?"
     [[ $(json_field blew_up <<<"$out") == false ]] || fail "blew up: $out"
     [[ $(json_field state_hash <<<"$out") =~ ^[0-9a-f]{16}$ ]] || fail "hash: $out"
-    [[ $(json_field steps <<<"$out") == 1200 ]] || fail "steps: $out"  # 5 s at 1/240 s
+    # 5 s at the sample's step (1/240 s, the humanoid's 1/120 s)
+    step=$(jq '.scene.physics_step' "$where"/*.gac.json) || fail "no physics step in $where"
+    steps=$(awk -v h="$step" 'BEGIN { printf "%d", 5 / h + 0.5 }')
+    [[ $(json_field steps <<<"$out") == "$steps" ]] || fail "steps (expected $steps): $out"
     grep -q '"final_positions": {' <<<"$out" || fail "no final_positions: $out"
     violation=$(json_field max_joint_limit_violation_deg <<<"$out")
     awk -v v="$violation" 'BEGIN { exit !(v >= 0 && v < 5) }' || fail "limit violation $violation deg"
