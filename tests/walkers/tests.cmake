@@ -7,7 +7,10 @@
 # so its check, a known failure until then, is an ordinary one. With stance and swing legs,
 # the COM offset and the lighter fall weight (docs/results.md) the 3dof reaches
 # 79.6/66.4/44.9 %, all three upright, and with stance and swing legs the quadruped
-# 4.9/11.1/3.3 %, all three upright.
+# 4.9/11.1/3.3 %, all three upright. With the ResponseSolver (2026-12-20, other bits for
+# every run): 3dof 78.2/83.3/41.3 % (the third not upright), 5dof 92.3/96.6/88.1 % (two of
+# three below 95 %: a thin margin), 7dof 29.2/17.2/27.9 %, quadruped 3.05/16.7/4.02 %, 11dof
+# 41.1/28.8/44.5 %, humanoid 60.2/63.9/59.4 %, the others upright.
 # name | evaluations per seed | stated final error (%)
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"
