@@ -7,7 +7,20 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/model/enum_names.hpp"
+
 namespace gac::cli {
+
+/// Accepts an optimiser's name as project files spell it (enum_names: "ga", "cmaes").
+inline CLI::Validator optimiserName() {
+  return CLI::Validator(
+      [](const std::string& name) {
+        return parseOptimiserKind(name)
+                   ? std::string()
+                   : "\"" + name + "\" is not an optimiser (" + std::string(optimiserKindNames()) + ")";
+      },
+      "OPTIMISER");
+}
 
 struct CommandContext {
   int exit_code = 0;

@@ -250,7 +250,7 @@ void registerEvolveCommand(CLI::App& app, CommandContext& context) {
                       "Stop after the generation during which this many seconds of wall clock have passed")
       ->check(CLI::PositiveNumber);
   command->add_option("--optimiser", options->optimiser, "ga (the thesis' GA) or cmaes (overrides evolution.optimiser)")
-      ->check(CLI::IsMember({"ga", "cmaes"}));
+      ->check(optimiserName());
   command->add_flag("--resume", options->resume, "Continue the run in --out from its generation file");
   command->add_flag("--quiet", options->quiet, "No progress output");
   command->add_flag("--mpi", options->mpi,

@@ -349,7 +349,7 @@ void registerStudyCommand(CLI::App& app, CommandContext& context) {
       ->add_option("--optimisers", options->optimisers,
                    "Run every project under each of these optimisers (ga, cmaes), a row each, named PROJECT-OPTIMISER")
       ->delimiter(',')
-      ->check(CLI::IsMember({"ga", "cmaes"}));
+      ->check(optimiserName());
   command->add_flag("--quiet", options->quiet, "No progress lines");
   command->callback([options, &context] {
     options->arguments = context.arguments;
