@@ -152,7 +152,7 @@
             <Anchor x="-1.42" y="4.41" z="1.6"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="45.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
         <Joint>
             <Name value="Leg_1_knee_pitch"/>
@@ -160,7 +160,7 @@
             <Anchor x="-1.42" y="2.01" z="2.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="60.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
         <Joint>
             <Name value="Leg_2_hip_pitch"/>
@@ -168,7 +168,7 @@
             <Anchor x="1.42" y="4.41" z="1.6"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="45.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
         <Joint>
             <Name value="Leg_2_knee_pitch"/>
@@ -176,7 +176,7 @@
             <Anchor x="1.42" y="2.01" z="2.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="60.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
         <Joint>
             <Name value="Leg_3_hip_pitch"/>
@@ -184,7 +184,7 @@
             <Anchor x="-1.42" y="4.41" z="-1.6"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="45.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
         <Joint>
             <Name value="Leg_3_knee_pitch"/>
@@ -192,7 +192,7 @@
             <Anchor x="-1.42" y="2.01" z="-1.2"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="60.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
         <Joint>
             <Name value="Leg_4_hip_pitch"/>
@@ -200,7 +200,7 @@
             <Anchor x="1.42" y="4.41" z="-1.6"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="45.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
         <Joint>
             <Name value="Leg_4_knee_pitch"/>
@@ -208,7 +208,7 @@
             <Anchor x="1.42" y="2.01" z="-1.2"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="60.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
     </Revolute_Joints>
     <Fixed_Joints number_of_fixed_joints="4">

@@ -10,13 +10,14 @@
 # 4.9/11.1/3.3 %, all three upright. With the ResponseSolver (2026-12-20, other bits for
 # every run): 3dof 78.2/83.3/41.3 % (the third not upright), 5dof 92.3/96.6/88.1 % (two of
 # three below 95 %: a thin margin), 7dof 29.2/17.2/27.9 %, quadruped 3.05/16.7/4.02 %, 11dof
-# 41.1/28.8/44.5 %, humanoid 60.2/63.9/59.4 %, the others upright.
+# 41.1/28.8/44.5 %, humanoid 60.2/63.9/59.4 %, the others upright. The quadruped with motors
+# of 200: 2.2/2.72/2.35 %, all upright, so its check states 10 %.
 # name | evaluations per seed | stated final error (%)
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"
   "5dof|2000|95"
   "7dof|2000|60"
-  "quadruped-8dof|2000|60"
+  "quadruped-8dof|2000|10"
   "11dof|1500|70"
   "15dof-humanoid|600|80")
 foreach(check ${GAC_WALKER_CHECKS})
