@@ -59,6 +59,23 @@ std::string runsFolder(const EditorState& state) {
   return state.runs_folder.empty() ? defaultRunsFolder(state) : state.runs_folder;
 }
 
+void rememberRunsFolder(EditorState& state) {
+  if (state.runs_folder == defaultRunsFolder(state)) state.runs_folder.clear();
+  const std::string file = rememberedFile(state), key = documentKey(state);
+  if (file.empty() || key.empty()) return;
+  std::map<std::string, std::string> folders = rememberedFolders(file);
+  const auto known = folders.find(key);
+  if (state.runs_folder.empty() ? known == folders.end() : known != folders.end() && known->second == state.runs_folder)
+    return;  // the file says so already
+  if (state.runs_folder.empty()) folders.erase(key);
+  else folders[key] = state.runs_folder;
+  std::string content;
+  for (const auto& [document, chosen] : folders) content += document + "\t" + chosen + "\n";
+  std::error_code error;
+  fs::create_directories(state.user_paths.config_dir, error);
+  if (io::writeFileAtomically(file, content).hasErrors()) state.setStatus("Cannot store the runs folder in " + file);
+}
+
 std::string newRunDirectory(const EditorState& state) {
   const std::time_t now = std::time(nullptr);
   std::tm local{};
@@ -78,19 +95,8 @@ void chooseRunsFolder(EditorState& state, const std::string& typed) {
   const std::string trimmed = first == std::string::npos ? "" : typed.substr(first, typed.find_last_not_of(" \t") - first + 1);
   std::string folder = trimmed.empty() ? "" : (documentFolder(state) / trimmed).lexically_normal().string();
   if (folder.size() > 1 && folder.ends_with('/')) folder.pop_back();
-  if (folder == defaultRunsFolder(state)) folder.clear();
   state.runs_folder = folder;
-
-  const std::string file = rememberedFile(state), key = documentKey(state);
-  if (file.empty() || key.empty()) return;
-  std::map<std::string, std::string> folders = rememberedFolders(file);
-  if (folder.empty()) folders.erase(key);
-  else folders[key] = folder;
-  std::string content;
-  for (const auto& [document, chosen] : folders) content += document + "\t" + chosen + "\n";
-  std::error_code error;
-  fs::create_directories(state.user_paths.config_dir, error);
-  if (io::writeFileAtomically(file, content).hasErrors()) state.setStatus("Cannot store the runs folder in " + file);
+  rememberRunsFolder(state);
 }
 
 void loadRunsFolder(EditorState& state) {

@@ -26,5 +26,10 @@ std::string newRunDirectory(const EditorState& state);
 void chooseRunsFolder(EditorState& state, const std::string& typed);
 /// The remembered runs folder of the document just opened or made (none: the default).
 void loadRunsFolder(EditorState& state);
+/// Remembers the runs folder chosen for the document (state.runs_folder) for its path as it is
+/// now; the default (or none) forgets it. After Save As the runs go on to the folder chosen for
+/// the document (one typed while it was untitled too), and a document on the default gets the
+/// default beside its new file.
+void rememberRunsFolder(EditorState& state);
 
 }  // namespace gac::editor

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/io/project_files.hpp"
+#include "editor/evolution/runs_folder.hpp"
 #include "editor/files/autosave.hpp"
 #include "editor/files/recent_files.hpp"
 
@@ -85,8 +86,10 @@ bool saveDocument(EditorState& state, const std::string& requested_path) {
     return false;
   }
   removeRecoveryFile(state);  // the one of the old name (or of the untitled document)
+  const std::string old_path = state.document_path;
   state.markSaved(absolutePath(path));
   removeRecoveryFile(state);
+  if (state.document_path != old_path) rememberRunsFolder(state);
   rememberRecentFile(state, state.document_path);
   state.setStatus("Saved " + path);
   return true;

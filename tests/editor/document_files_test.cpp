@@ -8,6 +8,7 @@
 
 #include "core/io/project_files.hpp"
 #include "editor/edit/structure_edits.hpp"
+#include "editor/evolution/runs_folder.hpp"
 #include "editor/files/autosave.hpp"
 #include "editor/files/document_files.hpp"
 #include "editor/files/recent_files.hpp"
@@ -160,6 +161,36 @@ TEST(Autosave, AnOlderRecoveryFileIsNotOfferedAndDiscardDeletesANewerOne) {
   ASSERT_FALSE(newer.recovery.path.empty());
   discardOfferedAutosave(newer);
   EXPECT_FALSE(fs::exists(recovery));
+}
+
+/// The runs folder the document at `path` gets when it is opened in a new session.
+std::string runsFolderWhenOpened(const fs::path& config, const fs::path& path) {
+  EditorState state = stateWithConfig(config);
+  EXPECT_TRUE(openDocument(state, path.string()));
+  loadRunsFolder(state);  // as the Evolution panel does for each new document
+  return runsFolder(state);
+}
+
+TEST(DocumentFiles, SaveAsCarriesTheRunsFolderChosenForTheDocumentToItsNewPath) {
+  TempFolder folder;
+  const fs::path config = folder.path() / "config", chosen = folder.path() / "my-runs";
+  EditorState state = stateWithConfig(config);
+  chooseRunsFolder(state, chosen.string());  // typed while untitled
+  ASSERT_TRUE(saveDocument(state, (folder.path() / "first.gac.json").string()));
+  EXPECT_EQ(runsFolder(state), chosen.string());
+  ASSERT_TRUE(saveDocument(state, (folder.path() / "copy.gac.json").string()));  // Save As
+  EXPECT_EQ(runsFolder(state), chosen.string());
+  EXPECT_EQ(runsFolderWhenOpened(config, folder.path() / "copy.gac.json"), chosen.string());
+  EXPECT_EQ(runsFolderWhenOpened(config, folder.path() / "first.gac.json"), chosen.string());
+
+  // A document on the default gets the default beside its new file, now and when reopened,
+  // whatever an earlier document of that name had chosen.
+  EditorState other = stateWithConfig(config);
+  ASSERT_TRUE(saveDocument(other, (folder.path() / "plain.gac.json").string()));
+  ASSERT_TRUE(saveDocument(other, (folder.path() / "copy.gac.json").string()));
+  const std::string beside = (folder.path() / "copy.runs").string();
+  EXPECT_EQ(runsFolder(other), beside);
+  EXPECT_EQ(runsFolderWhenOpened(config, folder.path() / "copy.gac.json"), beside);
 }
 
 TEST(DocumentActions, QuitAfterDiscardRemovesTheRecoveryFileAndAModifiedDocumentAsks) {
