@@ -23,14 +23,14 @@ std::string describe(double value) {
 
 }  // namespace
 
-Result<io::RunSummary> writeRunResults(const fitness::AnimationProblem& problem, const Project& project,
+Result<io::RunSummary> writeRunResults(BestEvaluation& best_evaluation, const Project& project,
                                        const EvolutionSnapshot& snapshot, const RunDirectory& directory,
                                        int threads, bool interrupted) {
   Diagnostics diagnostics;
-  auto state = problem.makeState();
   fitness::EvaluationRequest request;
   request.capture_final_state = project.evolution.save_environment_at_last_frame;
-  const fitness::AnimationEvaluation best = problem.evaluate(snapshot.best_genome, *state, request);
+  const std::shared_ptr<const fitness::AnimationEvaluation> evaluation = best_evaluation.of(snapshot.best_genome, request);
+  const fitness::AnimationEvaluation& best = *evaluation;
 
   io::RunSummary summary;
   summary.seed = snapshot.settings.seed;

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "core/evolution/best_evaluation.hpp"
 #include "core/evolution/evolution_snapshot.hpp"
 #include "core/evolution/run_directory.hpp"
 #include "core/fitness/animation_problem.hpp"
@@ -16,9 +17,10 @@
 
 namespace gac::evolution {
 
-/// Re-evaluates the snapshot's best genome and writes best.genome.json, summary.json and,
-/// when the project asks for it, the best individual's final environment state.
-Result<io::RunSummary> writeRunResults(const fitness::AnimationProblem& problem, const Project& project,
+/// Writes best.genome.json, summary.json and, when the project asks for it, the best
+/// individual's final environment state, from `best`'s evaluation of the snapshot's best genome
+/// (simulated again unless `best` has just simulated it, e.g. for the final error).
+Result<io::RunSummary> writeRunResults(BestEvaluation& best, const Project& project,
                                        const EvolutionSnapshot& snapshot, const RunDirectory& directory,
                                        int threads, bool interrupted);
 

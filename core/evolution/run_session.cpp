@@ -39,6 +39,9 @@ Result<PreparedRun> compileAndSave(PreparedRun run, Diagnostics diagnostics) {
   diagnostics.append(problem.diagnostics());
   if (!problem) return Result<PreparedRun>::failure(diagnostics);
   run.problem = std::move(problem).value();
+  fitness::EvaluationRequest kept;
+  kept.capture_final_state = run.project.evolution.save_environment_at_last_frame;
+  run.best = std::make_shared<BestEvaluation>(run.problem, kept);
   std::error_code error;
   fs::create_directories(run.directory.root, error);
   if (error) {
@@ -59,7 +62,7 @@ Result<PreparedRun> prepareNewRun(Project project, const RunDirectory& directory
                       "already holds a run; use --resume to continue it, or another --out");
     return Result<PreparedRun>::failure(diagnostics);
   }
-  return compileAndSave(PreparedRun{directory, std::move(project), nullptr, std::nullopt}, diagnostics);
+  return compileAndSave(PreparedRun{directory, std::move(project), nullptr, std::nullopt, nullptr}, diagnostics);
 }
 
 Result<PreparedRun> prepareResumedRun(const RunDirectory& directory, const std::function<void(Project&)>& adjust) {
@@ -70,7 +73,7 @@ Result<PreparedRun> prepareResumedRun(const RunDirectory& directory, const std::
     diagnostics.error({directory.project().string(), 0, ""}, "cannot resume: no project of a run here");
     return Result<PreparedRun>::failure(diagnostics);
   }
-  PreparedRun run{directory, std::move(loaded).value(), nullptr, std::nullopt};
+  PreparedRun run{directory, std::move(loaded).value(), nullptr, std::nullopt, nullptr};
   if (adjust) adjust(run.project);
   if (fs::exists(directory.generationFile())) {
     auto snapshot = io::readGenerationFile(directory.generationFile());
@@ -98,9 +101,8 @@ RunnerOptions runnerOptionsFor(const PreparedRun& run, int threads) {
   options.resume_from = run.resume_from;
   options.generation_file = run.directory.generationFile();
   options.log_file = run.directory.log();
-  options.best_error_percent = [problem = run.problem, state = std::shared_ptr<sim::SimState>(run.problem->makeState())](
-                                   std::span<const double> genome) {
-    return problem->evaluate(genome, *state).valuation.final_error_percent;
+  options.best_error_percent = [best = run.best](std::span<const double> genome) {
+    return best->of(genome)->valuation.final_error_percent;
   };
   return options;
 }
@@ -111,9 +113,9 @@ int resolvedThreadCount(int threads) {
 }
 
 SnapshotHook makeRunResultsWriter(const PreparedRun& run, int threads, RunSummaryListener on_written) {
-  return [problem = run.problem, project = run.project, directory = run.directory, threads,
+  return [best = run.best, project = run.project, directory = run.directory, threads,
           on_written = std::move(on_written)](const EvolutionSnapshot& snapshot, bool finished) {
-    auto written = writeRunResults(*problem, project, snapshot, directory, threads, !finished);
+    auto written = writeRunResults(*best, project, snapshot, directory, threads, !finished);
     if (written && on_written) on_written(written.value(), snapshot, finished);
     return written.diagnostics();
   };

@@ -10,6 +10,7 @@
 #include <memory>
 #include <optional>
 
+#include "core/evolution/best_evaluation.hpp"
 #include "core/evolution/evolution_runner.hpp"
 #include "core/evolution/run_directory.hpp"
 #include "core/fitness/animation_problem.hpp"
@@ -26,6 +27,9 @@ struct PreparedRun {
   Project project;                                        // as run (saved in the directory)
   std::shared_ptr<const fitness::AnimationProblem> problem;
   std::optional<ga::GenerationSnapshot> resume_from;      // set when continuing a run
+  // The best genome's simulation, shared by the runner's hooks and the result files (with
+  // the final state when the project keeps it).
+  std::shared_ptr<BestEvaluation> best;
 };
 
 /// Makes the project's environment file absolute against `base` (the project's folder), so
@@ -45,7 +49,7 @@ Result<PreparedRun> prepareResumedRun(const RunDirectory& directory,
                                       const std::function<void(Project&)>& adjust = {});
 
 /// Runner options that keep the directory's generation file and log.csv up to date, and
-/// measure the best's final error (for the good-solution stop and the reports).
+/// measure the best's final error (for the good-solution stop and the reports) with run.best.
 RunnerOptions runnerOptionsFor(const PreparedRun& run, int threads);
 
 /// Every core when `threads` is 0.
@@ -56,8 +60,8 @@ int resolvedThreadCount(int threads);
 using RunSummaryListener =
     std::function<void(const io::RunSummary& summary, const EvolutionSnapshot& snapshot, bool finished)>;
 
-/// Runner hook: rewrites best.genome.json and summary.json (writeRunResults) after every
-/// generation, marking the summary interrupted until the GA has finished. `threads` is what
+/// Runner hook: rewrites best.genome.json and summary.json (writeRunResults with run.best) after
+/// every generation, marking the summary interrupted until the GA has finished. `threads` is what
 /// summary.json reports; `on_written`, if given, gets each summary once it is written.
 SnapshotHook makeRunResultsWriter(const PreparedRun& run, int threads, RunSummaryListener on_written = {});
 

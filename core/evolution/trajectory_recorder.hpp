@@ -1,15 +1,15 @@
 #pragma once
-// The runner's BestRecorder for animations: simulates the best genome again, recording its
-// trajectory at the scene's playback rate for the editor to play.
+// The runner's BestRecorder for animations: the best genome's trajectory at the scene's
+// playback rate for the editor to play, from the run's one simulation of each new best.
 
 #include <memory>
 
 #include "core/evolution/evolution_runner.hpp"
-#include "core/fitness/animation_problem.hpp"
+#include "core/evolution/best_evaluation.hpp"
 
 namespace gac::evolution {
 
-/// A recorder with its own physics world (used on the runner thread only).
-BestRecorder makeTrajectoryRecorder(std::shared_ptr<const fitness::AnimationProblem> problem);
+/// A recorder that asks `best` (PreparedRun::best) for each new best's simulation with its trajectory.
+BestRecorder makeTrajectoryRecorder(std::shared_ptr<BestEvaluation> best);
 
 }  // namespace gac::evolution

@@ -55,7 +55,7 @@ bool EvolutionWorkspace::start(const Project& project, const RunPlan& plan) {
 
   const int threads = evolution::resolvedThreadCount(run.project.evolution.ga.threads);
   evolution::RunnerOptions options = evolution::runnerOptionsFor(run, threads);
-  options.record_best = evolution::makeTrajectoryRecorder(problem_);
+  options.record_best = evolution::makeTrajectoryRecorder(run.best);
   options.after_generation = evolution::makeRunResultsWriter(run, threads);
   options.nice_increment = kWorkerNiceIncrement;
   runner_ = std::make_unique<evolution::EvolutionRunner>(*problem_, std::move(options));

@@ -215,7 +215,7 @@ int runEvolve(const EvolveOptions& options) {
     std::cerr << "gac evolve: stopped before the first generation was evaluated\n";
     return 1;
   }
-  auto summary = evolution::writeRunResults(*problem, *project, *snapshot, directory, threads,
+  auto summary = evolution::writeRunResults(*run.best, *project, *snapshot, directory, threads,
                                             (interrupted || budget_spent) &&
                                                 snapshot->stats.generation < snapshot->settings.number_of_generations);
   printDiagnostics(summary.diagnostics());

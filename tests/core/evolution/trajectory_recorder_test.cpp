@@ -21,7 +21,7 @@ TEST(TrajectoryRecorder, TheRunnersSnapshotCarriesTheBestAnimationAtPlaybackRate
   options.settings.number_of_generations = 2;
   options.settings.good_solution_value = -1.0;
   options.threads = 2;
-  options.record_best = makeTrajectoryRecorder(problem);
+  options.record_best = makeTrajectoryRecorder(std::make_shared<BestEvaluation>(problem));
   EvolutionRunner runner(*problem, options);
   runner.start();
   runner.wait();
