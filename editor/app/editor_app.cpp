@@ -229,7 +229,7 @@ int runEditor(const EditorOptions& options) {
     painter->paint(*ImGui::GetDrawData(),
                    {buildRenderList(state, placements.empty() ? nullptr : &placements), state.camera, state.viewport_rect,
                     platform->pixelScale()},
-                   *renderer, fb_width, fb_height);
+                   *renderer, fb_width, fb_height, platform->keepsPixels());
     if (frame >= kWarmUpFrames) repainted_shares.push_back(painter->lastRepaintedShare());
 
     auto screenshot = [&](const std::string& path) {
@@ -241,7 +241,7 @@ int runEditor(const EditorOptions& options) {
     };
     if (actions.screenshot_path) screenshot(*actions.screenshot_path);
     if (last_frame && !options.screenshot_path.empty()) screenshot(options.screenshot_path);
-    platform->present();
+    platform->present(painter->lastCopied());
 
     updateStructureDebug(state, delta);
     state.commitPendingEdit(state.viewport_drag.kind != ViewportDragKind::None || ImGui::IsAnyItemActive());

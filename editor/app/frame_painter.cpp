@@ -17,18 +17,27 @@ PixelBox viewportPixels(const PixelRect& rect) {
           static_cast<int>(rect.y + rect.height)};
 }
 
+/// A region (display pixels) in framebuffer pixels, rounded outwards and kept inside the framebuffer.
+PixelBox framebufferPixels(const PixelBox& region, const ImVec2& scale, int width, int height) {
+  return {std::max(0, static_cast<int>(region.x0 * scale.x)), std::max(0, static_cast<int>(region.y0 * scale.y)),
+          std::min(width, static_cast<int>(region.x1 * scale.x + 0.999f)),
+          std::min(height, static_cast<int>(region.y1 * scale.y + 0.999f))};
+}
+
 }  // namespace
 
 FramePainter::FramePainter(bool always_whole) : always_whole_(always_whole) {}
 
 FramePainter::~FramePainter() = default;
 
-void FramePainter::paint(ImDrawData& draw_data, SceneInputs scene, SceneRenderer& renderer, int width, int height) {
+void FramePainter::paint(ImDrawData& draw_data, SceneInputs scene, SceneRenderer& renderer, int width, int height,
+                         bool keeps_pixels) {
   GLint target = 0;
   glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &target);
   if (!kept_ || kept_->width() != width || kept_->height() != height) {
     kept_ = std::make_unique<Framebuffer>(width, height);
     changes_.invalidate();
+    whole_copies_left_ = 2;
   }
   if (always_whole_) changes_.invalidate();
   const bool scene_changed = !(scene == last_scene_);
@@ -43,20 +52,27 @@ void FramePainter::paint(ImDrawData& draw_data, SceneInputs scene, SceneRenderer
   paintRegions(regions, draw_data, renderer, width, height);
   glBindFramebuffer(GL_READ_FRAMEBUFFER, kept_->id());
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
-  glBlitFramebuffer(0, 0, width, height, 0, 0, width, height, GL_COLOR_BUFFER_BIT, GL_NEAREST);
+  copied_.clear();
+  if (keeps_pixels && whole_copies_left_ == 0) {
+    for (const PixelBox& box : regions) copied_.push_back(framebufferPixels(box, draw_data.FramebufferScale, width, height));
+  } else {
+    copied_.push_back({0, 0, width, height});
+    whole_copies_left_ = std::max(0, whole_copies_left_ - 1);
+  }
+  for (const PixelBox& box : copied_)
+    glBlitFramebuffer(box.x0, height - box.y1, box.x1, height - box.y0, box.x0, height - box.y1, box.x1, height - box.y0,
+                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
 }
 
 void FramePainter::paintRegions(const std::vector<PixelBox>& regions, ImDrawData& draw_data, SceneRenderer& renderer,
                                 int width, int height) {
-  const ImVec2 scale = draw_data.FramebufferScale;
   glViewport(0, 0, width, height);
   glEnable(GL_SCISSOR_TEST);
   glClearColor(0.13f, 0.14f, 0.16f, 1.0f);
-  for (const PixelBox& box : regions) {
-    const int x0 = static_cast<int>(box.x0 * scale.x), x1 = static_cast<int>(box.x1 * scale.x + 0.999f);
-    const int y0 = static_cast<int>(box.y0 * scale.y), y1 = static_cast<int>(box.y1 * scale.y + 0.999f);
-    glScissor(x0, height - y1, x1 - x0, y1 - y0);
+  for (const PixelBox& region : regions) {
+    const PixelBox box = framebufferPixels(region, draw_data.FramebufferScale, width, height);
+    glScissor(box.x0, height - box.y1, box.x1 - box.x0, box.y1 - box.y0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
   glDisable(GL_SCISSOR_TEST);

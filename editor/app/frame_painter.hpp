@@ -35,9 +35,13 @@ class FramePainter {
   ~FramePainter();
 
   /// Paints `draw_data` over `scene` into the kept pixels (`width` x `height` framebuffer pixels),
-  /// then copies them into the framebuffer bound for drawing, which is left bound for reading too.
+  /// then copies them into the framebuffer bound for drawing, which is left bound for reading too:
+  /// the pixels that changed if it `keeps_pixels` (Platform::keepsPixels), else all of them.
   /// The commands' clip rectangles are changed while painting and restored.
-  void paint(ImDrawData& draw_data, SceneInputs scene, SceneRenderer& renderer, int width, int height);
+  void paint(ImDrawData& draw_data, SceneInputs scene, SceneRenderer& renderer, int width, int height,
+             bool keeps_pixels);
+  /// The framebuffer pixels (origin top-left) the last paint copied into the bound framebuffer.
+  const std::vector<PixelBox>& lastCopied() const { return copied_; }
   /// The share of the window's pixels the last paint repainted (1: all of them).
   double lastRepaintedShare() const { return last_share_; }
 
@@ -50,6 +54,10 @@ class FramePainter {
   ChangedRegions changes_;
   SceneInputs last_scene_;
   double last_share_ = 1.0;
+  std::vector<PixelBox> copied_;
+  // Frames still copied whole after a change of size: the window system may give the window's
+  // framebuffer its new size a frame after the window reports it.
+  int whole_copies_left_ = 0;
 };
 
 }  // namespace gac::editor

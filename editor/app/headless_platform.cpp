@@ -63,7 +63,8 @@ class HeadlessPlatform final : public Platform {
   int framebufferWidth() const override { return framebuffer_->width(); }
   int framebufferHeight() const override { return framebuffer_->height(); }
   double pixelScale() const override { return 1.0; }
-  void present() override { glFinish(); }
+  bool keepsPixels() const override { return true; }  // an offscreen framebuffer
+  void present(const std::vector<PixelBox>&) override { glFinish(); }
   bool closeRequested() const override { return close_requested_; }
   void cancelClose() override { close_requested_ = false; }
   void setTitle(const std::string&) override {}

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "editor/gui/changed_regions.hpp"
 #include "editor/viewport/camera.hpp"
 
 namespace gac::editor {
@@ -26,8 +27,13 @@ class Platform {
   virtual int framebufferHeight() const = 0;
   /// Window pixels to framebuffer pixels.
   virtual double pixelScale() const = 0;
-  /// Shows the frame (swap buffers; nothing when headless).
-  virtual void present() = 0;
+  /// Whether the framebuffer keeps its pixels from one frame to the next, so that a frame
+  /// copies into it only the pixels that changed (the full-window copy was most of a still
+  /// frame's CPU with software GL) and present() shows only those.
+  virtual bool keepsPixels() const = 0;
+  /// Shows the frame (swap buffers; nothing when headless). With keepsPixels(), `changed` holds
+  /// the framebuffer pixels (origin top-left) that differ from the frame shown before.
+  virtual void present(const std::vector<PixelBox>& changed) = 0;
   /// The user closed the window; `cancelClose` keeps it open (unsaved-changes prompt).
   virtual bool closeRequested() const = 0;
   virtual void cancelClose() = 0;

@@ -7,7 +7,16 @@
 #include "editor/app/platform.hpp"
 #include "editor/app/window_placement.hpp"
 
+#include <cstring>
 #include <utility>
+
+// Last: Xlib's macros (None, Bool, Status...) must not meet the headers above.
+#include <epoxy/glx.h>
+
+// GLFW's native access (glfw3native.h, whose X11 part needs the Xrandr headers): the X display,
+// and the window's GLX drawable (None unless its context is GLX's, not EGL's).
+extern "C" Display* glfwGetX11Display(void);
+extern "C" GLXWindow glfwGetGLXWindow(GLFWwindow* window);
 
 namespace gac::editor {
 
@@ -20,12 +29,35 @@ std::string lastGlfwError() {
   return description ? description : "unknown error";
 }
 
+/// With software GL (llvmpipe, softpipe) every pixel a frame copies costs CPU on the cores an
+/// evolution needs: a still frame's full-window copy from the kept pixels was about 5 ms at
+/// 1280x720. GLX_MESA_copy_sub_buffer shows just the changed pixels, and as the buffers are
+/// never swapped the back buffer keeps the rest. Hardware GL keeps swapping (vsync, no tearing).
+struct SubBufferPresenter {
+  Display* display = nullptr;
+  GLXDrawable drawable = 0;
+};
+
+std::optional<SubBufferPresenter> subBufferPresenter(GLFWwindow* window) {
+  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+  if (!renderer || (!std::strstr(renderer, "llvmpipe") && !std::strstr(renderer, "softpipe"))) return std::nullopt;
+  SubBufferPresenter presenter{glfwGetX11Display(), glfwGetGLXWindow(window)};
+  if (!presenter.display || !presenter.drawable || !epoxy_has_glx(presenter.display) ||
+      !epoxy_has_glx_extension(presenter.display, DefaultScreen(presenter.display), "GLX_MESA_copy_sub_buffer"))
+    return std::nullopt;
+  return presenter;
+}
+
 class WindowPlatform final : public Platform {
  public:
-  explicit WindowPlatform(GLFWwindow* window) : window_(window) {
+  explicit WindowPlatform(GLFWwindow* window) : window_(window), sub_buffer_(subBufferPresenter(window)) {
     glfwSetWindowUserPointer(window_, this);
     glfwSetDropCallback(window_, [](GLFWwindow* w, int count, const char** paths) {
       static_cast<WindowPlatform*>(glfwGetWindowUserPointer(w))->dropFiles({paths, paths + count});
+    });
+    // The window system lost (part of) what the window showed: show the whole frame again.
+    glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) {
+      static_cast<WindowPlatform*>(glfwGetWindowUserPointer(w))->show_whole_ = true;
     });
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
@@ -59,7 +91,20 @@ class WindowPlatform final : public Platform {
     glfwGetWindowSize(window_, &ww, &wh);
     return ww > 0 ? static_cast<double>(fw) / ww : 1.0;
   }
-  void present() override { glfwSwapBuffers(window_); }
+  bool keepsPixels() const override { return sub_buffer_.has_value(); }
+  void present(const std::vector<PixelBox>& changed) override {
+    if (!sub_buffer_) {
+      glfwSwapBuffers(window_);
+      return;
+    }
+    const int height = framebufferHeight();
+    auto show = [&](const PixelBox& box) {
+      glXCopySubBufferMESA(sub_buffer_->display, sub_buffer_->drawable, box.x0, height - box.y1, box.x1 - box.x0,
+                           box.y1 - box.y0);
+    };
+    if (std::exchange(show_whole_, false)) show({0, 0, framebufferWidth(), height});
+    else for (const PixelBox& box : changed) show(box);
+  }
   bool closeRequested() const override { return glfwWindowShouldClose(window_); }
   void cancelClose() override { glfwSetWindowShouldClose(window_, GLFW_FALSE); }
   void setTitle(const std::string& title) override { glfwSetWindowTitle(window_, title.c_str()); }
@@ -91,6 +136,8 @@ class WindowPlatform final : public Platform {
 
  private:
   GLFWwindow* window_;
+  std::optional<SubBufferPresenter> sub_buffer_;
+  bool show_whole_ = true;  // the first frame, and after the window system lost its pixels
   std::vector<std::string> dropped_;
 };
 

@@ -20,12 +20,14 @@ frames 1
 click Open run
 frames 20
 SCRIPT
-{ cat "$WORK/open.txt"; cat <<SCRIPT
+# The best is simulated on the preview worker: wait for its animation, however fast frames are.
+{ cat "$WORK/open.txt"; echo "wait_until playing timeout 60"; } >"$WORK/play.txt"
+{ cat "$WORK/play.txt"; cat <<SCRIPT
 click Continue run
 wait_until generation 3 timeout 60
 SCRIPT
 } >"$WORK/continue.txt"
-expect_success "$WORK/tiny.gac.json" --script "$WORK/open.txt" --dump-state "$WORK/opened.json"
+expect_success "$WORK/tiny.gac.json" --script "$WORK/play.txt" --dump-state "$WORK/opened.json"
 expect_true "$WORK/opened.json" '.shown_individual == "loaded" and .playback_duration > 4.9'
 same_numbers "$WORK/opened.json" .shown_genome "$RUN/best.genome.json" .genome ||
   fail "Open run... does not play the run's best genome"
