@@ -315,11 +315,18 @@ void plot(const char* id, std::span<const double> x, const std::vector<PlotLine>
       if (any_highlighted && !line.highlighted) colour = (colour & 0x00FFFFFF) | (IM_COL32_A_MASK & IM_COL32(0, 0, 0, 70));
       points.clear();
       auto flush = [&] {
-        if (points.size() >= 2) draw->AddPolyline(points.data(), static_cast<int>(points.size()), colour, 0, line.highlighted ? 2.5f : 1.5f);
-        else if (points.size() == 1) draw->AddCircleFilled(points[0], 2.0f, colour);
+        const std::vector<ImVec2> drawn = pointsToDraw(points);
+        if (drawn.size() >= 2) draw->AddPolyline(drawn.data(), static_cast<int>(drawn.size()), colour, 0, line.highlighted ? 2.5f : 1.5f);
+        else if (drawn.size() == 1) draw->AddCircleFilled(drawn[0], 2.0f, colour);
         points.clear();
       };
-      for (std::size_t i = 0; i < x.size() && i < line.y.size(); ++i) {
+      // Only the generations in view, and one either side for the lines leaving it.
+      const std::size_t count = std::min(x.size(), line.y.size());
+      const auto first = std::lower_bound(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(count), view.x_low);
+      const auto last = std::upper_bound(first, x.begin() + static_cast<std::ptrdiff_t>(count), view.x_high);
+      const std::size_t begin = static_cast<std::size_t>(std::max<std::ptrdiff_t>(0, first - x.begin() - 1));
+      const std::size_t end = std::min(count, static_cast<std::size_t>(last - x.begin()) + 1);
+      for (std::size_t i = begin; i < end; ++i) {
         if (!usable(line.y[i], view.log_scale)) {
           flush();
           continue;
@@ -335,6 +342,28 @@ void plot(const char* id, std::span<const double> x, const std::vector<PlotLine>
     drawHover(map, x, lines, nearestIndex(x, map.dataX(io.MousePos.x)), options.x_name);
   view.save(storage);
   ImGui::PopID();
+}
+
+std::vector<ImVec2> pointsToDraw(std::span<const ImVec2> points) {
+  std::vector<ImVec2> drawn;
+  std::size_t column_start = 0;
+  auto close_column = [&](std::size_t end) {  // the points [column_start, end) share a pixel column
+    if (end == column_start) return;
+    std::size_t lowest = column_start, highest = column_start;
+    for (std::size_t i = column_start; i < end; ++i) {
+      if (points[i].y < points[lowest].y) lowest = i;
+      if (points[i].y > points[highest].y) highest = i;
+    }
+    std::size_t kept[] = {column_start, std::min(lowest, highest), std::max(lowest, highest), end - 1};
+    for (std::size_t k = 0; k < 4; ++k)
+      if (k == 0 || kept[k] != kept[k - 1]) drawn.push_back(points[kept[k]]);
+  };
+  for (std::size_t i = 1; i <= points.size(); ++i)
+    if (i == points.size() || std::floor(points[i].x) != std::floor(points[column_start].x)) {
+      close_column(i);
+      column_start = i;
+    }
+  return drawn;
 }
 
 }  // namespace gac::editor::gui

@@ -47,4 +47,10 @@ std::vector<double> logTicks(double low, double high);
 /// A tick's label: "%g" with at most 4 significant digits ("0.001", "250", "1e+06").
 std::string tickLabel(double value);
 
+/// A line's points as drawn (screen pixels, x ascending): within each pixel column only the
+/// first, lowest, highest and last point, in their order, so that a line costs vertices by the
+/// plot's width, not by the generations of a long run (each frame draws every plot again).
+/// Exposed for tests.
+std::vector<ImVec2> pointsToDraw(std::span<const ImVec2> points);
+
 }  // namespace gac::editor::gui
