@@ -4,7 +4,8 @@
 #   idle-humanoid    the 15-DOF humanoid sample
 #   debug-humanoid   the humanoid in structure debug (F5 ragdoll, motor jog)
 #   evolve-humanoid  the humanoid while its evolution keeps every core busy (workers are nicer)
-#   evolve-1dof      the 1-DOF hopper evolving: generations end every second or so, new bests switch in
+#   evolve-1dof      the 1-DOF hopper evolving until its run ends (its 40 generations or a good
+#                    solution): generations end every second or so, new bests switch in
 #   workbench-humanoid  as a person watches a run (script `real_time`: the wall clock and the
 #                    frame pacing of a person's session): the viewport plays the best, the
 #                    camera is orbited by 30 drags, then it plays on until generation 3
@@ -50,7 +51,7 @@ run idle-empty 'frames 300\n'
 run idle-humanoid 'frames 600\n' "$(sample 15dof-humanoid)"
 run debug-humanoid 'key f5\nkey 3\nframes 600\n' "$(sample 15dof-humanoid)"
 run evolve-humanoid 'click Evolution\nclick Start evolution\nframes 600\n' "$(sample 15dof-humanoid)"
-run evolve-1dof 'click Evolution\nclick Start evolution\nframes 900\n' "$(sample 1dof)"
+run evolve-1dof 'click Evolution\nclick Start evolution\nwait_until stopped timeout 600\n' "$(sample 1dof)"
 
 # Evaluations per second from a run's log.csv between generation 1 and the last one logged
 # (the first generation, twice as large and with the set-up, is the start line).
