@@ -1,18 +1,16 @@
 #include "core/evolution/run_results.hpp"
 
 #include <cstdlib>
-#include <cstring>
 #include <sstream>
 
 #include "core/io/atomic_write.hpp"
 #include "core/io/environment_state_file.hpp"
 #include "core/io/project_files.hpp"
+#include "core/util/same_bits.hpp"
 
 namespace gac::evolution {
 
 namespace {
-
-bool sameBits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
 
 std::string describe(double value) {
   std::ostringstream text;

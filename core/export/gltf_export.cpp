@@ -173,6 +173,7 @@ void addAnimation(tinygltf::Model& gltf, BufferWriter& buffer, const sim::Model&
   const std::vector<std::size_t> frames = increasingFrames(trajectory);
   if (frames.size() < 2) return;  // nothing moves in a single frame
   std::vector<float> times;
+  times.reserve(frames.size());
   for (std::size_t f : frames) times.push_back(static_cast<float>(trajectory.frames[f].time));
   const int input = buffer.addFloats(times, 1, 0, true);
   tinygltf::Animation animation;

@@ -26,7 +26,7 @@ ParsedProject readProjectJson(std::string_view text, const std::string& file_nam
 ParsedProject readThesisFolder(const std::filesystem::path& folder);
 
 /// The same diagnostics ordered by line (stable), so they read in file order.
-Diagnostics sortedByLine(Diagnostics diagnostics);
+Diagnostics sortedByLine(const Diagnostics& diagnostics);
 
 /// Runs validateProject with the reader's sources and turns the whole into a Result.
 Result<Project> finishLoading(ParsedProject parsed);

@@ -49,7 +49,7 @@ bool isProjectJsonPath(const fs::path& path) {
   return name.size() > kProjectFileSuffix.size() && name.ends_with(kProjectFileSuffix);
 }
 
-Diagnostics sortedByLine(Diagnostics diagnostics) {
+Diagnostics sortedByLine(const Diagnostics& diagnostics) {
   std::vector<Diagnostic> items = diagnostics.items();
   std::stable_sort(items.begin(), items.end(),
                    [](const Diagnostic& a, const Diagnostic& b) { return a.where.line < b.where.line; });

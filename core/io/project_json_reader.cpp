@@ -51,9 +51,14 @@ class ObjectReader {
       : context_(context), object_(object), pointer_(std::move(pointer)) {}
   ObjectReader(const ObjectReader&) = delete;
   ObjectReader& operator=(const ObjectReader&) = delete;
+  // A destructor must not throw (that would end the process): should warning fail (out of
+  // memory), the warning is what is lost.
   ~ObjectReader() {
-    for (const auto& [key, value] : object_.items())
-      if (!used_.count(key)) context_.warning(path(key), "unknown key \"" + key + "\" (ignored)");
+    try {
+      for (const auto& [key, value] : object_.items())
+        if (!used_.count(key)) context_.warning(path(key), "unknown key \"" + key + "\" (ignored)");
+    } catch (...) {
+    }
   }
 
   const std::string& pointer() const { return pointer_; }
@@ -647,7 +652,7 @@ ParsedProject readProjectJson(std::string_view text, const std::string& file_nam
     return parsed;
   }
   readProjectObject(context, root, parsed.project);
-  parsed.diagnostics = sortedByLine(std::move(parsed.diagnostics));
+  parsed.diagnostics = sortedByLine(parsed.diagnostics);
   return parsed;
 }
 

@@ -31,7 +31,7 @@ bool readXmlFile(const fs::path& path, const char* root_name, ParsedProject& par
     ElementReader reader(file, *root);
     read(reader);
   }
-  parsed.diagnostics.append(sortedByLine(std::move(file_diagnostics)));
+  parsed.diagnostics.append(sortedByLine(file_diagnostics));
   return true;
 }
 

@@ -256,6 +256,7 @@ int runProjects(const StudyOptions& options, std::vector<StudyProject>& projects
 
   const evolution::StudyHeader header = makeHeader(options.arguments);
   std::vector<evolution::ProjectStudy> studies;
+  studies.reserve(projects.size());
   for (const StudyProject& project : projects)
     studies.push_back({project.name, project.path, project.budget, project.threads, {}});
   for (std::size_t p = 0; p < projects.size(); ++p) {

@@ -1,6 +1,5 @@
 #include "core/evolution/mpi/mpi_job.hpp"
 
-#include <cstring>
 #include <fstream>
 #include <iterator>
 #include <sstream>
@@ -16,6 +15,7 @@
 #include "core/fitness/animation_problem.hpp"
 #include "core/io/environment_state_file.hpp"
 #include "core/io/project_files.hpp"
+#include "core/util/same_bits.hpp"
 
 namespace gac::evolution::mpi {
 
@@ -26,8 +26,7 @@ namespace {
 std::vector<double> probeGenome(std::size_t dimension) { return std::vector<double>(dimension, 0.5); }
 
 bool sameBits(const ga::FitnessResult& a, const ga::FitnessResult& b) {
-  return std::memcmp(&a.fitness, &b.fitness, sizeof a.fitness) == 0 && a.terms.size() == b.terms.size() &&
-         std::memcmp(a.terms.data(), b.terms.data(), a.terms.size() * sizeof(double)) == 0;
+  return gac::sameBits(a.fitness, b.fitness) && gac::sameBits(a.terms, b.terms);
 }
 
 std::string describe(const ga::FitnessResult& result) {
@@ -166,7 +165,7 @@ class MpiJob : public Job {
       receive(0);  // rank 0's Stop
       return 1;
     }
-    serveTasks(std::move(contexts), who_);
+    serveTasks(contexts, who_);
     return 0;
   }
 

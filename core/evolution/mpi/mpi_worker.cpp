@@ -85,7 +85,7 @@ void evaluateTasks(ga::ProblemContext& context, TaskQueue& queue, const std::str
 
 }  // namespace
 
-void serveTasks(std::vector<std::unique_ptr<ga::ProblemContext>> contexts, const std::string& who) {
+void serveTasks(const std::vector<std::unique_ptr<ga::ProblemContext>>& contexts, const std::string& who) {
   TaskQueue queue;
   std::vector<std::thread> threads;
   threads.reserve(contexts.size());

@@ -12,6 +12,6 @@ namespace gac::evolution::mpi {
 
 /// Serves rank 0's tasks until it says Stop. The calling thread does every MPI call;
 /// `who` ("rank 2 on HOST") starts every failure message sent back.
-void serveTasks(std::vector<std::unique_ptr<ga::ProblemContext>> contexts, const std::string& who);
+void serveTasks(const std::vector<std::unique_ptr<ga::ProblemContext>>& contexts, const std::string& who);
 
 }  // namespace gac::evolution::mpi
