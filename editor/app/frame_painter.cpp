@@ -66,7 +66,7 @@ void FramePainter::paint(ImDrawData& draw_data, SceneInputs scene, SceneRenderer
 }
 
 void FramePainter::paintRegions(const std::vector<PixelBox>& regions, ImDrawData& draw_data, SceneRenderer& renderer,
-                                int width, int height) {
+                                int width, int height) const {
   glViewport(0, 0, width, height);
   glEnable(GL_SCISSOR_TEST);
   glClearColor(0.13f, 0.14f, 0.16f, 1.0f);

@@ -47,7 +47,7 @@ class FramePainter {
 
  private:
   void paintRegions(const std::vector<PixelBox>& regions, ImDrawData& draw_data, SceneRenderer& renderer, int width,
-                    int height);
+                    int height) const;
 
   bool always_whole_;
   std::unique_ptr<Framebuffer> kept_;

@@ -69,7 +69,7 @@ PixelBox listArea(const Commands& commands, ImVec2 origin, const PixelBox& limit
 
 }  // namespace
 
-std::vector<PixelBox> disjointRegions(std::vector<PixelBox> regions) {
+std::vector<PixelBox> disjointRegions(const std::vector<PixelBox>& regions) {
   std::vector<PixelBox> disjoint;
   for (const PixelBox& box : regions) insertRegion(disjoint, box);
   return disjoint;

@@ -44,6 +44,6 @@ class ChangedRegions {
 };
 
 /// `regions` made disjoint: overlapping rectangles replaced by their bounding box, until none overlap.
-std::vector<PixelBox> disjointRegions(std::vector<PixelBox> regions);
+std::vector<PixelBox> disjointRegions(const std::vector<PixelBox>& regions);
 
 }  // namespace gac::editor

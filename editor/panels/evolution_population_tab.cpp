@@ -50,6 +50,7 @@ void drawEvolutionPopulationTab(EvolutionWorkspace& workspace) {
   ImGui::TableSetupColumn("Rank");
   ImGui::TableSetupColumn("Fitness (lower is better)");
   std::vector<std::string> headers;
+  headers.reserve(static_cast<std::size_t>(terms));
   for (int t = 0; t < terms; ++t) headers.push_back(termInWords(snapshot->term_names[static_cast<std::size_t>(t)]));
   for (const std::string& header : headers) ImGui::TableSetupColumn(header.c_str());
   ImGui::TableHeadersRow();

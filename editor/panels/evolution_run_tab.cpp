@@ -94,7 +94,7 @@ void drawRunsFolder(EditorState& state, EvolutionWorkspace& workspace) {
                       defaultRunsFolder(state).c_str());
   // One short line whatever the state (the widgets below never move under the mouse), ending
   // in the folder's own name: the field may be too narrow to show the end of the path.
-  const std::filesystem::path current = workspace.runDirectory();
+  const std::filesystem::path& current = workspace.runDirectory();
   const std::string folder_name = std::filesystem::path(folder).filename().string();
   if (current.empty()) {
     ImGui::TextDisabled("Next run: %s/<date>-<time>-seed%s", folder_name.c_str(),

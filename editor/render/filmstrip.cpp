@@ -1,5 +1,6 @@
 #include "editor/render/filmstrip.hpp"
 
+#include <cmath>
 #include <cstdio>
 
 #include "core/export/animation_recording.hpp"
@@ -16,7 +17,7 @@ std::vector<std::size_t> filmstripFrames(const sim::Trajectory& trajectory, int 
   if (total == 0 || count < 1) return frames;
   for (int i = 0; i < count; ++i) {
     const double at = count == 1 ? 0.0 : static_cast<double>(i) * static_cast<double>(total - 1) / (count - 1);
-    frames.push_back(static_cast<std::size_t>(at + 0.5));
+    frames.push_back(static_cast<std::size_t>(std::lround(at)));
   }
   return frames;
 }
