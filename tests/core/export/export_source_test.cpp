@@ -14,7 +14,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshFolder(const std::string& name) {
-  const fs::path folder = fs::path(::testing::TempDir()) / ("gac-export-source-" + name);
+  fs::path folder = fs::path(::testing::TempDir()) / ("gac-export-source-" + name);
   fs::remove_all(folder);
   fs::create_directories(folder);
   return folder;

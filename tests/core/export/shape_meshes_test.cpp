@@ -16,9 +16,9 @@ void checkClosedOutwardMesh(const TriangleMesh& mesh) {
     EXPECT_NEAR(std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]), 1.0, 1e-6);
   }
   for (std::size_t t = 0; t < mesh.indices.size(); t += 3) {
-    const float* a = &mesh.positions[3 * mesh.indices[t]];
-    const float* b = &mesh.positions[3 * mesh.indices[t + 1]];
-    const float* c = &mesh.positions[3 * mesh.indices[t + 2]];
+    const float* a = &mesh.positions[3 * std::size_t{mesh.indices[t]}];
+    const float* b = &mesh.positions[3 * std::size_t{mesh.indices[t + 1]}];
+    const float* c = &mesh.positions[3 * std::size_t{mesh.indices[t + 2]}];
     const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
     const double w[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
     const double n[3] = {u[1] * w[2] - u[2] * w[1], u[2] * w[0] - u[0] * w[2], u[0] * w[1] - u[1] * w[0]};
@@ -53,9 +53,9 @@ TEST(ShapeMeshes, GroundFacesUp) {
   const TriangleMesh ground = groundMesh(-1, 2, -3, 4);
   ASSERT_EQ(ground.indices.size(), 6u);
   for (std::size_t t = 0; t < 6; t += 3) {
-    const float* a = &ground.positions[3 * ground.indices[t]];
-    const float* b = &ground.positions[3 * ground.indices[t + 1]];
-    const float* c = &ground.positions[3 * ground.indices[t + 2]];
+    const float* a = &ground.positions[3 * std::size_t{ground.indices[t]}];
+    const float* b = &ground.positions[3 * std::size_t{ground.indices[t + 1]}];
+    const float* c = &ground.positions[3 * std::size_t{ground.indices[t + 2]}];
     const double ny = (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]);
     EXPECT_GT(ny, 0.0);
   }

@@ -18,7 +18,7 @@ namespace {
 namespace fs = std::filesystem;
 
 fs::path freshDirectory(const std::string& name) {
-  const fs::path directory = fs::temp_directory_path() / ("gac_generation_file_" + name);
+  fs::path directory = fs::temp_directory_path() / ("gac_generation_file_" + name);
   fs::remove_all(directory);
   fs::create_directories(directory);
   return directory;
