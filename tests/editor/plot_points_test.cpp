@@ -11,6 +11,7 @@ namespace {
 TEST(PlotPoints, ALongRunCostsVerticesByThePlotsWidthNotByItsGenerations) {
   // 100,000 generations across 400 pixel columns, a value that zigzags within each column.
   std::vector<ImVec2> points;
+  points.reserve(100000);
   for (int i = 0; i < 100000; ++i)
     points.emplace_back(10.0f + 400.0f * static_cast<float>(i) / 100000.0f, 50.0f + 20.0f * std::sin(static_cast<float>(i)));
   const std::vector<ImVec2> drawn = pointsToDraw(points);
@@ -32,6 +33,7 @@ TEST(PlotPoints, ALongRunCostsVerticesByThePlotsWidthNotByItsGenerations) {
 TEST(PlotPoints, AShortRunIsDrawnAsItIs) {
   // One point per few pixels (150 generations across 400 pixels): every point is kept.
   std::vector<ImVec2> points;
+  points.reserve(150);
   for (int i = 0; i < 150; ++i) points.emplace_back(10.0f + 2.7f * static_cast<float>(i), static_cast<float>(i % 7));
   const std::vector<ImVec2> drawn = pointsToDraw(points);
   ASSERT_EQ(drawn.size(), points.size());
