@@ -4,6 +4,7 @@
 // the same build (which bit-identical results need anyway). Decoding a message that is not
 // what its kind says throws std::runtime_error.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -26,6 +27,11 @@ enum class FarmTag : int {
 };
 
 using MessageBytes = std::vector<char>;
+
+/// Genomes rank 0 keeps out per thread of another rank: one evaluating and the next waiting
+/// on that rank, so its thread goes on at once instead of idling for a round trip of
+/// messages (which costs whole scheduler time slices when the cores are busy).
+inline constexpr std::size_t kGenomesOutPerThread = 2;
 
 struct FarmSetup {
   std::string project_json;                      // the project as run

@@ -23,6 +23,8 @@ class RemoteSlots {
  public:
   virtual ~RemoteSlots() = default;
   virtual std::size_t count() const = 0;
+  /// The threads behind the slots; fewer than count() where a thread keeps genomes queued.
+  virtual std::size_t threadCount() const { return count(); }
   /// Evaluates `genome` on remote slot `slot` (< count()) and blocks until its result is
   /// back; throws std::runtime_error if the remote side failed. Called from several threads
   /// at once, never twice at a time for the same slot.
@@ -37,6 +39,8 @@ class FarmedProblem : public ga::Problem {
 
   /// Local and remote slots together: the thread count an optimiser on this problem needs.
   std::size_t workerCount() const { return taken_.size(); }
+  /// The threads that evaluate: this process's and the remote ones behind the slots.
+  std::size_t threadCount() const { return local_threads_ + remote_.threadCount(); }
 
   std::size_t dimension() const override { return local_.dimension(); }
   std::vector<std::string> termNames() const override { return local_.termNames(); }

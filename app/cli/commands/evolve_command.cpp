@@ -134,6 +134,7 @@ int runEvolve(const EvolveOptions& options) {
 
   // Under MPI the other ranks' threads join this process's: one pool thread per slot.
   int threads = evolution::resolvedThreadCount(project->evolution.ga.threads);
+  int pool_threads = threads;
   const ga::Problem* evaluated = problem;
   std::unique_ptr<evolution::RemoteSlots> remote;
   std::optional<evolution::FarmedProblem> farmed;
@@ -145,7 +146,8 @@ int runEvolve(const EvolveOptions& options) {
       return 1;
     }
     evaluated = &farmed.emplace(*problem, static_cast<std::size_t>(threads), *remote);
-    threads = static_cast<int>(farmed->workerCount());
+    pool_threads = static_cast<int>(farmed->workerCount());
+    threads = static_cast<int>(farmed->threadCount());
   }
   ga::GenerationStats session_start;
   if (run.resume_from) {
@@ -155,7 +157,7 @@ int runEvolve(const EvolveOptions& options) {
   }
   const ProgressStyle style = chooseProgressStyle(stderr, options.quiet);
   EvolveProgress progress(style, project->evolution.ga.number_of_generations, stderr, session_start);
-  evolution::RunnerOptions runner_options = evolution::runnerOptionsFor(run, threads);
+  evolution::RunnerOptions runner_options = evolution::runnerOptionsFor(run, pool_threads);
   runner_options.observers = {&progress};
 
   evolution::EvolutionRunner runner(*evaluated, std::move(runner_options));

@@ -114,10 +114,10 @@ void serveTasks(const std::vector<std::unique_ptr<ga::ProblemContext>>& contexts
       }
     }
     if (active) wait.reset();
-    // With every thread busy rank 0 sends nothing before an answer: no need to poll.
+    // With every thread's genomes here rank 0 sends nothing before an answer: no need to poll.
     std::optional<std::chrono::microseconds> timeout = wait.next();
     if (stop) timeout = std::chrono::microseconds(0);
-    else if (busy == threads.size() && outbox.empty()) timeout.reset();
+    else if (busy == kGenomesOutPerThread * threads.size() && outbox.empty()) timeout.reset();
     for (Answer& answer : queue.takeAnswers(timeout)) {
       outbox.send(0, answer.tag, std::move(answer.bytes));
       --busy;
