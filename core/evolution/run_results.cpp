@@ -22,12 +22,13 @@ std::string describe(double value) {
 }  // namespace
 
 Result<io::RunSummary> writeRunResults(BestEvaluation& best_evaluation, const Project& project,
-                                       const EvolutionSnapshot& snapshot, const RunDirectory& directory,
-                                       int threads, bool interrupted) {
+                                       const EvolutionSnapshot& snapshot, const RunDirectory& directory, int threads,
+                                       bool interrupted) {
   Diagnostics diagnostics;
   fitness::EvaluationRequest request;
   request.capture_final_state = project.evolution.save_environment_at_last_frame;
-  const std::shared_ptr<const fitness::AnimationEvaluation> evaluation = best_evaluation.of(snapshot.best_genome, request);
+  const std::shared_ptr<const fitness::AnimationEvaluation> evaluation =
+      best_evaluation.of(snapshot.best_genome, request);
   const fitness::AnimationEvaluation& best = *evaluation;
 
   io::RunSummary summary;

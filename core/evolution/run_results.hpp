@@ -20,9 +20,8 @@ namespace gac::evolution {
 /// Writes best.genome.json, summary.json and, when the project asks for it, the best
 /// individual's final environment state, from `best`'s evaluation of the snapshot's best genome
 /// (simulated again unless `best` has just simulated it, e.g. for the final error).
-Result<io::RunSummary> writeRunResults(BestEvaluation& best, const Project& project,
-                                       const EvolutionSnapshot& snapshot, const RunDirectory& directory,
-                                       int threads, bool interrupted);
+Result<io::RunSummary> writeRunResults(BestEvaluation& best, const Project& project, const EvolutionSnapshot& snapshot,
+                                       const RunDirectory& directory, int threads, bool interrupted);
 
 /// `gac replay`: the best genome of a run directory evaluated again.
 struct Replay {

@@ -227,8 +227,8 @@ int runEditor(const EditorOptions& options) {
     int fb_width = platform->framebufferWidth(), fb_height = platform->framebufferHeight();
     std::vector<BodyPlacement> placements = shownPlacements(state);
     painter->paint(*ImGui::GetDrawData(),
-                   {buildRenderList(state, placements.empty() ? nullptr : &placements), state.camera, state.viewport_rect,
-                    platform->pixelScale()},
+                   {buildRenderList(state, placements.empty() ? nullptr : &placements), state.camera,
+                    state.viewport_rect, platform->pixelScale()},
                    *renderer, fb_width, fb_height, platform->keepsPixels());
     if (frame >= kWarmUpFrames) repainted_shares.push_back(painter->lastRepaintedShare());
 

@@ -54,14 +54,15 @@ void FramePainter::paint(ImDrawData& draw_data, SceneInputs scene, SceneRenderer
   glBindFramebuffer(GL_DRAW_FRAMEBUFFER, static_cast<GLuint>(target));
   copied_.clear();
   if (keeps_pixels && whole_copies_left_ == 0) {
-    for (const PixelBox& box : regions) copied_.push_back(framebufferPixels(box, draw_data.FramebufferScale, width, height));
+    for (const PixelBox& box : regions)
+      copied_.push_back(framebufferPixels(box, draw_data.FramebufferScale, width, height));
   } else {
     copied_.push_back({0, 0, width, height});
     whole_copies_left_ = std::max(0, whole_copies_left_ - 1);
   }
   for (const PixelBox& box : copied_)
-    glBlitFramebuffer(box.x0, height - box.y1, box.x1, height - box.y0, box.x0, height - box.y1, box.x1, height - box.y0,
-                      GL_COLOR_BUFFER_BIT, GL_NEAREST);
+    glBlitFramebuffer(box.x0, height - box.y1, box.x1, height - box.y0, box.x0, height - box.y1, box.x1,
+                      height - box.y0, GL_COLOR_BUFFER_BIT, GL_NEAREST);
   glBindFramebuffer(GL_FRAMEBUFFER, static_cast<GLuint>(target));
 }
 

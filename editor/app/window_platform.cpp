@@ -56,9 +56,8 @@ class WindowPlatform final : public Platform {
       static_cast<WindowPlatform*>(glfwGetWindowUserPointer(w))->dropFiles({paths, paths + count});
     });
     // The window system lost (part of) what the window showed: show the whole frame again.
-    glfwSetWindowRefreshCallback(window_, [](GLFWwindow* w) {
-      static_cast<WindowPlatform*>(glfwGetWindowUserPointer(w))->show_whole_ = true;
-    });
+    glfwSetWindowRefreshCallback(
+        window_, [](GLFWwindow* w) { static_cast<WindowPlatform*>(glfwGetWindowUserPointer(w))->show_whole_ = true; });
     ImGui_ImplGlfw_InitForOpenGL(window_, true);
     ImGui_ImplOpenGL3_Init("#version 330 core");
   }
@@ -103,7 +102,8 @@ class WindowPlatform final : public Platform {
                            box.y1 - box.y0);
     };
     if (std::exchange(show_whole_, false)) show({0, 0, framebufferWidth(), height});
-    else for (const PixelBox& box : changed) show(box);
+    else
+      for (const PixelBox& box : changed) show(box);
   }
   bool closeRequested() const override { return glfwWindowShouldClose(window_); }
   void cancelClose() override { glfwSetWindowShouldClose(window_, GLFW_FALSE); }

@@ -316,7 +316,8 @@ void plot(const char* id, std::span<const double> x, const std::vector<PlotLine>
       points.clear();
       auto flush = [&] {
         const std::vector<ImVec2> drawn = pointsToDraw(points);
-        if (drawn.size() >= 2) draw->AddPolyline(drawn.data(), static_cast<int>(drawn.size()), colour, 0, line.highlighted ? 2.5f : 1.5f);
+        if (drawn.size() >= 2)
+          draw->AddPolyline(drawn.data(), static_cast<int>(drawn.size()), colour, 0, line.highlighted ? 2.5f : 1.5f);
         else if (drawn.size() == 1) draw->AddCircleFilled(drawn[0], 2.0f, colour);
         points.clear();
       };

@@ -13,7 +13,8 @@ TEST(PlotPoints, ALongRunCostsVerticesByThePlotsWidthNotByItsGenerations) {
   std::vector<ImVec2> points;
   points.reserve(100000);
   for (int i = 0; i < 100000; ++i)
-    points.emplace_back(10.0f + 400.0f * static_cast<float>(i) / 100000.0f, 50.0f + 20.0f * std::sin(static_cast<float>(i)));
+    points.emplace_back(10.0f + 400.0f * static_cast<float>(i) / 100000.0f,
+                        50.0f + 20.0f * std::sin(static_cast<float>(i)));
   const std::vector<ImVec2> drawn = pointsToDraw(points);
   EXPECT_LE(drawn.size(), 4u * 401u);
   // The envelope survives: the lowest and highest values are drawn, and both ends.

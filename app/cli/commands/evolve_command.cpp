@@ -217,9 +217,9 @@ int runEvolve(const EvolveOptions& options) {
     std::cerr << "gac evolve: stopped before the first generation was evaluated\n";
     return 1;
   }
-  auto summary = evolution::writeRunResults(*run.best, *project, *snapshot, directory, threads,
-                                            (interrupted || budget_spent) &&
-                                                snapshot->stats.generation < snapshot->settings.number_of_generations);
+  auto summary = evolution::writeRunResults(
+      *run.best, *project, *snapshot, directory, threads,
+      (interrupted || budget_spent) && snapshot->stats.generation < snapshot->settings.number_of_generations);
   printDiagnostics(summary.diagnostics());
   if (!summary) return 1;
   if (!options.quiet) {
