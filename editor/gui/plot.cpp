@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <limits>
 
+#include "core/export/run_plot.hpp"
 #include "editor/gui/widgets.hpp"
 
 namespace gac::editor::gui {
@@ -145,22 +146,6 @@ void drawHover(const Mapping& map, std::span<const double> x, const std::vector<
 
 }  // namespace
 
-std::vector<double> linearTicks(double low, double high, int wanted) {
-  std::vector<double> ticks;
-  if (!(high > low) || wanted < 1) return ticks;
-  const double raw = (high - low) / wanted;
-  const double power = std::pow(10.0, std::floor(std::log10(raw)));
-  double step = power;
-  for (double multiple : {1.0, 2.0, 5.0, 10.0})
-    if (multiple * power >= raw * 0.999) {
-      step = multiple * power;
-      break;
-    }
-  for (double tick = std::ceil(low / step) * step; tick <= high + step * 1e-9; tick += step)
-    ticks.push_back(std::abs(tick) < step * 1e-9 ? 0.0 : tick);
-  return ticks;
-}
-
 std::vector<double> logTicks(double low, double high) {
   if (!(low > 0.0) || !(high > low)) return {};
   auto multiplesOf = [&](std::initializer_list<double> multiples) {
@@ -177,7 +162,7 @@ std::vector<double> logTicks(double low, double high) {
   std::vector<double> ticks = multiplesOf({1.0, 2.0, 5.0});
   // Less than a decade across: every digit, else evenly spaced values.
   if (ticks.size() < 2) ticks = multiplesOf({1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 9.0});
-  if (ticks.size() < 2) ticks = linearTicks(low, high, kWantedYTicks);
+  if (ticks.size() < 2) ticks = exports::niceTicks(low, high, kWantedYTicks);
   return ticks;
 }
 
@@ -218,7 +203,8 @@ void plot(const char* id, std::span<const double> x, const std::vector<PlotLine>
   // The y range decides the width of the labels on the left.
   double y_low = 0.0, y_high = 1.0;
   yRange(x, lines, options, view.x_low, view.x_high, view.log_scale, y_low, y_high);
-  std::vector<double> y_ticks = view.log_scale ? logTicks(y_low, y_high) : linearTicks(y_low, y_high, kWantedYTicks);
+  std::vector<double> y_ticks =
+      view.log_scale ? logTicks(y_low, y_high) : exports::niceTicks(y_low, y_high, kWantedYTicks);
   float label_width = 0.0f;
   for (double tick : y_ticks) label_width = std::max(label_width, ImGui::CalcTextSize(tickLabel(tick).c_str()).x);
 
@@ -291,7 +277,7 @@ void plot(const char* id, std::span<const double> x, const std::vector<PlotLine>
     draw->AddText(at, kLabelColour, label.c_str());
     recordRect((tick_prefix + " y tick " + label).c_str(), at, ImVec2(at.x + size.x, at.y + size.y));
   }
-  const std::vector<double> x_ticks = linearTicks(view.x_low, view.x_high, kWantedXTicks);
+  const std::vector<double> x_ticks = exports::niceTicks(view.x_low, view.x_high, kWantedXTicks);
   for (double tick : x_ticks) {
     if (std::abs(tick - std::round(tick)) > 1e-9) continue;  // whole generations only
     const float sx = map.screenX(tick);

@@ -37,9 +37,6 @@ struct PlotOptions {
 /// Draws plot `id` across the available width: each line's values against `x` (ascending).
 void plot(const char* id, std::span<const double> x, const std::vector<PlotLine>& lines, const PlotOptions& options);
 
-/// Tick positions from `low` to `high`: multiples of 1, 2 or 5 times a power of ten, about
-/// `wanted` of them. Exposed for tests.
-std::vector<double> linearTicks(double low, double high, int wanted);
 /// Ticks of a log scale over [low, high] (both > 0): the powers of ten, with 2 and 5 times
 /// them when the range spans fewer than three decades (every digit, or evenly spaced values,
 /// when that leaves fewer than two).

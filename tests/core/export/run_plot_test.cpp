@@ -144,6 +144,12 @@ TEST(RunPlot, OneGenerationAndFlatCurvesStillHaveRanges) {
 TEST(RunPlot, NiceTicksAreRoundNumbers) {
   EXPECT_EQ(niceTicks(0.0, 10.0), (std::vector<double>{0, 2, 4, 6, 8, 10}));
   EXPECT_EQ(niceTicks(1.0, 20.0), (std::vector<double>{5, 10, 15, 20}));
+  // Generations 1-14 asked for 6 ticks: a step of 2, not 5 (which left only 5 and 10: the
+  // editor's generation axis once had two ticks).
+  EXPECT_EQ(niceTicks(1.0, 14.0, 6), (std::vector<double>{2, 4, 6, 8, 10, 12, 14}));
+  // A tick at zero is 0, not the rounding left of stepping up from below it.
+  const std::vector<double> across = niceTicks(-0.3, 0.3, 6);
+  EXPECT_NE(std::find(across.begin(), across.end(), 0.0), across.end());
   const std::vector<double> small = niceTicks(0.013, 0.052);
   ASSERT_FALSE(small.empty());
   EXPECT_NEAR(small.front(), 0.02, 1e-12);

@@ -28,8 +28,12 @@ read -r px0 py0 px1 py1 <<<"$(rect "$WORK/plain.json" "Fitness plot")"
 # fitness axis with labelled ticks; the labels are drawn (text pixels where the dump says).
 x_ticks="$(ticks "$WORK/plain.json" "Fitness plot" x | sort -n)"
 [ "$(echo "$x_ticks" | wc -l)" -ge 3 ] || fail "fewer than 3 generation ticks: $x_ticks"
-awk -v lo="$(echo "$x_ticks" | head -1)" -v hi="$(echo "$x_ticks" | tail -1)" 'BEGIN { exit !(lo >= 1 && lo <= 3 && hi >= 10 && hi <= 13) }' ||
-  fail "the generation ticks do not span generations 1 to 12: $x_ticks"
+# Pause lets the generation in progress finish, so the plot ends at 12 or a little later.
+latest="$(jq -r .generation "$WORK/plain.json")"
+[ "$latest" -ge 12 ] || fail "paused at generation $latest, before 12"
+awk -v lo="$(echo "$x_ticks" | head -1)" -v hi="$(echo "$x_ticks" | tail -1)" -v latest="$latest" \
+  'BEGIN { exit !(lo >= 1 && lo <= 3 && hi >= latest - 3 && hi <= latest) }' ||
+  fail "the generation ticks do not span generations 1 to $latest: $x_ticks"
 [ "$(ticks "$WORK/plain.json" "Fitness plot" y | wc -l)" -ge 2 ] || fail "fewer than 2 fitness ticks"
 for label in $(echo "$x_ticks" | head -2); do
   read -r tx0 ty0 tx1 ty1 <<<"$(rect "$WORK/plain.json" "Fitness plot x tick $label")"
