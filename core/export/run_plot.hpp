@@ -56,9 +56,9 @@ struct RunPlot {
 /// Draws the plot of `log` (at least one generation).
 RunPlot drawRunPlot(const std::vector<RunLogRow>& log, const RunPlotOptions& options);
 
-/// Tick positions covering [low, high] at a round step (1, 2 or 5 times a power of ten), the
-/// one that gives nearest `target_count` of them (a step rounded up to the next round one
-/// could leave two ticks on an axis); a tick at zero is exactly 0. Every plot's linear axes
+/// Tick positions covering [low, high] at a round step (1, 2 or 5 times a power of ten): the
+/// round step nearest (high - low) / target_count (rounding it up to the next round one could
+/// leave two ticks on an axis); a tick at zero is exactly 0. Every plot's linear axes
 /// (the exported PNG and the editor's) use it.
 std::vector<double> niceTicks(double low, double high, int target_count = 5);
 

@@ -6,8 +6,7 @@
 
 namespace gac::evolution::mpi {
 
-MpiFarm::MpiFarm(std::vector<int> slot_ranks, std::size_t threads, std::vector<int> ranks)
-    : threads_(threads), ranks_(std::move(ranks)) {
+MpiFarm::MpiFarm(std::vector<int> slot_ranks, std::vector<int> ranks) : ranks_(std::move(ranks)) {
   slots_.resize(slot_ranks.size());
   for (std::size_t i = 0; i < slots_.size(); ++i) slots_[i].rank = slot_ranks[i];
   thread_ = std::thread([this] { talk(); });

@@ -20,16 +20,16 @@ namespace gac::evolution::mpi {
 class MpiFarm : public RemoteSlots {
  public:
   /// Remote slot i belongs to rank slot_ranks[i], kGenomesOutPerThread slots per thread of
-  /// it, `threads` in all; `ranks` are every rank but 0 (each is told to stop at the end).
-  /// Starts the thread that talks to them.
-  MpiFarm(std::vector<int> slot_ranks, std::size_t threads, std::vector<int> ranks);
+  /// it; `ranks` are every rank but 0 (each is told to stop at the end). Starts the thread
+  /// that talks to them.
+  MpiFarm(std::vector<int> slot_ranks, std::vector<int> ranks);
   /// Tells every rank to stop and ends the thread. No evaluation may be outstanding.
   ~MpiFarm() override;
   MpiFarm(const MpiFarm&) = delete;
   MpiFarm& operator=(const MpiFarm&) = delete;
 
   std::size_t count() const override { return slots_.size(); }
-  std::size_t threadCount() const override { return threads_; }
+  std::size_t threadCount() const override { return slots_.size() / kGenomesOutPerThread; }
   ga::FitnessResult evaluate(std::size_t slot, std::span<const double> genome) override;
 
  private:
@@ -47,7 +47,6 @@ class MpiFarm : public RemoteSlots {
   // Hands a rank's message to the slot it answers. Locks mutex_.
   void deliver(const Incoming& incoming);
 
-  std::size_t threads_;
   std::vector<int> ranks_;
   std::mutex mutex_;
   std::condition_variable work_;      // the talking thread: genomes queued, or closing

@@ -123,14 +123,12 @@ class MpiJob : public Job {
     }
     std::vector<int> slot_ranks;
     std::vector<int> ranks;
-    std::size_t remote_threads = 0;
     for (int rank = 1; rank < size_; ++rank) {
       ranks.push_back(rank);
-      remote_threads += threads[static_cast<std::size_t>(rank)];
       slot_ranks.insert(slot_ranks.end(), kGenomesOutPerThread * threads[static_cast<std::size_t>(rank)], rank);
     }
     outbox.drain();  // before the farm's thread takes over every MPI call
-    return std::make_unique<MpiFarm>(std::move(slot_ranks), remote_threads, std::move(ranks));
+    return std::make_unique<MpiFarm>(std::move(slot_ranks), std::move(ranks));
   }
 
   void dismiss() override {
