@@ -75,8 +75,9 @@ if command -v ffprobe >/dev/null; then
 fi
 
 # The next session (the document keeps the animation, so it plays) opens the export
-# dialog in the same folder.
-printf 'frames 5\nclick Run\nframes 2\nclick Export animation...\nframes 2\n' >"$WORK/reopen.txt"
+# dialog in the same folder. Export needs the animation: wait until it plays (a frame
+# count ran out before its simulation did once frames got cheap).
+printf 'wait_until playing timeout 60\nclick Run\nframes 2\nclick Export animation...\nframes 2\n' >"$WORK/reopen.txt"
 expect_success "$WORK/kept.gac.json" --script "$WORK/reopen.txt" --config-dir "$CONFIG" --dump-state "$WORK/reopened.json"
 expect_true "$WORK/reopened.json" ".export_folder == \"$OUT\" and .file_dialog_directory == \"$OUT\""
 expect_true "$WORK/reopened.json" '.file_dialog_file_name == "animation.trajectory.json"'
