@@ -25,7 +25,9 @@ cmp -s "$WORK/animation.json" "$WORK/simulated.json" || fail "the exported anima
 [ "$(jq '.frames | length' "$WORK/animation.json")" -gt 100 ] || fail "the exported animation has too few frames"
 
 # Reopened, the document plays its kept animation.
-expect_success "$WORK/kept.gac.json" --frames 40 --dump-state "$WORK/reopened.json" --screenshot "$WORK/reopened.png"
+# It waits until the animation plays: a count of frames can run out before its simulation does.
+printf 'wait_until playing timeout 60\nframes 5\nscreenshot %s\n' "$WORK/reopened.png" >"$WORK/reopen.txt"
+expect_success "$WORK/kept.gac.json" --script "$WORK/reopen.txt" --dump-state "$WORK/reopened.json"
 expect_true "$WORK/reopened.json" '.shown_individual == "loaded" and .shown_genome == .animation_genome'
 expect_true "$WORK/reopened.json" '.playback_duration > 4.9 and .playback_time > 0 and (.shown_bodies | length) == 2'
 expect_true "$WORK/reopened.json" '.evolution_state == "not_started"'
