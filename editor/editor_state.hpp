@@ -26,6 +26,7 @@ class StructureDebugSession;
 /// What the evolution back end reports to the UI (filled by updateEvolution every frame).
 struct EvolutionStatusView {
   bool running = false;
+  bool paused = false;  // the run waits at a generation's end (Pause took effect)
   int generation = 0;
   std::optional<double> best_fitness;
   int document_serial = 0;  // EditorState::document_serial the evolution last followed

@@ -70,6 +70,7 @@ void updateEvolution(EditorState& state, double real_seconds) {
   workspace.update(real_seconds);
   const bool was_running = state.evolution.running;
   state.evolution.running = workspace.running();
+  state.evolution.paused = workspace.paused();
   // The status bar's "Evolution started" must not outlive the run.
   if (was_running && !state.evolution.running) {
     const evolution::RunnerStatus& status = workspace.status();

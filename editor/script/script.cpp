@@ -173,18 +173,21 @@ Result<std::vector<ScriptCommand>> parseScript(std::string_view text, const std:
       int generation = -1;
       double timeout = command.timeout_seconds;
       in >> what;
-      // `stopped` and `playing` have no number: the run must have ended (after Stop, or on its
-      // own), or the viewport must play an animation whose recording is ready.
-      if (what == "stopped" || what == "playing") generation = 0;
+      // `stopped`, `paused` and `playing` have no number: the run must have ended (after Stop,
+      // or on its own), wait at a generation's end (Pause lets the generation in progress
+      // finish), or the viewport must play an animation whose recording is ready.
+      bool is_state = what == "stopped" || what == "paused" || what == "playing";
+      if (is_state) generation = 0;
       else in >> generation;
       bool has_timeout = static_cast<bool>(in >> timeout_word);
       if (has_timeout && (timeout_word != "timeout" || !(in >> timeout) || timeout <= 0)) generation = -1;
       std::string trailing;
-      if ((what != "generation" && what != "stopped" && what != "playing") || generation < 0 || (in >> trailing)) {
-        fail("`wait_until` needs `generation N`, `stopped` or `playing`, and optionally `timeout SECONDS`");
+      if ((what != "generation" && !is_state) || generation < 0 || (in >> trailing)) {
+        fail("`wait_until` needs `generation N`, `stopped`, `paused` or `playing`, and optionally `timeout SECONDS`");
         continue;
       }
       command.kind = what == "stopped"   ? ScriptCommandKind::WaitUntilStopped
+                     : what == "paused"  ? ScriptCommandKind::WaitUntilPaused
                      : what == "playing" ? ScriptCommandKind::WaitUntilPlaying
                                          : ScriptCommandKind::WaitUntilGeneration;
       command.count = generation;

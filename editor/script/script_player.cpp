@@ -172,6 +172,25 @@ ScriptFrameActions ScriptPlayer::beginFrame(ImGuiIO& io, const WidgetRegistry& r
       }
       break;
     }
+    case ScriptCommandKind::WaitUntilPaused: {
+      auto now = std::chrono::steady_clock::now();
+      if (!wait_started_) wait_started_ = now;
+      if (evolution.paused) {
+        finishCommand();
+        return beginFrame(io, registry, evolution);
+      }
+      if (!evolution.running) {
+        fail("wait_until paused: the evolution ended before it paused (generation " +
+             std::to_string(evolution.generation) + ")");
+        return actions;
+      }
+      if (std::chrono::duration<double>(now - *wait_started_).count() > command.timeout_seconds) {
+        fail("wait_until paused: the evolution still runs after " +
+             std::to_string(static_cast<int>(command.timeout_seconds)) + " s");
+        return actions;
+      }
+      break;
+    }
     case ScriptCommandKind::WaitUntilGeneration: {
       auto now = std::chrono::steady_clock::now();
       if (!wait_started_) wait_started_ = now;

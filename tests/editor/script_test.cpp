@@ -80,6 +80,15 @@ TEST(Script, WaitsUntilTheEvolutionStopped) {
   EXPECT_EQ(script.value()[1].timeout_seconds, 5.0);
 }
 
+TEST(Script, WaitsUntilTheEvolutionPaused) {
+  auto script = parseScript("wait_until paused\nwait_until paused timeout 20\n", "s.txt");
+  ASSERT_TRUE(script) << script.diagnostics().toString();
+  ASSERT_EQ(script.value().size(), 2u);
+  EXPECT_EQ(script.value()[0].kind, ScriptCommandKind::WaitUntilPaused);
+  EXPECT_EQ(script.value()[1].timeout_seconds, 20.0);
+  EXPECT_FALSE(parseScript("wait_until paused 3\n", "s.txt"));
+}
+
 TEST(Script, WaitsUntilAnAnimationPlays) {
   auto script = parseScript("wait_until playing\nwait_until playing timeout 30\n", "s.txt");
   ASSERT_TRUE(script) << script.diagnostics().toString();

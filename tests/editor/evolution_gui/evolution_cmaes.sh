@@ -19,6 +19,7 @@ click Start evolution
 click_at 1050 78
 wait_until generation 3 timeout 60
 click Pause
+wait_until paused timeout 60
 frames 45
 screenshot $WORK/run.png
 SCRIPT

@@ -8,7 +8,7 @@ click_at 1050 78
 wait_until generation 1 timeout 60"
 
 # Paused: the generation stays put, and a wait for a later one times out.
-printf '%s\nclick Pause\nframes 20\nwait_until generation 1000 timeout 3\n' "$start" >"$WORK/pause.txt"
+printf '%s\nclick Pause\nwait_until paused timeout 60\nwait_until generation 1000 timeout 3\n' "$start" >"$WORK/pause.txt"
 run_editor "$WORK/tiny.gac.json" --script "$WORK/pause.txt" --dump-state "$WORK/paused.json"
 # xvfb-run itself exits 5 (hiding the editor's code) when it cannot clean up after Xvfb.
 [ "$EXIT_CODE" -eq 3 ] || { [ "$EXIT_CODE" -eq 5 ] && grep -q "xvfb-run: error: problem while cleaning up" "$WORK/stderr.txt"; } ||
@@ -19,7 +19,7 @@ paused_at="$(json_value "$WORK/paused.json" .generation)"
 expect_true "$WORK/paused.json" "(.best_fitness_history | length) == $paused_at"
 
 # Resumed: later generations come.
-printf '%s\nclick Pause\nframes 20\nclick Resume\nwait_until generation 4 timeout 60\n' "$start" >"$WORK/resume.txt"
+printf '%s\nclick Pause\nwait_until paused timeout 60\nclick Resume\nwait_until generation 4 timeout 60\n' "$start" >"$WORK/resume.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/resume.txt" --dump-state "$WORK/resumed.json"
 expect_true "$WORK/resumed.json" '.evolution_state == "running" and .generation >= 4'
 

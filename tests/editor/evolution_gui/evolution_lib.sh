@@ -20,5 +20,5 @@ differing_pixels() {
 # it and open the Genes tab.
 paused_on_genes_lines() {
   printf '%s\n' "click Evolution" "click Start evolution" "click_at 1050 78" "wait_until generation 1 timeout 60" \
-    "click Pause" "click Genes" "frames 2"
+    "click Pause" "wait_until paused timeout 60" "click Genes" "frames 2"
 }

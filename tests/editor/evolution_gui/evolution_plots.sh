@@ -10,6 +10,7 @@ click Start evolution
 click_at 1050 78
 wait_until generation 12 timeout 120
 click Pause
+wait_until paused timeout 60
 move 1050 400
 wheel -40
 frames 30

@@ -1,8 +1,8 @@
 # Builds a two-body character with a hinge, drags its final pose, sets a tiny population in
-# the Settings tab, starts the evolution, waits for generation 2 and pauses: the dump follows
-# the runner, the plots have points, the viewport plays the animation. Pausing keeps the run
-# from reaching the good-solution value (best fitness is near 0.077 here, the default stop is
-# 0.05) while a slow build (ASan) draws the frames that follow.
+# the Settings tab, starts the evolution, waits for generation 2, pauses and waits until the
+# pause took effect (the generation in progress finishes first, which takes longer than any
+# fixed number of frames on a slow build): the dump follows the runner, the plots have points,
+# the viewport plays the animation.
 source "$(dirname "$0")/evolution_lib.sh"
 { two_body_hinge_lines; cat <<SCRIPT
 click Final pose
@@ -26,6 +26,7 @@ click Start evolution
 click_at 1050 78
 wait_until generation 2 timeout 60
 click Pause
+wait_until paused timeout 60
 screenshot $WORK/first.png
 frames 45
 screenshot $WORK/later.png

@@ -25,6 +25,7 @@ click Run
 click Resume
 wait_until generation 5 timeout 60
 click Pause
+wait_until paused timeout 60
 frames 90
 click Population
 frames 2

@@ -10,6 +10,7 @@ click Start evolution
 click_at 1050 78
 wait_until generation 2 timeout 60
 click Pause
+wait_until paused timeout 60
 frames 40
 click Play
 move 1270 700
