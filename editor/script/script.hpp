@@ -27,7 +27,25 @@ struct KeyCombo {
 /// Parses "ctrl+z", "f5", "1", "pagedown", "shift+up" (case-insensitive).
 std::optional<KeyCombo> parseKeyCombo(std::string_view text);
 
-enum class ScriptCommandKind { Frames, Click, ClickAt, Move, Drag, Key, Type, Screenshot, Save, WaitUntilGeneration, WaitUntilStopped, WaitUntilPlaying, WaitUntilPaused, Drop, Close, RealTime, Wheel };
+enum class ScriptCommandKind {
+  Frames,
+  Click,
+  ClickAt,
+  Move,
+  Drag,
+  Key,
+  Type,
+  Screenshot,
+  Save,
+  WaitUntilGeneration,
+  WaitUntilStopped,
+  WaitUntilPlaying,
+  WaitUntilPaused,
+  Drop,
+  Close,
+  RealTime,
+  Wheel
+};
 
 struct ScriptCommand {
   ScriptCommandKind kind = ScriptCommandKind::Frames;
