@@ -10,6 +10,35 @@ namespace gac::editor {
 namespace {
 constexpr int kDragSteps = 12;         // frames a drag takes between press and release
 constexpr int kLabelLookupFrames = 3;  // frames to wait for a label to be drawn (menus open late)
+
+/// One frame of a wait_until: whether its state is reached, else why it never will be (empty
+/// while it still may) and what to say when its timeout passes.
+struct WaitCheck {
+  bool reached = false;
+  std::string cannot_happen;
+  std::string timed_out;
+};
+
+WaitCheck checkWait(const ScriptCommand& command, const EvolutionStatusView& evolution) {
+  const std::string after = " after " + std::to_string(static_cast<int>(command.timeout_seconds)) + " s";
+  const std::string at_generation = "generation " + std::to_string(evolution.generation);
+  switch (command.kind) {
+    case ScriptCommandKind::WaitUntilStopped:
+      return {!evolution.running, "", "wait_until stopped: the evolution still runs" + after};
+    case ScriptCommandKind::WaitUntilPaused:
+      return {evolution.paused,
+              evolution.running ? "" : "wait_until paused: the evolution ended before it paused (" + at_generation + ")",
+              "wait_until paused: the evolution still runs" + after};
+    case ScriptCommandKind::WaitUntilPlaying:
+      return {evolution.animation_playing, "", "wait_until playing: no animation plays" + after};
+    default: {  // WaitUntilGeneration, the only other wait
+      const std::string what = "wait_until generation " + std::to_string(command.count);
+      return {evolution.generation >= command.count,
+              evolution.running ? "" : what + ": no evolution running (" + at_generation + ")",
+              what + ": timed out" + after + " at " + at_generation};
+    }
+  }
+}
 }  // namespace
 
 ScriptPlayer::ScriptPlayer(std::vector<ScriptCommand> commands, std::string file)
@@ -144,69 +173,23 @@ ScriptFrameActions ScriptPlayer::beginFrame(ImGuiIO& io, const WidgetRegistry& r
       real_time_ = true;
       finishCommand();
       return beginFrame(io, registry, evolution);
-    case ScriptCommandKind::WaitUntilStopped: {
-      auto now = std::chrono::steady_clock::now();
-      if (!wait_started_) wait_started_ = now;
-      if (!evolution.running) {
-        finishCommand();
-        return beginFrame(io, registry, evolution);
-      }
-      if (std::chrono::duration<double>(now - *wait_started_).count() > command.timeout_seconds) {
-        fail("wait_until stopped: the evolution still runs after " +
-             std::to_string(static_cast<int>(command.timeout_seconds)) + " s");
-        return actions;
-      }
-      break;
-    }
-    case ScriptCommandKind::WaitUntilPlaying: {
-      auto now = std::chrono::steady_clock::now();
-      if (!wait_started_) wait_started_ = now;
-      if (evolution.animation_playing) {
-        finishCommand();
-        return beginFrame(io, registry, evolution);
-      }
-      if (std::chrono::duration<double>(now - *wait_started_).count() > command.timeout_seconds) {
-        fail("wait_until playing: no animation plays after " + std::to_string(static_cast<int>(command.timeout_seconds)) +
-             " s");
-        return actions;
-      }
-      break;
-    }
-    case ScriptCommandKind::WaitUntilPaused: {
-      auto now = std::chrono::steady_clock::now();
-      if (!wait_started_) wait_started_ = now;
-      if (evolution.paused) {
-        finishCommand();
-        return beginFrame(io, registry, evolution);
-      }
-      if (!evolution.running) {
-        fail("wait_until paused: the evolution ended before it paused (generation " +
-             std::to_string(evolution.generation) + ")");
-        return actions;
-      }
-      if (std::chrono::duration<double>(now - *wait_started_).count() > command.timeout_seconds) {
-        fail("wait_until paused: the evolution still runs after " +
-             std::to_string(static_cast<int>(command.timeout_seconds)) + " s");
-        return actions;
-      }
-      break;
-    }
+    case ScriptCommandKind::WaitUntilStopped:
+    case ScriptCommandKind::WaitUntilPaused:
+    case ScriptCommandKind::WaitUntilPlaying:
     case ScriptCommandKind::WaitUntilGeneration: {
       auto now = std::chrono::steady_clock::now();
       if (!wait_started_) wait_started_ = now;
-      if (evolution.generation >= command.count) {
+      WaitCheck check = checkWait(command, evolution);
+      if (check.reached) {
         finishCommand();
         return beginFrame(io, registry, evolution);
       }
-      if (!evolution.running) {
-        fail("wait_until generation " + std::to_string(command.count) + ": no evolution running (generation " +
-             std::to_string(evolution.generation) + ")");
+      if (!check.cannot_happen.empty()) {
+        fail(check.cannot_happen);
         return actions;
       }
       if (std::chrono::duration<double>(now - *wait_started_).count() > command.timeout_seconds) {
-        fail("wait_until generation " + std::to_string(command.count) + ": timed out after " +
-             std::to_string(static_cast<int>(command.timeout_seconds)) + " s at generation " +
-             std::to_string(evolution.generation));
+        fail(check.timed_out);
         return actions;
       }
       break;
