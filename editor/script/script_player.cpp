@@ -26,9 +26,10 @@ WaitCheck checkWait(const ScriptCommand& command, const EvolutionStatusView& evo
     case ScriptCommandKind::WaitUntilStopped:
       return {!evolution.running, "", "wait_until stopped: the evolution still runs" + after};
     case ScriptCommandKind::WaitUntilPaused:
-      return {evolution.paused,
-              evolution.running ? "" : "wait_until paused: the evolution ended before it paused (" + at_generation + ")",
-              "wait_until paused: the evolution still runs" + after};
+      return {
+          evolution.paused,
+          evolution.running ? "" : "wait_until paused: the evolution ended before it paused (" + at_generation + ")",
+          "wait_until paused: the evolution still runs" + after};
     case ScriptCommandKind::WaitUntilPlaying:
       return {evolution.animation_playing, "", "wait_until playing: no animation plays" + after};
     default: {  // WaitUntilGeneration, the only other wait
