@@ -18,6 +18,7 @@
 //   the motor's velocity target follows theta_d and closes tracking_gain x (theta_d - theta)
 //   per second, so the joint keeps to its pattern under load instead of drifting.
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
@@ -28,12 +29,34 @@ enum class ControllerKind { Thesis, Gait };
 /// What a balance gain multiplies (radians, rad/s, units/s), read from the balance body;
 /// ComOffset: how far (units along +Z) the COM is ahead of the feet on the ground;
 /// DistanceError: how far the COM is ahead of where the wanted speed would have taken it;
-/// HeightError: how far the body is above its start height (negative when it sinks).
-enum class BalanceSignal { Pitch, PitchRate, SpeedError, Roll, RollRate, ComOffset, DistanceError, HeightError };
+/// HeightError: how far the body is above its start height (negative when it sinks);
+/// Heading: how far (radians) the body's forward axis has turned toward +X;
+/// LateralError: how far (units along +X) the COM has drifted to the side of its start.
+enum class BalanceSignal {
+  Pitch,
+  PitchRate,
+  SpeedError,
+  Roll,
+  RollRate,
+  ComOffset,
+  DistanceError,
+  HeightError,
+  Heading,
+  LateralError
+};
+inline constexpr std::size_t kBalanceSignalCount = 10;
+
+/// Whether a signal is about the side (+X) rather than the front: a mirrored joint feeds it
+/// back with its left's gain negated, so the left and right legs answer it in opposite ways
+/// (a lean is caught, a turn or drift steered back).
+inline bool isSidewaysSignal(BalanceSignal signal) {
+  return signal == BalanceSignal::Roll || signal == BalanceSignal::RollRate || signal == BalanceSignal::Heading ||
+         signal == BalanceSignal::LateralError;
+}
 
 /// Whether a signal is the stance leg's work under `by_leg`: how the body leans (pitch, roll
 /// and their rates) and how high it is carried, rather than where the COM goes (speed and
-/// distance error, COM offset: the swing leg's).
+/// distance error, COM offset, heading and lateral error: the swing leg's).
 inline bool isStanceSignal(BalanceSignal signal) {
   return signal == BalanceSignal::Pitch || signal == BalanceSignal::PitchRate || signal == BalanceSignal::Roll ||
          signal == BalanceSignal::RollRate || signal == BalanceSignal::HeightError;

@@ -1,6 +1,7 @@
 #include "core/model/enum_names.hpp"
 
 #include <array>
+#include <string>
 #include <utility>
 
 namespace gac {
@@ -22,14 +23,16 @@ constexpr NameTable<PenaltyMode, 2> kPenaltyModes{{{PenaltyMode::Abort, "abort"}
 constexpr NameTable<UncontrolledJointMode, 2> kUncontrolledModes{
     {{UncontrolledJointMode::Hold, "hold"}, {UncontrolledJointMode::Passive, "passive"}}};
 constexpr NameTable<ControllerKind, 2> kControllerKinds{{{ControllerKind::Thesis, "thesis"}, {ControllerKind::Gait, "gait"}}};
-constexpr NameTable<BalanceSignal, 8> kBalanceSignals{{{BalanceSignal::Pitch, "pitch"},
+constexpr NameTable<BalanceSignal, kBalanceSignalCount> kBalanceSignals{{{BalanceSignal::Pitch, "pitch"},
                                                        {BalanceSignal::PitchRate, "pitch_rate"},
                                                        {BalanceSignal::SpeedError, "speed_error"},
                                                        {BalanceSignal::Roll, "roll"},
                                                        {BalanceSignal::RollRate, "roll_rate"},
                                                        {BalanceSignal::ComOffset, "com_offset"},
                                                        {BalanceSignal::DistanceError, "distance_error"},
-                                                       {BalanceSignal::HeightError, "height_error"}}};
+                                                       {BalanceSignal::HeightError, "height_error"},
+                                                       {BalanceSignal::Heading, "heading"},
+                                                       {BalanceSignal::LateralError, "lateral_error"}}};
 
 template <typename Enum, std::size_t N>
 std::string_view nameOf(const NameTable<Enum, N>& table, Enum value) {
@@ -43,6 +46,18 @@ std::optional<Enum> valueOf(const NameTable<Enum, N>& table, std::string_view na
   for (const auto& [entry, entry_name] : table)
     if (entry_name == name) return entry;
   return std::nullopt;
+}
+
+/// The table's names in its order, ", " between them, for messages listing what is allowed.
+/// Each table's list is joined once and kept (the tables are constants).
+template <const auto& table>
+std::string_view namesOf() {
+  static const std::string joined = [] {
+    std::string names;
+    for (const auto& [entry, name] : table) names += (names.empty() ? "" : ", ") + std::string(name);
+    return names;
+  }();
+  return joined;
 }
 
 }  // namespace
@@ -71,17 +86,15 @@ std::optional<UncontrolledJointMode> parseUncontrolledJointMode(std::string_view
 std::optional<ControllerKind> parseControllerKind(std::string_view name) { return valueOf(kControllerKinds, name); }
 std::optional<BalanceSignal> parseBalanceSignal(std::string_view name) { return valueOf(kBalanceSignals, name); }
 
-std::string_view bodyShapeNames() { return "box, sphere"; }
-std::string_view selectionMethodNames() { return "roulette, category"; }
-std::string_view crossoverMethodNames() { return "linear, blend, fitness-proportioned"; }
-std::string_view mutationModeNames() { return "static, dynamic"; }
-std::string_view optimiserKindNames() { return "ga, cmaes"; }
-std::string_view penaltyModeNames() { return "abort, additive"; }
-std::string_view uncontrolledJointModeNames() { return "hold, passive"; }
+std::string_view bodyShapeNames() { return namesOf<kBodyShapes>(); }
+std::string_view selectionMethodNames() { return namesOf<kSelections>(); }
+std::string_view crossoverMethodNames() { return namesOf<kCrossovers>(); }
+std::string_view mutationModeNames() { return namesOf<kMutationModes>(); }
+std::string_view optimiserKindNames() { return namesOf<kOptimisers>(); }
+std::string_view penaltyModeNames() { return namesOf<kPenaltyModes>(); }
+std::string_view uncontrolledJointModeNames() { return namesOf<kUncontrolledModes>(); }
 
-std::string_view controllerKindNames() { return "thesis, gait"; }
-std::string_view balanceSignalNames() {
-  return "pitch, pitch_rate, speed_error, roll, roll_rate, com_offset, distance_error, height_error";
-}
+std::string_view controllerKindNames() { return namesOf<kControllerKinds>(); }
+std::string_view balanceSignalNames() { return namesOf<kBalanceSignals>(); }
 
 }  // namespace gac

@@ -15,8 +15,6 @@ double mapGene(std::span<const double> genome, std::size_t index, const GeneRang
   return range.min + gene * (range.max - range.min);
 }
 
-bool isRollSignal(BalanceSignal signal) { return signal == BalanceSignal::Roll || signal == BalanceSignal::RollRate; }
-
 }  // namespace
 
 JointPatterns decodeGenome(const Model& model, std::span<const double> genome) {
@@ -43,7 +41,7 @@ JointPatterns decodeGenome(const Model& model, std::span<const double> genome) {
   for (std::size_t joint = 0; joint < joints && layout.signals > 0; ++joint)
     for (std::size_t k = 0; k < layout.signals; ++k) {
       const double gain = mapGene(genome, layout.gain(joint, k), {-model.max_balance_gain, model.max_balance_gain});
-      patterns.gains[joint * layout.signals + k] = layout.mirrored[joint] && isRollSignal(signals[k]) ? -gain : gain;
+      patterns.gains[joint * layout.signals + k] = layout.mirrored[joint] && isSidewaysSignal(signals[k]) ? -gain : gain;
     }
   return patterns;
 }
@@ -75,10 +73,18 @@ BalanceSignals balanceSignals(const Model& model, const SimFrame& frame, int bod
   const double com_offset = feet_down > 0 ? frame.com.z - feet_z / feet_down : 0.0;
   const double distance_error = frame.com.z - (model.initial_com.z + forward_speed * frame.time);
   const double height_error = frame.positions[body].y - model.bodies[static_cast<std::size_t>(body)].position.y;
+  const Vec3 forward = rotate(frame.orientations[body], {0.0, 0.0, 1.0});
   // Turning about +X tips the up axis toward +Z; turning about -Z tips it toward +X.
-  return {std::atan2(up.z, up.y), omega.x,     frame.com_velocity.z - forward_speed,
-          std::atan2(up.x, up.y), -omega.z,    com_offset,
-          distance_error,         height_error};
+  return {std::atan2(up.z, up.y),
+          omega.x,
+          frame.com_velocity.z - forward_speed,
+          std::atan2(up.x, up.y),
+          -omega.z,
+          com_offset,
+          distance_error,
+          height_error,
+          std::atan2(forward.x, forward.z),
+          frame.com.x - model.initial_com.x};
 }
 
 double balanceSignalWeight(const Model& model, std::size_t joint, BalanceSignal signal, const SimFrame& frame) {

@@ -55,7 +55,7 @@ double sinusoidDisplacement(const Sinusoid& sinusoid, double t);
 /// The gait controller's pattern at time t, before feedback: ramp(t) (offset + a sin(w t + p)).
 double gaitPatternAngle(const Sinusoid& sinusoid, double t, double ramp_seconds);
 
-using BalanceSignals = std::array<double, 8>;
+using BalanceSignals = std::array<double, kBalanceSignalCount>;
 
 /// The balance signals (BalanceSignal order) of `body` in `frame`: pitch (rad, forward lean
 /// toward +Z positive), its rate, the COM's speed along +Z minus `forward_speed`, roll (rad,

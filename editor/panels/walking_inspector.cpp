@@ -117,15 +117,14 @@ void drawBalance(EditorState& state) {
       "its rate, the forward speed minus the wanted speed, its sideways lean (roll) and its rate, how far "
       "the centre of mass is ahead of the feet on the ground, and how far it is ahead of where the wanted "
       "speed would have taken it (distance error), and how far the body is above its start height "
-      "(height error). This is what keeps a walker from falling "
+      "(height error), how far it has turned toward the side (heading) and drifted sideways (lateral "
+      "error); left and right legs answer the sideways ones in opposite ways. This is what keeps a walker from falling "
       "once it moves.");
   if (balance.body.empty()) return;
   bool changed = gui::editBodyReference("Balance body", balance.body, state.project.structure, false);
-  const BalanceSignal all[] = {BalanceSignal::Pitch,         BalanceSignal::PitchRate,  BalanceSignal::SpeedError,
-                               BalanceSignal::Roll,          BalanceSignal::RollRate,   BalanceSignal::ComOffset,
-                               BalanceSignal::DistanceError, BalanceSignal::HeightError};
   ImGui::TextUnformatted("Feed back:");
-  for (BalanceSignal signal : all) {
+  for (std::size_t index = 0; index < kBalanceSignalCount; ++index) {
+    const auto signal = static_cast<BalanceSignal>(index);
     std::string label(toString(signal));
     std::replace(label.begin(), label.end(), '_', ' ');
     sameLineIfFits(label.c_str());

@@ -159,6 +159,37 @@ TEST(GaitController, HeightErrorIsHowFarTheBodyIsAboveItsStartHeight) {
   EXPECT_NEAR(balanceSignals(model, frame, 1, 2.0)[index], 0.1, 1e-12);  // the body asked for
 }
 
+TEST(GaitController, HeadingAndLateralErrorSayHowFarTheBodyTurnedAndDriftedToTheSide) {
+  const Model model = test::compiled(gaitWalker(true));
+  SimFrame frame;
+  frame.resize(model);
+  frame.orientations.assign(model.bodies.size(), Quat{});
+  frame.orientations[0] = quatFromAxisAngle({0, 1, 0}, 0.4);  // turned about +Y: +Z toward +X
+  frame.com = model.initial_com + Vec3{-0.3, 0.0, 5.0};
+  const auto signals = balanceSignals(model, frame, 0, 1.0);
+  EXPECT_NEAR(signals[static_cast<std::size_t>(BalanceSignal::Heading)], 0.4, 1e-12);
+  EXPECT_NEAR(signals[static_cast<std::size_t>(BalanceSignal::LateralError)], -0.3, 1e-12);
+  EXPECT_NEAR(signals[static_cast<std::size_t>(BalanceSignal::Roll)], 0.0, 1e-12);  // a turn is no lean
+  // Pitched forward as well, the heading still reads the turn alone.
+  frame.orientations[0] = quatFromAxisAngle({0, 1, 0}, 0.4) * quatFromAxisAngle({1, 0, 0}, 0.3);
+  EXPECT_NEAR(balanceSignals(model, frame, 0, 1.0)[static_cast<std::size_t>(BalanceSignal::Heading)], 0.4, 1e-12);
+}
+
+TEST(GaitController, MirroredJointsAnswerTheSidewaysSignalsTheOtherWay) {
+  Project project = gaitWalker(true);
+  project.task.controller.balance.signals = {BalanceSignal::DistanceError, BalanceSignal::Heading,
+                                             BalanceSignal::LateralError};
+  const Model model = test::compiled(project);
+  std::vector<double> genome(model.genomeLength(), 0.8);
+  const JointPatterns patterns = decodeGenome(model, genome);
+  ASSERT_EQ(patterns.gains.size(), 4u * 3);
+  // Joint 2 is the right hip, joint 0 the left.
+  EXPECT_DOUBLE_EQ(patterns.gains[2 * 3 + 0], patterns.gains[0 * 3 + 0]);
+  EXPECT_DOUBLE_EQ(patterns.gains[2 * 3 + 1], -patterns.gains[0 * 3 + 1]);
+  EXPECT_DOUBLE_EQ(patterns.gains[2 * 3 + 2], -patterns.gains[0 * 3 + 2]);
+  EXPECT_GT(patterns.gains[0 * 3 + 1], 0.0);
+}
+
 TEST(GaitController, EveryLegJointKnowsTheOneFootBelowIt) {
   Project project = gaitWalker(true);
   const Model model = test::compiled(project);
