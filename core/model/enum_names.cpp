@@ -23,16 +23,17 @@ constexpr NameTable<PenaltyMode, 2> kPenaltyModes{{{PenaltyMode::Abort, "abort"}
 constexpr NameTable<UncontrolledJointMode, 2> kUncontrolledModes{
     {{UncontrolledJointMode::Hold, "hold"}, {UncontrolledJointMode::Passive, "passive"}}};
 constexpr NameTable<ControllerKind, 2> kControllerKinds{{{ControllerKind::Thesis, "thesis"}, {ControllerKind::Gait, "gait"}}};
-constexpr NameTable<BalanceSignal, kBalanceSignalCount> kBalanceSignals{{{BalanceSignal::Pitch, "pitch"},
-                                                       {BalanceSignal::PitchRate, "pitch_rate"},
-                                                       {BalanceSignal::SpeedError, "speed_error"},
-                                                       {BalanceSignal::Roll, "roll"},
-                                                       {BalanceSignal::RollRate, "roll_rate"},
-                                                       {BalanceSignal::ComOffset, "com_offset"},
-                                                       {BalanceSignal::DistanceError, "distance_error"},
-                                                       {BalanceSignal::HeightError, "height_error"},
-                                                       {BalanceSignal::Heading, "heading"},
-                                                       {BalanceSignal::LateralError, "lateral_error"}}};
+constexpr NameTable<BalanceSignal, kBalanceSignalCount> kBalanceSignals{
+    {{BalanceSignal::Pitch, "pitch"},
+     {BalanceSignal::PitchRate, "pitch_rate"},
+     {BalanceSignal::SpeedError, "speed_error"},
+     {BalanceSignal::Roll, "roll"},
+     {BalanceSignal::RollRate, "roll_rate"},
+     {BalanceSignal::ComOffset, "com_offset"},
+     {BalanceSignal::DistanceError, "distance_error"},
+     {BalanceSignal::HeightError, "height_error"},
+     {BalanceSignal::Heading, "heading"},
+     {BalanceSignal::LateralError, "lateral_error"}}};
 
 template <typename Enum, std::size_t N>
 std::string_view nameOf(const NameTable<Enum, N>& table, Enum value) {

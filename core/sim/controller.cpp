@@ -41,7 +41,8 @@ JointPatterns decodeGenome(const Model& model, std::span<const double> genome) {
   for (std::size_t joint = 0; joint < joints && layout.signals > 0; ++joint)
     for (std::size_t k = 0; k < layout.signals; ++k) {
       const double gain = mapGene(genome, layout.gain(joint, k), {-model.max_balance_gain, model.max_balance_gain});
-      patterns.gains[joint * layout.signals + k] = layout.mirrored[joint] && isSidewaysSignal(signals[k]) ? -gain : gain;
+      patterns.gains[joint * layout.signals + k] =
+          layout.mirrored[joint] && isSidewaysSignal(signals[k]) ? -gain : gain;
     }
   return patterns;
 }
