@@ -91,42 +91,17 @@ bool criterion(bool holds, const std::string& text) {
   return holds;
 }
 
-}  // namespace
+/// A physics setting to compare: its scene and the problem built with it.
+struct Setting {
+  const Scene& scene;
+  const fitness::AnimationProblem& problem;
+};
 
-int runFidelity(const FidelityOptions& options) {
-  if (options.genomes < 2 || options.threads < 1 || options.threads > 256 ||
-      (options.physics_step && !(*options.physics_step > 0.0)) ||
-      (options.solver_iterations && *options.solver_iterations < 1)) {
-    std::cerr << "--fidelity needs --genomes >= 2, --threads in [1, 256], a positive --physics-step and "
-                 "--solver-iterations >= 1\n";
-    return 2;
-  }
-  const auto project = loadProjectFile(options.path);
-  if (!project) return 1;
-  Project candidate = *project;
-  if (options.physics_step) candidate.scene.physics_step = *options.physics_step;
-  if (options.solver_iterations) candidate.scene.solver_iterations = *options.solver_iterations;
-  Project reference = *project;
-  reference.scene.physics_step = kReferencePhysicsStep;
-  reference.scene.solver_iterations = kReferenceSolverIterations;
-  const auto candidate_problem = makeProblem(candidate);
-  const auto reference_problem = makeProblem(reference);
-  if (!candidate_problem || !reference_problem) return 1;
-
-  std::vector<std::vector<double>> best;
-  for (const std::string& file : options.best_genomes) {
-    auto genome = io::readGenomeInput(file);
-    if (!genome) return reportFailure(genome.diagnostics());
-    if (genome.value().size() != (*candidate_problem)->dimension()) {
-      std::cerr << file << ": the genome has " << genome.value().size() << " genes, the project needs "
-                << (*candidate_problem)->dimension() << "\n";
-      return 1;
-    }
-    best.push_back(std::move(genome).value());
-  }
-
-  const SettingRun ours = runRandomGenomes(**candidate_problem, options.genomes, options.threads);
-  const SettingRun theirs = runRandomGenomes(**reference_problem, options.genomes, options.threads);
+/// The random genomes' criteria: the candidate ranks them as the reference does, keeps
+/// joints together and within limits, and blows up no more often.
+bool randomGenomesAgree(const FidelityOptions& options, const Setting& candidate, const Setting& reference) {
+  const SettingRun ours = runRandomGenomes(candidate.problem, options.genomes, options.threads);
+  const SettingRun theirs = runRandomGenomes(reference.problem, options.genomes, options.threads);
   std::printf("%s: %d random genomes (seeds 1-%d)\n", options.path.c_str(), options.genomes, options.genomes);
   printSetting("candidate", candidate.scene, ours);
   printSetting("reference", reference.scene, theirs);
@@ -154,7 +129,49 @@ int runFidelity(const FidelityOptions& options) {
   pass &= criterion(worst_separation <= kMaxJointSeparation, line);
   std::snprintf(line, sizeof line, "%d blow-up(s) the reference does not have (none allowed)", extra_blow_ups);
   pass &= criterion(extra_blow_ups == 0, line);
+  return pass;
+}
 
+}  // namespace
+
+int runFidelity(const FidelityOptions& options) {
+  // --genomes 0 leaves out the random genomes: only the evolved ones given with --best.
+  const bool genomes_valid = options.genomes >= 2 || (options.genomes == 0 && !options.best_genomes.empty());
+  if (!genomes_valid || options.threads < 1 || options.threads > 256 ||
+      (options.physics_step && !(*options.physics_step > 0.0)) ||
+      (options.solver_iterations && *options.solver_iterations < 1)) {
+    std::cerr << "--fidelity needs --genomes >= 2 (or 0 with --best), --threads in [1, 256], a positive "
+                 "--physics-step and --solver-iterations >= 1\n";
+    return 2;
+  }
+  const auto project = loadProjectFile(options.path);
+  if (!project) return 1;
+  Project candidate = *project;
+  if (options.physics_step) candidate.scene.physics_step = *options.physics_step;
+  if (options.solver_iterations) candidate.scene.solver_iterations = *options.solver_iterations;
+  Project reference = *project;
+  reference.scene.physics_step = kReferencePhysicsStep;
+  reference.scene.solver_iterations = kReferenceSolverIterations;
+  const auto candidate_problem = makeProblem(candidate);
+  const auto reference_problem = makeProblem(reference);
+  if (!candidate_problem || !reference_problem) return 1;
+
+  std::vector<std::vector<double>> best;
+  for (const std::string& file : options.best_genomes) {
+    auto genome = io::readGenomeInput(file);
+    if (!genome) return reportFailure(genome.diagnostics());
+    if (genome.value().size() != (*candidate_problem)->dimension()) {
+      std::cerr << file << ": the genome has " << genome.value().size() << " genes, the project needs "
+                << (*candidate_problem)->dimension() << "\n";
+      return 1;
+    }
+    best.push_back(std::move(genome).value());
+  }
+
+  bool pass = options.genomes == 0 || randomGenomesAgree(options, {candidate.scene, **candidate_problem},
+                                                         {reference.scene, **reference_problem});
+
+  char line[256];
   const auto candidate_state = (*candidate_problem)->makeState();
   const auto reference_state = (*reference_problem)->makeState();
   for (std::size_t k = 0; k < best.size(); ++k) {

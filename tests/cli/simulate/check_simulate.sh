@@ -128,6 +128,18 @@ case $case_name in
     grep -q "^fidelity NOT kept" <<<"$out" || fail "coarse setting: $out"
     "$gac" bench-sim "$where/5dof" --fidelity --genomes 1 >/dev/null 2>&1; code=$?
     [[ $code == 2 ]] || fail "--genomes 1 exit $code"
+    # --genomes 0 --best: only the evolved genomes, each within 2x of its error at the reference.
+    printf '[0.7, 0.7, 0.7]' >"$work/genome.json"
+    out=$("$gac" bench-sim "$where/1dof" --fidelity --genomes 0 --best "$work/genome.json")
+    code=$?
+    [[ $code == 1 ]] || fail "--best far from the reference exit $code: $out"
+    grep -q "FAIL $work/genome.json: final error 38.69 % here, 103.49 % at the reference" <<<"$out" || fail "--best: $out"
+    grep -q "Spearman" <<<"$out" && fail "--genomes 0 compared random genomes: $out"
+    out=$("$gac" bench-sim "$where/1dof" --fidelity --genomes 0 --best "$work/genome.json" --physics-step 0.00104166666667 \
+      --solver-iterations 50) || fail "--best at the reference's own setting exit $?: $out"
+    grep -q "^  ok   $work/genome.json" <<<"$out" || fail "--best at the reference's setting: $out"
+    "$gac" bench-sim "$where/1dof" --fidelity --genomes 0 >/dev/null 2>&1; code=$?
+    [[ $code == 2 ]] || fail "--genomes 0 without --best exit $code"
     out=$("$gac" bench-sim "$where/5dof" --evaluations 2 --valuation --solver-iterations 5 --json) || fail "valued exit $?"
     grep -q '"evaluations": 2' <<<"$out" || fail "valued: $out"
     ;;
