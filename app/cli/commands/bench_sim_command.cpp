@@ -130,7 +130,8 @@ void registerBenchSimCommand(CLI::App& app, CommandContext& context) {
   command->add_flag("--fidelity", *compare,
                     "compare the setting with the reference (1/960 s, 50 iterations) on random genomes; exit 1 "
                     "unless it ranks them alike and keeps joints and limits");
-  command->add_option("--genomes", fidelity->genomes, "--fidelity: random genomes to compare (default 200; 0 with --best: only the evolved genomes)");
+  command->add_option("--genomes", fidelity->genomes,
+                      "--fidelity: random genomes to compare (default 200; 0 with --best: only the evolved genomes)");
   command->add_option("--best", fidelity->best_genomes,
                       "--fidelity: evolved genome files whose final error must stay within 2x at the reference");
   command->callback([options, fidelity, compare, &context] {

@@ -119,7 +119,8 @@ bool randomGenomesAgree(const FidelityOptions& options, const Setting& candidate
   const double rho = spearmanCorrelation(fitness_ours, fitness_theirs);
   char line[256];
   bool pass = true;
-  std::snprintf(line, sizeof line, "Spearman rank correlation of fitness %.4f (at least %.2f)", rho, kMinRankCorrelation);
+  std::snprintf(line, sizeof line, "Spearman rank correlation of fitness %.4f (at least %.2f)", rho,
+                kMinRankCorrelation);
   pass &= criterion(rho >= kMinRankCorrelation, line);
   std::snprintf(line, sizeof line, "worst joint-limit violation %.3f deg (at most %.0f)", worst_violation,
                 kMaxLimitViolationDeg);
