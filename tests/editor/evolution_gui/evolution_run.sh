@@ -1,8 +1,9 @@
 # Builds a two-body character with a hinge, drags its final pose, sets a tiny population in
 # the Settings tab, starts the evolution, waits for generation 2, pauses and waits until the
 # pause took effect (the generation in progress finishes first, which takes longer than any
-# fixed number of frames on a slow build): the dump follows the runner, the plots have points,
-# the viewport plays the animation.
+# fixed number of frames on a slow build) and until the viewport plays (a new best is
+# simulated for the viewport before it plays): the dump follows the runner, the plots have
+# points, the viewport plays the animation.
 source "$(dirname "$0")/evolution_lib.sh"
 { two_body_hinge_lines; cat <<SCRIPT
 click Final pose
@@ -27,6 +28,7 @@ click_at 1050 78
 wait_until generation 2 timeout 60
 click Pause
 wait_until paused timeout 60
+wait_until playing timeout 60
 screenshot $WORK/first.png
 frames 45
 screenshot $WORK/later.png
