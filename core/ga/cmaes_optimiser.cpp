@@ -12,13 +12,12 @@ namespace gac::ga {
 CmaesOptimiser::CmaesOptimiser(const Problem& problem, const GaSettings& settings, int thread_count)
     : problem_(problem),
       settings_(settings),
-      seed_(settings.seed),
+      run_(settings.seed),
       pool_(problem, thread_count),
       search_(problem.dimension(), settings.cmaes, settings.seed) {
   const Diagnostics problems = validateGaSettings(settings);
   if (problems.hasErrors()) throw std::invalid_argument(problems.toString());
   if (problem.dimension() == 0) throw std::invalid_argument("CMA-ES needs at least one gene");
-  started_ = std::chrono::steady_clock::now();
 }
 
 std::size_t CmaesOptimiser::firstPopulation() const {
@@ -27,9 +26,7 @@ std::size_t CmaesOptimiser::firstPopulation() const {
 }
 
 void CmaesOptimiser::initialise() {
-  started_ = std::chrono::steady_clock::now();
-  seconds_before_ = 0;
-  evaluations_ = 0;
+  run_.restart();
   search_.state() = CmaesState{};
   search_.beginRestart(0, firstPopulation());
   runGeneration(1);
@@ -47,15 +44,11 @@ Diagnostics CmaesOptimiser::loadGeneration(const GenerationSnapshot& snapshot) {
   search_ = std::move(restored);
   population_ = snapshot.population;
   sortBestFirst(population_);
-  seed_ = snapshot.seed;
-  evaluations_ = snapshot.evaluations;
-  seconds_before_ = snapshot.seconds;
-  started_ = std::chrono::steady_clock::now();
-  locked_genes_ = lockedGeneMap(snapshot.locked_genes);
+  run_.resume(snapshot);
   injected_.clear();
   stats_ = GenerationStats{};
   fillStats(search_.state().restart, search_.state().sigma);
-  stats_.seconds = seconds_before_;
+  stats_.seconds = run_.seconds_before;
   return diagnostics;
 }
 
@@ -77,7 +70,7 @@ void CmaesOptimiser::runGeneration(int generation) {
   for (std::size_t k = 0; k < samples.size(); ++k) {
     std::vector<double>& genome = next.individuals[k].genome;
     genome = samples[k].point;
-    for (const auto& [index, value] : locked_genes_)
+    for (const auto& [index, value] : run_.locked_genes)
       if (index < genome.size()) genome[index] = value;
     genomes.push_back(&genome);
   }
@@ -87,7 +80,7 @@ void CmaesOptimiser::runGeneration(int generation) {
     fitness[k] = results[k].fitness;
     next.individuals[k].result = std::move(results[k]);
   }
-  evaluations_ += samples.size();
+  run_.evaluations += samples.size();
   search_.tell(samples, fitness);
 
   population_ = std::move(next);
@@ -102,7 +95,7 @@ void CmaesOptimiser::runGeneration(int generation) {
   const double sigma = state.sigma;
   restartIfStalled();
   fillStats(restart, sigma);
-  stats_.seconds = elapsedSeconds();
+  stats_.seconds = run_.elapsedSeconds();
   for (GenerationObserver* observer : observers_) observer->onGeneration(stats_, population_);
 }
 
@@ -130,7 +123,7 @@ void CmaesOptimiser::fillStats(int restart, double sigma) {
   stats_.worst = population_.individuals.back().result.fitness;
   stats_.mutation_probability = 0.0;
   stats_.diversity = diversity(population_);
-  stats_.evaluations = evaluations_;
+  stats_.evaluations = run_.evaluations;
   stats_.sigma = sigma;
   stats_.restart = restart;
 }
@@ -159,22 +152,20 @@ Diagnostics CmaesOptimiser::injectGenome(std::span<const double> genome) {
     return diagnostics;
   }
   std::vector<double> clamped(genome.begin(), genome.end());
-  for (double& gene : clamped) gene = std::isnan(gene) ? 0.0 : std::clamp(gene, 0.0, 1.0);
+  for (double& gene : clamped) gene = clampedGene(gene);
   injected_.push_back(std::move(clamped));
   return diagnostics;
 }
 
-void CmaesOptimiser::lockGene(std::size_t index, double value) {
-  locked_genes_[index] = std::isnan(value) ? 0.0 : std::clamp(value, 0.0, 1.0);
-}
+void CmaesOptimiser::lockGene(std::size_t index, double value) { run_.lockGene(index, value); }
 
-std::vector<LockedGene> CmaesOptimiser::lockedGenes() const { return lockedGeneList(locked_genes_); }
+std::vector<LockedGene> CmaesOptimiser::lockedGenes() const { return lockedGeneList(run_.locked_genes); }
 
 Diagnostics CmaesOptimiser::updateSettings(const GaSettings& settings) {
   Diagnostics diagnostics = validateGaSettings(settings);
   if (diagnostics.hasErrors()) return diagnostics;
   settings_ = settings;
-  settings_.seed = seed_;
+  settings_.seed = run_.seed;
   settings_.optimiser = OptimiserKind::Cmaes;
   search_.setSettings(settings_.cmaes);
   // A search that had run its course goes on if restarts are allowed again.
@@ -186,14 +177,10 @@ Diagnostics CmaesOptimiser::updateSettings(const GaSettings& settings) {
 }
 
 GenerationSnapshot CmaesOptimiser::snapshot() const {
-  GenerationSnapshot snapshot = makeSnapshot(problem_, settings_, seed_, population_, evaluations_, stats_.seconds, locked_genes_);
+  GenerationSnapshot snapshot =
+      makeSnapshot(problem_, settings_, run_.seed, population_, run_.evaluations, stats_.seconds, run_.locked_genes);
   snapshot.cmaes = search_.state();
   return snapshot;
-}
-
-double CmaesOptimiser::elapsedSeconds() const {
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
-  return seconds_before_ + elapsed.count();
 }
 
 }  // namespace gac::ga

@@ -7,14 +7,13 @@
 // what GenerationStats::best reports and the good-solution stop compares.
 
 #include <atomic>
-#include <chrono>
 #include <cstdint>
-#include <map>
 #include <span>
 #include <vector>
 
 #include "core/ga/cmaes.hpp"
 #include "core/ga/optimiser.hpp"
+#include "core/ga/run_progress.hpp"
 #include "core/ga/worker_pool.hpp"
 
 namespace gac::ga {
@@ -41,13 +40,13 @@ class CmaesOptimiser : public Optimiser {
   /// Locked genes are fixed in every evaluated genome; the search itself keeps sampling them
   /// freely (a neutral coordinate), so unlocking resumes from a live distribution.
   void lockGene(std::size_t index, double value) override;
-  void unlockGene(std::size_t index) override { locked_genes_.erase(index); }
+  void unlockGene(std::size_t index) override { run_.locked_genes.erase(index); }
   std::vector<LockedGene> lockedGenes() const override;
 
   /// New settings; population and sigma0 take effect at the next restart.
   Diagnostics updateSettings(const GaSettings& settings) override;
   const GaSettings& settings() const override { return settings_; }
-  std::uint64_t seed() const { return seed_; }
+  std::uint64_t seed() const { return run_.seed; }
 
   GenerationSnapshot snapshot() const override;
   /// The search's state (the distribution and the restart bookkeeping).
@@ -58,21 +57,16 @@ class CmaesOptimiser : public Optimiser {
   void runGeneration(int generation);
   void restartIfStalled();
   void fillStats(int restart, double sigma);
-  double elapsedSeconds() const;
 
   const Problem& problem_;
   GaSettings settings_;
-  std::uint64_t seed_;
+  RunProgress run_;
   WorkerPool pool_;
   Cmaes search_;
   std::vector<GenerationObserver*> observers_;
   Population population_;
   GenerationStats stats_;
-  std::map<std::size_t, double> locked_genes_;
   std::vector<std::vector<double>> injected_;  // for the next generation's sample
-  std::uint64_t evaluations_ = 0;
-  double seconds_before_ = 0;
-  std::chrono::steady_clock::time_point started_;
   std::atomic<bool> stop_requested_ = false;
 };
 

@@ -23,20 +23,16 @@ std::size_t countOf(double rate, std::size_t count, std::size_t limit) {
 
 }  // namespace
 
-GeneticAlgorithm::GeneticAlgorithm(const Problem& problem, const GaSettings& settings,
-                                   int thread_count)
-    : problem_(problem), settings_(settings), seed_(settings.seed), pool_(problem, thread_count) {
+GeneticAlgorithm::GeneticAlgorithm(const Problem& problem, const GaSettings& settings, int thread_count)
+    : problem_(problem), settings_(settings), run_(settings.seed), pool_(problem, thread_count) {
   const Diagnostics problems = validateGaSettings(settings);
   if (problems.hasErrors()) throw std::invalid_argument(problems.toString());
-  started_ = std::chrono::steady_clock::now();
 }
 
 void GeneticAlgorithm::addObserver(GenerationObserver& observer) { observers_.push_back(&observer); }
 
 void GeneticAlgorithm::initialise() {
-  started_ = std::chrono::steady_clock::now();
-  seconds_before_ = 0;
-  evaluations_ = 0;
+  run_.restart();
   const auto size = static_cast<std::size_t>(
       std::llround(settings_.number_of_individuals * settings_.first_generation_factor));
   population_ = Population{};
@@ -57,11 +53,7 @@ Diagnostics GeneticAlgorithm::loadGeneration(const GenerationSnapshot& snapshot)
   warnOfOtherSettings(snapshot, settings_, diagnostics);
   population_ = snapshot.population;
   sortBestFirst(population_);
-  seed_ = snapshot.seed;
-  evaluations_ = snapshot.evaluations;
-  seconds_before_ = snapshot.seconds;
-  started_ = std::chrono::steady_clock::now();
-  locked_genes_ = lockedGeneMap(snapshot.locked_genes);
+  run_.resume(snapshot);
   stats_ = GenerationStats{};
   stats_.generation = population_.generation;
   stats_.best = population_.best().result.fitness;
@@ -70,8 +62,8 @@ Diagnostics GeneticAlgorithm::loadGeneration(const GenerationSnapshot& snapshot)
   stats_.mutation_probability =
       mutationProbability(settings_, stats_.best, population_.generation);
   stats_.diversity = diversity(population_);
-  stats_.evaluations = evaluations_;
-  stats_.seconds = seconds_before_;
+  stats_.evaluations = run_.evaluations;
+  stats_.seconds = run_.seconds_before;
   return diagnostics;
 }
 
@@ -137,38 +129,35 @@ Diagnostics GeneticAlgorithm::injectGenome(std::span<const double> genome) {
   }
   std::vector<Individual> injected(1);
   injected[0].genome.assign(genome.begin(), genome.end());
-  for (double& gene : injected[0].genome) gene = std::isnan(gene) ? 0.0 : std::clamp(gene, 0.0, 1.0);
+  for (double& gene : injected[0].genome) gene = clampedGene(gene);
   evaluate(injected, {0});
   population_.individuals.back() = std::move(injected[0]);
   sortBestFirst(population_);
   return diagnostics;
 }
 
-void GeneticAlgorithm::lockGene(std::size_t index, double value) {
-  locked_genes_[index] = std::isnan(value) ? 0.0 : std::clamp(value, 0.0, 1.0);
-}
+void GeneticAlgorithm::lockGene(std::size_t index, double value) { run_.lockGene(index, value); }
 
-void GeneticAlgorithm::unlockGene(std::size_t index) { locked_genes_.erase(index); }
+void GeneticAlgorithm::unlockGene(std::size_t index) { run_.locked_genes.erase(index); }
 
-std::vector<LockedGene> GeneticAlgorithm::lockedGenes() const { return lockedGeneList(locked_genes_); }
+std::vector<LockedGene> GeneticAlgorithm::lockedGenes() const { return lockedGeneList(run_.locked_genes); }
 
 Diagnostics GeneticAlgorithm::updateSettings(const GaSettings& settings) {
   Diagnostics diagnostics = validateGaSettings(settings);
   if (!diagnostics.hasErrors()) {
     settings_ = settings;
-    settings_.seed = seed_;
+    settings_.seed = run_.seed;
     settings_.optimiser = OptimiserKind::Ga;
   }
   return diagnostics;
 }
 
 GenerationSnapshot GeneticAlgorithm::snapshot() const {
-  return makeSnapshot(problem_, settings_, seed_, population_, evaluations_, stats_.seconds, locked_genes_);
+  return makeSnapshot(problem_, settings_, run_.seed, population_, run_.evaluations, stats_.seconds, run_.locked_genes);
 }
 
 std::vector<double> GeneticAlgorithm::randomGenome(int generation, std::size_t individual) const {
-  RandomStream random(seed_, static_cast<std::uint64_t>(generation), individual,
-                      RandomPurpose::RandomGenome);
+  RandomStream random(run_.seed, static_cast<std::uint64_t>(generation), individual, RandomPurpose::RandomGenome);
   std::vector<double> genome(problem_.dimension());
   for (double& gene : genome) gene = random.uniform01();
   applyLocks(genome);
@@ -179,14 +168,12 @@ std::vector<double> GeneticAlgorithm::breedChild(int generation, std::size_t chi
                                                  double mutation_probability,
                                                  const std::vector<std::size_t>& elite) const {
   const auto& parents = population_.individuals;
-  RandomStream selection_random(seed_, static_cast<std::uint64_t>(generation), child,
-                                RandomPurpose::Selection);
+  RandomStream selection_random(run_.seed, static_cast<std::uint64_t>(generation), child, RandomPurpose::Selection);
   const ParentPair pair = settings_.selection == SelectionMethod::Category
                               ? selectByCategory(elite, parents.size(), selection_random)
                               : selectByRoulette(parents.size(), selection_random);
 
-  RandomStream random(seed_, static_cast<std::uint64_t>(generation), child,
-                      RandomPurpose::Breeding);
+  RandomStream random(run_.seed, static_cast<std::uint64_t>(generation), child, RandomPurpose::Breeding);
   std::vector<double> genome = breedGenome(parents[pair.first], parents[pair.second],
                                            settings_.crossover, mutation_probability,
                                            settings_.mutation_range, random);
@@ -196,7 +183,7 @@ std::vector<double> GeneticAlgorithm::breedChild(int generation, std::size_t chi
 
 bool GeneticAlgorithm::applyLocks(std::vector<double>& genome) const {
   bool changed = false;
-  for (const auto& [index, value] : locked_genes_) {
+  for (const auto& [index, value] : run_.locked_genes) {
     if (index >= genome.size() || genome[index] == value) continue;
     genome[index] = value;
     changed = true;
@@ -211,7 +198,7 @@ void GeneticAlgorithm::evaluate(std::vector<Individual>& individuals,
   for (std::size_t index : which) genomes.push_back(&individuals[index].genome);
   std::vector<FitnessResult> results = pool_.evaluate(genomes);
   for (std::size_t k = 0; k < which.size(); ++k) individuals[which[k]].result = std::move(results[k]);
-  evaluations_ += which.size();
+  run_.evaluations += which.size();
 }
 
 void GeneticAlgorithm::finishGeneration() {
@@ -222,14 +209,9 @@ void GeneticAlgorithm::finishGeneration() {
   stats_.worst = population_.individuals.back().result.fitness;
   stats_.mutation_probability = mutationProbability(settings_, stats_.best, population_.generation);
   stats_.diversity = diversity(population_);
-  stats_.evaluations = evaluations_;
-  stats_.seconds = elapsedSeconds();
+  stats_.evaluations = run_.evaluations;
+  stats_.seconds = run_.elapsedSeconds();
   for (GenerationObserver* observer : observers_) observer->onGeneration(stats_, population_);
-}
-
-double GeneticAlgorithm::elapsedSeconds() const {
-  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started_;
-  return seconds_before_ + elapsed.count();
 }
 
 }  // namespace gac::ga

@@ -6,9 +6,7 @@
 // Not thread-safe except requestStop(): one thread drives it; observers are called on it.
 
 #include <atomic>
-#include <chrono>
 #include <cstdint>
-#include <map>
 #include <span>
 #include <vector>
 
@@ -17,6 +15,7 @@
 #include "core/ga/optimiser.hpp"
 #include "core/ga/population.hpp"
 #include "core/ga/problem.hpp"
+#include "core/ga/run_progress.hpp"
 #include "core/ga/worker_pool.hpp"
 #include "core/model/evolution_settings.hpp"
 #include "core/util/diagnostics.hpp"
@@ -74,7 +73,7 @@ class GeneticAlgorithm : public Optimiser {
   Diagnostics updateSettings(const GaSettings& settings) override;
   const GaSettings& settings() const override { return settings_; }
   /// The seed every random draw of this run derives from.
-  std::uint64_t seed() const { return seed_; }
+  std::uint64_t seed() const { return run_.seed; }
 
   /// Everything needed to continue the run later (the generation file's content).
   GenerationSnapshot snapshot() const override;
@@ -86,19 +85,14 @@ class GeneticAlgorithm : public Optimiser {
   bool applyLocks(std::vector<double>& genome) const;
   void evaluate(std::vector<Individual>& individuals, const std::vector<std::size_t>& which);
   void finishGeneration();
-  double elapsedSeconds() const;
 
   const Problem& problem_;
   GaSettings settings_;
-  std::uint64_t seed_;
+  RunProgress run_;
   WorkerPool pool_;
   std::vector<GenerationObserver*> observers_;
   Population population_;
   GenerationStats stats_;
-  std::map<std::size_t, double> locked_genes_;
-  std::uint64_t evaluations_ = 0;
-  double seconds_before_ = 0;  // wall-clock seconds of the run before it was (re)started
-  std::chrono::steady_clock::time_point started_;
   std::atomic<bool> stop_requested_ = false;
 };
 

@@ -1,0 +1,31 @@
+#include "core/ga/run_progress.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace gac::ga {
+
+void RunProgress::restart() {
+  started = std::chrono::steady_clock::now();
+  seconds_before = 0;
+  evaluations = 0;
+}
+
+void RunProgress::resume(const GenerationSnapshot& snapshot) {
+  seed = snapshot.seed;
+  evaluations = snapshot.evaluations;
+  seconds_before = snapshot.seconds;
+  started = std::chrono::steady_clock::now();
+  locked_genes = lockedGeneMap(snapshot.locked_genes);
+}
+
+double RunProgress::elapsedSeconds() const {
+  const std::chrono::duration<double> elapsed = std::chrono::steady_clock::now() - started;
+  return seconds_before + elapsed.count();
+}
+
+void RunProgress::lockGene(std::size_t index, double value) { locked_genes[index] = clampedGene(value); }
+
+double clampedGene(double gene) { return std::isnan(gene) ? 0.0 : std::clamp(gene, 0.0, 1.0); }
+
+}  // namespace gac::ga
