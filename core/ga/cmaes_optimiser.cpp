@@ -46,7 +46,6 @@ Diagnostics CmaesOptimiser::loadGeneration(const GenerationSnapshot& snapshot) {
   sortBestFirst(population_);
   run_.resume(snapshot);
   injected_.clear();
-  stats_ = GenerationStats{};
   fillStats(search_.state().restart, search_.state().sigma);
   stats_.seconds = run_.seconds_before;
   return diagnostics;
@@ -117,13 +116,7 @@ void CmaesOptimiser::restartIfStalled() {
 }
 
 void CmaesOptimiser::fillStats(int restart, double sigma) {
-  stats_.generation = population_.generation;
-  stats_.best = best().result.fitness;
-  stats_.mean = meanFitness(population_);
-  stats_.worst = population_.individuals.back().result.fitness;
-  stats_.mutation_probability = 0.0;
-  stats_.diversity = diversity(population_);
-  stats_.evaluations = run_.evaluations;
+  stats_ = generationStats(population_, best().result.fitness, run_.evaluations);
   stats_.sigma = sigma;
   stats_.restart = restart;
 }

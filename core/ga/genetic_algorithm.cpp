@@ -54,16 +54,7 @@ Diagnostics GeneticAlgorithm::loadGeneration(const GenerationSnapshot& snapshot)
   population_ = snapshot.population;
   sortBestFirst(population_);
   run_.resume(snapshot);
-  stats_ = GenerationStats{};
-  stats_.generation = population_.generation;
-  stats_.best = population_.best().result.fitness;
-  stats_.mean = meanFitness(population_);
-  stats_.worst = population_.individuals.back().result.fitness;
-  stats_.mutation_probability =
-      mutationProbability(settings_, stats_.best, population_.generation);
-  stats_.diversity = diversity(population_);
-  stats_.evaluations = run_.evaluations;
-  stats_.seconds = run_.seconds_before;
+  fillStats(run_.seconds_before);
   return diagnostics;
 }
 
@@ -203,15 +194,14 @@ void GeneticAlgorithm::evaluate(std::vector<Individual>& individuals,
 
 void GeneticAlgorithm::finishGeneration() {
   sortBestFirst(population_);
-  stats_.generation = population_.generation;
-  stats_.best = population_.best().result.fitness;
-  stats_.mean = meanFitness(population_);
-  stats_.worst = population_.individuals.back().result.fitness;
-  stats_.mutation_probability = mutationProbability(settings_, stats_.best, population_.generation);
-  stats_.diversity = diversity(population_);
-  stats_.evaluations = run_.evaluations;
-  stats_.seconds = run_.elapsedSeconds();
+  fillStats(run_.elapsedSeconds());
   for (GenerationObserver* observer : observers_) observer->onGeneration(stats_, population_);
+}
+
+void GeneticAlgorithm::fillStats(double seconds) {
+  stats_ = generationStats(population_, population_.best().result.fitness, run_.evaluations);
+  stats_.mutation_probability = mutationProbability(settings_, stats_.best, population_.generation);
+  stats_.seconds = seconds;
 }
 
 }  // namespace gac::ga

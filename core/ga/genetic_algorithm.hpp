@@ -85,6 +85,8 @@ class GeneticAlgorithm : public Optimiser {
   bool applyLocks(std::vector<double>& genome) const;
   void evaluate(std::vector<Individual>& individuals, const std::vector<std::size_t>& which);
   void finishGeneration();
+  /// The current generation's statistics, at `seconds` of the run.
+  void fillStats(double seconds);
 
   const Problem& problem_;
   GaSettings settings_;

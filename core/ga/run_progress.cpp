@@ -26,6 +26,17 @@ double RunProgress::elapsedSeconds() const {
 
 void RunProgress::lockGene(std::size_t index, double value) { locked_genes[index] = clampedGene(value); }
 
+GenerationStats generationStats(const Population& population, double best, std::uint64_t evaluations) {
+  GenerationStats stats;
+  stats.generation = population.generation;
+  stats.best = best;
+  stats.mean = meanFitness(population);
+  stats.worst = population.individuals.back().result.fitness;
+  stats.diversity = diversity(population);
+  stats.evaluations = evaluations;
+  return stats;
+}
+
 double clampedGene(double gene) { return std::isnan(gene) ? 0.0 : std::clamp(gene, 0.0, 1.0); }
 
 }  // namespace gac::ga

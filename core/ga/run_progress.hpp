@@ -1,12 +1,14 @@
 #pragma once
 // What both optimisers keep of a run besides their population and search: the master seed,
 // the evaluations and wall-clock seconds so far, and the locked genes. A generation file
-// carries it (GenerationSnapshot), so a resumed run counts on where it stopped.
+// carries it (GenerationSnapshot), so a resumed run counts on where it stopped. Also what
+// both do alike with it: a generation's statistics.
 
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
 
+#include "core/ga/generation_observer.hpp"
 #include "core/ga/generation_snapshot.hpp"
 
 namespace gac::ga {
@@ -30,6 +32,11 @@ struct RunProgress {
   /// Holds gene `index` at value, clamped into [0,1] (NaN as 0).
   void lockGene(std::size_t index, double value);
 };
+
+/// The statistics of `population` (sorted best first) in a run of `evaluations` so far, with
+/// `best` as its best fitness (CMA-ES: the run's best); no mutation probability, seconds,
+/// sigma or restart yet.
+GenerationStats generationStats(const Population& population, double best, std::uint64_t evaluations);
 
 /// A gene handed in from outside (an injected genome, a locked value): clamped into [0,1],
 /// NaN as 0.
