@@ -134,16 +134,8 @@ bool CmaesOptimiser::isFinished() const {
 }
 
 Diagnostics CmaesOptimiser::injectGenome(std::span<const double> genome) {
-  Diagnostics diagnostics;
-  if (genome.size() != problem_.dimension()) {
-    diagnostics.error({}, "an injected genome needs " + std::to_string(problem_.dimension()) + " genes, got " +
-                              std::to_string(genome.size()));
-    return diagnostics;
-  }
-  if (population_.empty()) {
-    diagnostics.error({}, "there is no population to inject a genome into yet");
-    return diagnostics;
-  }
+  Diagnostics diagnostics = checkInjectedGenome(genome, problem_.dimension(), population_);
+  if (diagnostics.hasErrors()) return diagnostics;
   std::vector<double> clamped(genome.begin(), genome.end());
   for (double& gene : clamped) gene = clampedGene(gene);
   injected_.push_back(std::move(clamped));

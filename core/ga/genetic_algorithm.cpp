@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-#include <string>
 
 #include "core/ga/breeding.hpp"
 #include "core/ga/mutation_probability.hpp"
@@ -108,16 +107,8 @@ bool GeneticAlgorithm::isFinished() const {
 }
 
 Diagnostics GeneticAlgorithm::injectGenome(std::span<const double> genome) {
-  Diagnostics diagnostics;
-  if (genome.size() != problem_.dimension()) {
-    diagnostics.error({}, "an injected genome needs " + std::to_string(problem_.dimension()) +
-                              " genes, got " + std::to_string(genome.size()));
-    return diagnostics;
-  }
-  if (population_.empty()) {
-    diagnostics.error({}, "there is no population to inject a genome into yet");
-    return diagnostics;
-  }
+  Diagnostics diagnostics = checkInjectedGenome(genome, problem_.dimension(), population_);
+  if (diagnostics.hasErrors()) return diagnostics;
   std::vector<Individual> injected(1);
   injected[0].genome.assign(genome.begin(), genome.end());
   for (double& gene : injected[0].genome) gene = clampedGene(gene);

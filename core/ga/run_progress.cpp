@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 namespace gac::ga {
 
@@ -35,6 +36,15 @@ GenerationStats generationStats(const Population& population, double best, std::
   stats.diversity = diversity(population);
   stats.evaluations = evaluations;
   return stats;
+}
+
+Diagnostics checkInjectedGenome(std::span<const double> genome, std::size_t dimension, const Population& population) {
+  Diagnostics diagnostics;
+  if (genome.size() != dimension)
+    diagnostics.error(
+        {}, "an injected genome needs " + std::to_string(dimension) + " genes, got " + std::to_string(genome.size()));
+  else if (population.empty()) diagnostics.error({}, "there is no population to inject a genome into yet");
+  return diagnostics;
 }
 
 double clampedGene(double gene) { return std::isnan(gene) ? 0.0 : std::clamp(gene, 0.0, 1.0); }

@@ -2,14 +2,16 @@
 // What both optimisers keep of a run besides their population and search: the master seed,
 // the evaluations and wall-clock seconds so far, and the locked genes. A generation file
 // carries it (GenerationSnapshot), so a resumed run counts on where it stopped. Also what
-// both do alike with it: a generation's statistics.
+// both do alike with it: a generation's statistics, the checks of a genome handed in.
 
 #include <chrono>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 
 #include "core/ga/generation_observer.hpp"
 #include "core/ga/generation_snapshot.hpp"
+#include "core/util/diagnostics.hpp"
 
 namespace gac::ga {
 
@@ -37,6 +39,10 @@ struct RunProgress {
 /// `best` as its best fitness (CMA-ES: the run's best); no mutation probability, seconds,
 /// sigma or restart yet.
 GenerationStats generationStats(const Population& population, double best, std::uint64_t evaluations);
+
+/// Errors for a genome injected into `population` of a problem of `dimension` genes: another
+/// length, or no population yet.
+Diagnostics checkInjectedGenome(std::span<const double> genome, std::size_t dimension, const Population& population);
 
 /// A gene handed in from outside (an injected genome, a locked value): clamped into [0,1],
 /// NaN as 0.
