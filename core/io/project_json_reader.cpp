@@ -1,9 +1,11 @@
 // Reads the native project format (`NAME.gac.json`, docs/file-formats.md) into a Project.
 // Every type problem names the JSON pointer and the real line; unknown keys are warnings.
 
+#include <array>
 #include <cmath>
 #include <limits>
 #include <set>
+#include <type_traits>
 
 #include <nlohmann/json.hpp>
 
@@ -119,38 +121,12 @@ class ObjectReader {
       ok = readNumber((*value)[i], path(key) + "/" + std::to_string(i), numbers[i]) && ok;
     if (ok) out = std::move(numbers);
   }
-  void vec3(const std::string& key, Vec3& out) {
-    const Json* value = find(key);
-    if (!value) return;
-    double components[3] = {out.x, out.y, out.z};
-    if (readTriple(*value, path(key), "numbers", [&](const Json& item, int i) {
-          if (!item.is_number()) return false;
-          components[i] = item.get<double>();
-          return true;
-        }))
-      out = Vec3{components[0], components[1], components[2]};
-  }
+  void vec3(const std::string& key, Vec3& out) { triple(key, out, {&Vec3::x, &Vec3::y, &Vec3::z}, "numbers"); }
   void flags(const std::string& key, AxisFlags& out) {
-    const Json* value = find(key);
-    if (!value) return;
-    bool components[3] = {out.x, out.y, out.z};
-    if (readTriple(*value, path(key), "booleans (x, y, z)", [&](const Json& item, int i) {
-          if (!item.is_boolean()) return false;
-          components[i] = item.get<bool>();
-          return true;
-        }))
-      out = AxisFlags{components[0], components[1], components[2]};
+    triple(key, out, {&AxisFlags::x, &AxisFlags::y, &AxisFlags::z}, "booleans (x, y, z)");
   }
   void colour(const std::string& key, Colour& out) {
-    const Json* value = find(key);
-    if (!value) return;
-    float components[3] = {out.r, out.g, out.b};
-    if (readTriple(*value, path(key), "numbers (r, g, b)", [&](const Json& item, int i) {
-          if (!item.is_number()) return false;
-          components[i] = static_cast<float>(item.get<double>());
-          return true;
-        }))
-      out = Colour{components[0], components[1], components[2]};
+    triple(key, out, {&Colour::r, &Colour::g, &Colour::b}, "numbers (r, g, b)");
   }
   template <typename Enum>
   void enumeration(const std::string& key, Enum& out, std::optional<Enum> (*parse)(std::string_view),
@@ -214,12 +190,29 @@ class ObjectReader {
   }
 
  private:
-  template <typename ReadItem>
-  bool readTriple(const Json& value, const std::string& at, const std::string& kind, ReadItem read_item) {
-    bool good = value.is_array() && value.size() == 3;
-    for (int i = 0; good && i < 3; ++i) good = read_item(value[static_cast<std::size_t>(i)], i);
-    if (!good) context_.error(at, "expected an array of 3 " + kind + ", got " + value.dump());
-    return good;
+  /// Reads the array of 3 `kind` at `key` into out's `parts` (numbers or booleans, as the
+  /// parts are); out keeps its value unless all 3 are good.
+  template <typename Triple, typename Part>
+  void triple(const std::string& key, Triple& out, Part Triple::*const (&parts)[3], const std::string& kind) {
+    const Json* value = find(key);
+    if (!value) return;
+    std::array<Part, 3> read{};
+    bool good = value->is_array() && value->size() == 3;
+    for (std::size_t i = 0; good && i < 3; ++i) {
+      const Json& item = (*value)[i];
+      if constexpr (std::is_same_v<Part, bool>) {
+        good = item.is_boolean();
+        if (good) read[i] = item.get<bool>();
+      } else {
+        good = item.is_number();
+        if (good) read[i] = static_cast<Part>(item.get<double>());
+      }
+    }
+    if (!good) {
+      context_.error(path(key), "expected an array of 3 " + kind + ", got " + value->dump());
+      return;
+    }
+    for (std::size_t i = 0; i < 3; ++i) out.*parts[i] = read[i];
   }
 
   JsonContext& context_;

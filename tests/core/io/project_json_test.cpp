@@ -111,6 +111,21 @@ TEST(ProjectJson, TypeErrorsNameThePointerAndLine) {
             "types.gac.json:14: /evolution/ga/number_of_individuals: expected an integer, got the number 10.5\n");
 }
 
+TEST(ProjectJson, ABadTripleNamesItsKindAndKeepsTheValue) {
+  const char* text = R"({
+  "format_version": 1,
+  "structure": {"bodies": [{"name": "A", "colour": [0.5, "red", 0]}]},
+  "task": {"body_position_goals": [{"body": "A", "use": [true, 1, false]}]}
+})";
+  auto parsed = parseProjectJson(text, "triples.gac.json");
+  ASSERT_FALSE(parsed.ok());
+  EXPECT_EQ(messages(parsed.diagnostics()),
+            "triples.gac.json:3: /structure/bodies/0/colour: expected an array of 3 numbers (r, g, b), got "
+            "[0.5,\"red\",0]\n"
+            "triples.gac.json:4: /task/body_position_goals/0/use: expected an array of 3 booleans (x, y, z), got "
+            "[true,1,false]\n");
+}
+
 TEST(ProjectJson, MissingRequiredKeysAreErrors) {
   const char* text = R"({
   "format_version": 1,
