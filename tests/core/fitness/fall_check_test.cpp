@@ -12,6 +12,7 @@ namespace gac::fitness {
 namespace {
 
 using testing::positionGoal;
+using testing::termOf;
 
 // Body 0 "torso" walks +Z at 1 unit/s; it tips over (up axis toward +Z) by `tilt_deg` from
 // `fall_time` on, and body 1 "hand" touches the ground from `touch_time` on. Samples every 0.1 s.
@@ -35,18 +36,7 @@ Task walkTask() {
   return task;
 }
 
-ValuationPlan planFor(const Task& task) {
-  auto plan = ValuationPlan::compile(task, {"torso", "hand"});
-  EXPECT_TRUE(plan.ok()) << plan.diagnostics().toString();
-  return plan.value();
-}
-
-double termOf(const ValuationPlan& plan, const Valuation& valuation, const std::string& name) {
-  for (std::size_t i = 0; i < plan.term_names.size(); ++i)
-    if (plan.term_names[i] == name) return valuation.terms[i];
-  ADD_FAILURE() << "no term " << name;
-  return 0.0;
-}
+ValuationPlan planFor(const Task& task) { return testing::compiledPlan(task, {"torso", "hand"}); }
 
 TEST(FallCheck, ATaskWithoutOneHasNoFallTerm) {
   Task task = walkTask();

@@ -1,14 +1,33 @@
 #pragma once
-// Hand-built trajectories for valuation tests.
+// Hand-built trajectories for valuation tests, and the plan and terms they are valued by.
+
+#include <gtest/gtest.h>
 
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "core/fitness/pose_sample.hpp"
+#include "core/fitness/valuation.hpp"
 
 namespace gac::fitness::testing {
+
+/// The plan of `task` for a structure of `bodies` (a test failure if it does not compile).
+inline ValuationPlan compiledPlan(const Task& task, const std::vector<std::string>& bodies) {
+  auto plan = ValuationPlan::compile(task, bodies);
+  EXPECT_TRUE(plan.ok()) << plan.diagnostics().toString();
+  return plan.value();
+}
+
+/// The value of the term called `name` (a test failure, and NaN, if the plan has none).
+inline double termOf(const ValuationPlan& plan, const Valuation& valuation, const std::string& name) {
+  for (std::size_t i = 0; i < plan.term_names.size(); ++i)
+    if (plan.term_names[i] == name) return valuation.terms[i];
+  ADD_FAILURE() << "no term " << name;
+  return std::numeric_limits<double>::quiet_NaN();
+}
 
 /// Samples every `dt` seconds from 0 to `duration` of bodies whose positions and velocities
 /// are given functions of time; the COM is the mean of the bodies, kinetic energy 1/2 v^2.
