@@ -5,7 +5,7 @@
 #include <fstream>
 #include <map>
 
-#include "core/io/atomic_write.hpp"
+#include "editor/files/config_files.hpp"
 
 namespace gac::editor {
 
@@ -13,10 +13,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string rememberedFile(const EditorState& state) {
-  if (state.user_paths.config_dir.empty()) return {};
-  return (fs::path(state.user_paths.config_dir) / "run-folders.txt").string();
-}
+constexpr const char* kRunFoldersName = "run-folders.txt";
 
 /// Document path -> chosen runs folder, as the file has them.
 std::map<std::string, std::string> rememberedFolders(const std::string& file) {
@@ -61,7 +58,7 @@ std::string runsFolder(const EditorState& state) {
 
 void rememberRunsFolder(EditorState& state) {
   if (state.runs_folder == defaultRunsFolder(state)) state.runs_folder.clear();
-  const std::string file = rememberedFile(state), key = documentKey(state);
+  const std::string file = configFile(state, kRunFoldersName), key = documentKey(state);
   if (file.empty() || key.empty()) return;
   std::map<std::string, std::string> folders = rememberedFolders(file);
   const auto known = folders.find(key);
@@ -71,9 +68,7 @@ void rememberRunsFolder(EditorState& state) {
   else folders[key] = state.runs_folder;
   std::string content;
   for (const auto& [document, chosen] : folders) content += document + "\t" + chosen + "\n";
-  std::error_code error;
-  fs::create_directories(state.user_paths.config_dir, error);
-  if (io::writeFileAtomically(file, content).hasErrors()) state.setStatus("Cannot store the runs folder in " + file);
+  storeConfigFile(state, file, content, "the runs folder");
 }
 
 std::string newRunDirectory(const EditorState& state) {
@@ -101,7 +96,7 @@ void chooseRunsFolder(EditorState& state, const std::string& typed) {
 
 void loadRunsFolder(EditorState& state) {
   state.runs_folder.clear();
-  const std::string file = rememberedFile(state), key = documentKey(state);
+  const std::string file = configFile(state, kRunFoldersName), key = documentKey(state);
   if (file.empty() || key.empty()) return;
   const std::map<std::string, std::string> folders = rememberedFolders(file);
   if (const auto found = folders.find(key); found != folders.end()) state.runs_folder = found->second;

@@ -3,7 +3,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/io/atomic_write.hpp"
+#include "editor/files/config_files.hpp"
 
 namespace gac::editor {
 
@@ -11,10 +11,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string exportFolderFile(const EditorState& state) {
-  if (state.user_paths.config_dir.empty()) return {};
-  return (fs::path(state.user_paths.config_dir) / "export-folder.txt").string();
-}
+constexpr const char* kExportFolderName = "export-folder.txt";
 
 }  // namespace
 
@@ -23,15 +20,12 @@ void rememberExportFolder(EditorState& state, const std::string& exported_file) 
   const fs::path folder = fs::absolute(fs::path(exported_file), error).parent_path();
   if (folder.empty()) return;
   state.export_folder = folder.string();
-  const std::string file = exportFolderFile(state);
-  if (file.empty()) return;
-  fs::create_directories(state.user_paths.config_dir, error);
-  if (io::writeFileAtomically(file, state.export_folder + "\n").hasErrors())
-    state.setStatus("Cannot store the export folder in " + file);
+  const std::string file = configFile(state, kExportFolderName);
+  if (!file.empty()) storeConfigFile(state, file, state.export_folder + "\n", "the export folder");
 }
 
 void loadExportFolder(EditorState& state) {
-  const std::string file = exportFolderFile(state);
+  const std::string file = configFile(state, kExportFolderName);
   if (file.empty()) return;
   std::ifstream in(file);
   std::string line;

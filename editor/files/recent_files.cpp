@@ -4,7 +4,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "core/io/atomic_write.hpp"
+#include "editor/files/config_files.hpp"
 #include "editor/files/document_files.hpp"
 
 namespace gac::editor {
@@ -12,22 +12,15 @@ namespace gac::editor {
 namespace {
 
 constexpr std::size_t kMaxRecentFiles = 10;
+constexpr const char* kRecentFilesName = "recent-files.txt";
 namespace fs = std::filesystem;
 
-std::string recentFilesPath(const EditorState& state) {
-  if (state.user_paths.config_dir.empty()) return {};
-  return (fs::path(state.user_paths.config_dir) / "recent-files.txt").string();
-}
-
 void storeRecentFiles(EditorState& state) {
-  std::string path = recentFilesPath(state);
+  const std::string path = configFile(state, kRecentFilesName);
   if (path.empty()) return;
-  std::error_code ignored;
-  fs::create_directories(state.user_paths.config_dir, ignored);
   std::string content;
   for (const std::string& file : state.recent_files) content += file + "\n";
-  // Losing the history is not worth a dialog; the status bar says so.
-  if (io::writeFileAtomically(path, content).hasErrors()) state.setStatus("Cannot store the recent files in " + path);
+  storeConfigFile(state, path, content, "the recent files");
 }
 
 }  // namespace
@@ -53,7 +46,7 @@ void clearRecentFiles(EditorState& state) {
 
 void loadRecentFiles(EditorState& state) {
   state.recent_files.clear();
-  std::string path = recentFilesPath(state);
+  const std::string path = configFile(state, kRecentFilesName);
   if (path.empty()) return;
   std::ifstream in(path);
   std::string line;
