@@ -4,13 +4,7 @@
 # fixed number of frames on a slow build): the dump follows the runner, the plots have points,
 # the viewport plays the animation.
 source "$(dirname "$0")/evolution_lib.sh"
-{ two_body_hinge_lines; cat <<SCRIPT
-click Final pose
-frames 1
-SCRIPT
-} >"$WORK/build.txt"
-expect_success --script "$WORK/build.txt" --dump-state "$WORK/built.json"
-read -r sx sy <<<"$(body_screen "$WORK/built.json" Sphere1)"
+final_pose_scene "$WORK/built.json"
 { cat "$WORK/build.txt"; cat <<SCRIPT
 drag $sx $sy $((sx + 100)) $((sy - 40))
 frames 2

@@ -1,13 +1,7 @@
 # Sets the final pose by dragging the sphere in the viewport, saves, reopens the file and
 # compares the two editors' view of the document.
 source "$(dirname "$0")/lib.sh"
-{ two_body_hinge_lines; cat <<SCRIPT
-click Final pose
-frames 1
-SCRIPT
-} >"$WORK/build.txt"
-expect_success --script "$WORK/build.txt" --dump-state "$WORK/before.json"
-read -r sx sy <<<"$(body_screen "$WORK/before.json" Sphere1)"
+final_pose_scene "$WORK/before.json"
 { cat "$WORK/build.txt"; echo "drag $sx $sy $((sx + 120)) $((sy - 60))"; echo "frames 2";
   echo "save $WORK/saved.gac.json"; echo "frames 1"; } >"$WORK/drag.txt"
 expect_success --script "$WORK/drag.txt" --screenshot "$WORK/drag.png" --dump-state "$WORK/after.json"

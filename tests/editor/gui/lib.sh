@@ -83,6 +83,15 @@ two_body_hinge_lines() {
   printf '%s\n' "click Add box" "click Add sphere" "click Box1" "ctrl+click Sphere1" "click Add hinge"
 }
 
+# final_pose_scene DUMP: the two-body character with its final pose open for editing, built
+# by $WORK/build.txt (the start of scripts that drag Sphere1), its state dumped to DUMP; sets
+# sx sy to Sphere1 on the screen.
+final_pose_scene() {
+  { two_body_hinge_lines; printf '%s\n' "click Final pose" "frames 1"; } >"$WORK/build.txt"
+  expect_success --script "$WORK/build.txt" --dump-state "$1"
+  read -r sx sy <<<"$(body_screen "$1" Sphere1)"
+}
+
 # sample_documents: ORIGINAL (the 1dof sample), OTHER (the 3dof sample), BODIES (the
 # original's body count) and DOC, a copy of the original in $WORK to open and change.
 sample_documents() {
