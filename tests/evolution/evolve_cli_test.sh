@@ -45,10 +45,7 @@ case "$case_name" in
     "$gac" evolve "$sample" --out "$work/killed" --threads 2 --quiet "${budget[@]}" &
     pid=$!
     # Wait for generation 4 to be on disk, then kill mid-generation without warning.
-    for _ in $(seq 1 600); do
-      if [ -f "$work/killed/generation" ] && grep -q '"generation": [4-9]' "$work/killed/generation"; then break; fi
-      sleep 0.05
-    done
+    wait_for 600 generation_reached "$work/killed/generation" 4 || true
     kill -9 "$pid" 2>/dev/null || fail "the run ended before it could be killed"
     wait "$pid" 2>/dev/null || true
     [ ! -f "$work/killed/summary.json" ] || fail "the killed run wrote a summary"
@@ -63,10 +60,7 @@ case "$case_name" in
   interrupt)
     "$gac" evolve "$sample" --out "$work/run" --threads 2 --seed 5 --population 40 --generations 100000 --quiet &
     pid=$!
-    for _ in $(seq 1 600); do
-      [ -f "$work/run/generation" ] && break
-      sleep 0.05
-    done
+    wait_for 600 test -f "$work/run/generation" || true
     kill -INT "$pid"
     status=0
     wait "$pid" || status=$?
@@ -85,18 +79,11 @@ case "$case_name" in
     "$gac" evolve "$sample" --out "$work/run" --threads 1 --seed 5 --population 150 --generations 100000 \
       2>"$work/progress" >/dev/null &
     pid=$!
-    for _ in $(seq 1 1200); do
-      [ -f "$work/run/generation" ] && break
-      sleep 0.05
-    done
+    wait_for 1200 test -f "$work/run/generation" || true
     kill -INT "$pid"
     # A signal sent while the first is still pending merges with it: send the second only once
     # gac has taken the first (it says so), however long a loaded machine keeps it waiting.
-    for _ in $(seq 1 1200); do
-      grep -q "Ctrl-C again" "$work/progress" && break
-      sleep 0.05
-    done
-    grep -q "Ctrl-C again" "$work/progress" || fail "gac did not acknowledge the first Ctrl-C"
+    wait_for 1200 grep -q "Ctrl-C again" "$work/progress" || fail "gac did not acknowledge the first Ctrl-C"
     kill -INT "$pid"
     status=0
     wait "$pid" || status=$?

@@ -82,10 +82,7 @@ case "$case_name" in
     "$gac" evolve "$sample" --out "$work/unbroken" --quiet "${long[@]}"
     mpirun --oversubscribe --bind-to none -np 3 "$gac" evolve "$sample" --out "$work/killed" --mpi "${long[@]}" >"$work/killed.out" 2>"$work/killed.err" &
     mpirun_pid=$!
-    for _ in $(seq 1 1200); do
-      if [ -f "$work/killed/generation" ] && grep -q '"generation": [3-9]' "$work/killed/generation"; then break; fi
-      sleep 0.05
-    done
+    wait_for 1200 generation_reached "$work/killed/generation" 3 || true
     victim=$(rank_pid "$mpirun_pid" 2)
     [ -n "$victim" ] || fail "rank 2 not found (did the run end before it could be killed?)"
     kill -9 "$victim"
