@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <limits>
 #include <numeric>
 
 #include "core/ga/analytic_problems.hpp"
@@ -14,11 +13,12 @@
 #include "core/ga/cmaes_parameters.hpp"
 #include "core/model/settings_validation.hpp"
 #include "core/io/generation_file.hpp"
+#include "tests/core/ga/generation_recorder.hpp"
 
 namespace gac::ga {
 namespace {
 
-constexpr double kNever = -std::numeric_limits<double>::infinity();  // good_solution_value
+using test::kNever;
 
 GaSettings cmaesSettings(int generations, std::uint64_t seed, double good_solution = kNever) {
   GaSettings settings;
@@ -28,17 +28,6 @@ GaSettings cmaesSettings(int generations, std::uint64_t seed, double good_soluti
   settings.good_solution_value = good_solution;
   return settings;
 }
-
-/// Records every generation's statistics and population.
-class Recorder : public GenerationObserver {
- public:
-  void onGeneration(const GenerationStats& stats, const Population& population) override {
-    history.push_back(stats);
-    populations.push_back(population);
-  }
-  std::vector<GenerationStats> history;
-  std::vector<Population> populations;
-};
 
 TEST(CmaesParameters, MatchTheTutorialsDefaults) {
   EXPECT_EQ(defaultCmaesPopulation(1), 4u);
@@ -100,7 +89,7 @@ TEST(Cmaes, SphereConvergesToTheOptimum) {
 TEST(Cmaes, BestNeverGetsWorseAndSigmaIsReported) {
   AnalyticProblem rosenbrock(rosenbrockFunction, 6);
   CmaesOptimiser optimiser(rosenbrock, cmaesSettings(150, 4), 2);
-  Recorder recorder;
+  test::GenerationRecorder recorder;
   optimiser.addObserver(recorder);
   optimiser.run();
   ASSERT_EQ(recorder.history.size(), 150u);
@@ -134,7 +123,7 @@ TEST(Cmaes, StallingRestartsWithTwiceThePopulation) {
   AnalyticProblem rastrigin(rastriginFunction, 4);
   GaSettings settings = cmaesSettings(1500, 5);
   CmaesOptimiser optimiser(rastrigin, settings, 1);
-  Recorder recorder;
+  test::GenerationRecorder recorder;
   optimiser.addObserver(recorder);
   optimiser.run();
   ASSERT_GE(optimiser.searchState().restart, 2);
@@ -207,7 +196,7 @@ TEST(Cmaes, LockedGenesAreFixedInEveryEvaluatedGenome) {
   optimiser.initialise();
   optimiser.lockGene(2, 0.8);
   optimiser.lockGene(4, 1.7);  // clamped to 1
-  Recorder recorder;
+  test::GenerationRecorder recorder;
   optimiser.addObserver(recorder);
   optimiser.run();
   for (const Population& population : recorder.populations)

@@ -4,17 +4,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 #include <tuple>
 
 #include "core/ga/analytic_problems.hpp"
 #include "core/ga/mutation_probability.hpp"
+#include "tests/core/ga/generation_recorder.hpp"
 
 namespace gac::ga {
 namespace {
 
-constexpr double kNever = -std::numeric_limits<double>::infinity();  // good_solution_value
+using test::kNever;
 
 GaSettings sphereSettings(int individuals, int generations, std::uint64_t seed) {
   GaSettings settings;
@@ -24,17 +24,6 @@ GaSettings sphereSettings(int individuals, int generations, std::uint64_t seed) 
   settings.good_solution_value = kNever;
   return settings;
 }
-
-/// Records every generation's statistics.
-class StatsRecorder : public GenerationObserver {
- public:
-  void onGeneration(const GenerationStats& stats, const Population& population) override {
-    history.push_back(stats);
-    sizes.push_back(population.individuals.size());
-  }
-  std::vector<GenerationStats> history;
-  std::vector<std::size_t> sizes;
-};
 
 using Combination = std::tuple<SelectionMethod, CrossoverMethod, MutationMode>;
 
@@ -68,7 +57,7 @@ TEST(GeneticAlgorithm, Rastrigin45ImprovesSteadily) {
   settings.mutation_mode = MutationMode::Static;
   settings.mutation_probability = 0.02;
   GeneticAlgorithm algorithm(rastrigin, settings, 2);
-  StatsRecorder recorder;
+  test::GenerationRecorder recorder;
   algorithm.addObserver(recorder);
   algorithm.run();
   ASSERT_EQ(recorder.history.size(), 200U);
@@ -136,10 +125,12 @@ TEST(GeneticAlgorithm, FirstGenerationIsLargerByTheFactor) {
   settings.selection_rate = 0.1;
   settings.discard_rate = 0.2;
   GeneticAlgorithm algorithm(sphere, settings, 1);
-  StatsRecorder recorder;
+  test::GenerationRecorder recorder;
   algorithm.addObserver(recorder);
   algorithm.run();
-  EXPECT_EQ(recorder.sizes, (std::vector<std::size_t>{75, 30, 30}));
+  std::vector<std::size_t> sizes;
+  for (const Population& population : recorder.populations) sizes.push_back(population.individuals.size());
+  EXPECT_EQ(sizes, (std::vector<std::size_t>{75, 30, 30}));
   // Generation 1: 75 evaluations; then 30 - 3 elites each.
   EXPECT_EQ(recorder.history[0].evaluations, 75U);
   EXPECT_EQ(recorder.history[1].evaluations, 75U + 27U);
@@ -278,7 +269,7 @@ TEST(GeneticAlgorithm, StatsDescribeTheGeneration) {
   GaSettings settings = sphereSettings(20, 5, 4);
   settings.mutation_mode = MutationMode::Dynamic;
   GeneticAlgorithm algorithm(sphere, settings, 1);
-  StatsRecorder recorder;
+  test::GenerationRecorder recorder;
   algorithm.addObserver(recorder);
   algorithm.run();
   ASSERT_EQ(recorder.history.size(), 5U);
