@@ -67,6 +67,17 @@ int generation(const EvolutionWorkspace& workspace) {
   return workspace.snapshot() ? workspace.snapshot()->stats.generation : 0;
 }
 
+/// Starts a tiny run in `workspace` and pauses it once generation 1 is done.
+::testing::AssertionResult startPaused(EvolutionWorkspace& workspace) {
+  if (!workspace.start(tinyRun(), freshRun())) return ::testing::AssertionFailure() << workspace.startError();
+  if (!updateUntil(workspace, [&] { return generation(workspace) >= 1; }))
+    return ::testing::AssertionFailure() << "no generation in 60 s";
+  workspace.pause();
+  if (!updateUntil(workspace, [&] { return workspace.paused(); }))
+    return ::testing::AssertionFailure() << "not paused in 60 s";
+  return ::testing::AssertionSuccess();
+}
+
 TEST(EvolutionWorkspace, RunsInTheBackgroundAndPlaysTheBest) {
   EvolutionWorkspace workspace;
   ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
@@ -91,10 +102,7 @@ TEST(EvolutionWorkspace, RunsInTheBackgroundAndPlaysTheBest) {
 
 TEST(EvolutionWorkspace, PausesAndResumes) {
   EvolutionWorkspace workspace;
-  ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
-  ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
-  workspace.pause();
-  ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.paused(); }));
+  ASSERT_TRUE(startPaused(workspace));
   const int held = generation(workspace);
   // Two settings changes in turn, each waited for: a run that went on after the first would
   // show a later generation in the second one's snapshot (no sleep to hope for it).
@@ -114,10 +122,7 @@ TEST(EvolutionWorkspace, PausesAndResumes) {
 
 TEST(EvolutionWorkspace, AClickedRowIsResimulatedToTheFitnessTheRunGaveIt) {
   EvolutionWorkspace workspace;
-  ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
-  ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
-  workspace.pause();
-  ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.paused(); }));
+  ASSERT_TRUE(startPaused(workspace));
   const evolution::PopulationRow row = workspace.snapshot()->population[2];
   const auto best_trajectory = workspace.shownTrajectory();
   workspace.showPopulationRow(2);
@@ -134,10 +139,7 @@ TEST(EvolutionWorkspace, AClickedRowIsResimulatedToTheFitnessTheRunGaveIt) {
 
 TEST(EvolutionWorkspace, ATweakedGeneIsSimulatedAndCanBeInjected) {
   EvolutionWorkspace workspace;
-  ASSERT_TRUE(workspace.start(tinyRun(), freshRun())) << workspace.startError();
-  ASSERT_TRUE(updateUntil(workspace, [&] { return generation(workspace) >= 1; }));
-  workspace.pause();
-  ASSERT_TRUE(updateUntil(workspace, [&] { return workspace.paused(); }));
+  ASSERT_TRUE(startPaused(workspace));
   std::vector<double> tweaked = workspace.shownGenome();
   tweaked[0] = tweaked[0] > 0.5 ? 0.1 : 0.9;
   workspace.setGene(0, tweaked[0]);
