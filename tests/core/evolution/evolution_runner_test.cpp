@@ -66,6 +66,21 @@ bool eventually(Predicate done) {
   return done();
 }
 
+/// A run of 1000000 generations: it goes on until the test stops it.
+RunnerOptions endlessRun() {
+  RunnerOptions options;
+  options.settings = smallSettings(1000000);
+  return options;
+}
+
+/// Starts `runner` paused: it runs generation 1 and waits there.
+::testing::AssertionResult startPaused(EvolutionRunner& runner) {
+  runner.pause();
+  runner.start();
+  if (eventually([&] { return runner.status().state == RunnerState::Paused; })) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "the runner did not pause";
+}
+
 TEST(EvolutionRunner, RunsToTheLastGenerationAndPublishesHistory) {
   SphereWithTerms problem(5);
   RunnerOptions options;
@@ -106,9 +121,7 @@ TEST(EvolutionRunner, GivesTheSameRunAsTheAlgorithmDrivenDirectly) {
 
 TEST(EvolutionRunner, PausesBetweenGenerationsAndResumes) {
   SphereWithTerms problem(5);
-  RunnerOptions options;
-  options.settings = smallSettings(1000000);
-  EvolutionRunner runner(problem, options);
+  EvolutionRunner runner(problem, endlessRun());
   runner.start();
   runner.pause();
   ASSERT_TRUE(eventually([&] { return runner.status().state == RunnerState::Paused; }));
@@ -142,12 +155,8 @@ TEST(EvolutionRunner, PausesBetweenGenerationsAndResumes) {
 
 TEST(EvolutionRunner, StopWhilePausedEndsTheRun) {
   SphereWithTerms problem(5);
-  RunnerOptions options;
-  options.settings = smallSettings(1000000);
-  EvolutionRunner runner(problem, options);
-  runner.pause();
-  runner.start();
-  ASSERT_TRUE(eventually([&] { return runner.status().state == RunnerState::Paused; }));
+  EvolutionRunner runner(problem, endlessRun());
+  ASSERT_TRUE(startPaused(runner));
   EXPECT_EQ(runner.status().generation, 1);
   runner.requestStop();
   runner.wait();
@@ -157,12 +166,8 @@ TEST(EvolutionRunner, StopWhilePausedEndsTheRun) {
 
 TEST(EvolutionRunner, AppliesCommandsBetweenGenerations) {
   SphereWithTerms problem(4);
-  RunnerOptions options;
-  options.settings = smallSettings(1000000);
-  EvolutionRunner runner(problem, options);
-  runner.pause();
-  runner.start();
-  ASSERT_TRUE(eventually([&] { return runner.status().state == RunnerState::Paused; }));
+  EvolutionRunner runner(problem, endlessRun());
+  ASSERT_TRUE(startPaused(runner));
   // The optimum itself, injected while paused, becomes the best at once.
   runner.injectGenome({0.5, 0.5, 0.5, 0.5});
   ASSERT_TRUE(eventually([&] { return runner.snapshot()->best_result.fitness < 1e-9; }));
