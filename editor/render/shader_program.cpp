@@ -1,11 +1,23 @@
 #include "editor/render/shader_program.hpp"
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 namespace gac::editor {
 
 namespace {
+
+/// The info log of a shader or program: `get_parameter` is glGetShaderiv or glGetProgramiv,
+/// `get_log` the matching glGetShaderInfoLog or glGetProgramInfoLog.
+template <typename GetParameter, typename GetLog>
+std::string infoLog(GLuint object, GetParameter get_parameter, GetLog get_log) {
+  GLint length = 0;
+  get_parameter(object, GL_INFO_LOG_LENGTH, &length);
+  std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)));
+  get_log(object, length, nullptr, log.data());
+  return log.data();
+}
 
 GLuint compileStage(GLenum stage, const char* source, std::string& error) {
   GLuint shader = glCreateShader(stage);
@@ -14,11 +26,8 @@ GLuint compileStage(GLenum stage, const char* source, std::string& error) {
   GLint ok = GL_FALSE;
   glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
   if (ok == GL_TRUE) return shader;
-  GLint length = 0;
-  glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-  std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)));
-  glGetShaderInfoLog(shader, length, nullptr, log.data());
-  error = std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log.data();
+  error = std::string(stage == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+          " shader: " + infoLog(shader, glGetShaderiv, glGetShaderInfoLog);
   glDeleteShader(shader);
   return 0;
 }
@@ -46,11 +55,7 @@ bool ShaderProgram::build(const char* vertex_source, const char* fragment_source
   GLint ok = GL_FALSE;
   glGetProgramiv(program_, GL_LINK_STATUS, &ok);
   if (ok == GL_TRUE) return true;
-  GLint length = 0;
-  glGetProgramiv(program_, GL_INFO_LOG_LENGTH, &length);
-  std::vector<char> log(static_cast<std::size_t>(std::max(length, 1)));
-  glGetProgramInfoLog(program_, length, nullptr, log.data());
-  error = std::string("link: ") + log.data();
+  error = "link: " + infoLog(program_, glGetProgramiv, glGetProgramInfoLog);
   glDeleteProgram(program_);
   program_ = 0;
   return false;
