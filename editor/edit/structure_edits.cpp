@@ -82,6 +82,15 @@ bool swapSideWords(std::string& name) {
   return swapped;
 }
 
+/// What a map keeps under a renamed element's `old_name` goes under `name`.
+template <typename Map>
+void renameKey(Map& map, const std::string& old_name, const std::string& name) {
+  if (auto entry = map.extract(old_name)) {
+    entry.key() = name;
+    map.insert(std::move(entry));
+  }
+}
+
 }  // namespace
 
 std::string uniqueName(const Structure& structure, const std::string& base) {
@@ -246,10 +255,7 @@ bool renameBody(Project& project, std::size_t body, const std::string& name) {
   for (VelocityGoal& goal : task.body_velocity_goals) follow(goal.body);
   for (KeyPose& pose : task.key_poses)
     for (KeyPoseTarget& target : pose.targets) follow(target.body);
-  if (auto weight = task.energy_weights.extract(old_name)) {
-    weight.key() = name;
-    task.energy_weights.insert(std::move(weight));
-  }
+  renameKey(task.energy_weights, old_name, name);
   return true;
 }
 
@@ -262,6 +268,7 @@ bool renameHinge(Project& project, std::size_t hinge, const std::string& name) {
   structure.hinges[hinge].name = name;
   for (std::string& controlled : project.task.controlled_joints)
     if (controlled == old_name) controlled = name;
+  renameKey(project.evolution.ga.joint_gene_ranges, old_name, name);
   return true;
 }
 

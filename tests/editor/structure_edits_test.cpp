@@ -161,6 +161,19 @@ TEST(StructureEdits, RenameFollowsIntoJointsAndGoals) {
   EXPECT_EQ(project.task.controlled_joints[0], "Ankle");
 }
 
+TEST(StructureEdits, RenamingAHingeKeepsItsOwnGeneRanges) {
+  Project project;
+  project.structure.bodies = {box("A", {}), box("B", {1, 0, 0})};
+  std::string error;
+  addHinge(project, 0, 1, error);
+  const std::string old_name = project.structure.hinges[0].name;
+  project.evolution.ga.joint_gene_ranges[old_name].amplitude_deg = {0.0, 20.0};
+  EXPECT_TRUE(renameHinge(project, 0, "Ankle"));
+  EXPECT_EQ(project.evolution.ga.joint_gene_ranges.count(old_name), 0u);
+  ASSERT_EQ(project.evolution.ga.joint_gene_ranges.count("Ankle"), 1u);
+  EXPECT_EQ(project.evolution.ga.joint_gene_ranges.at("Ankle").amplitude_deg, (GeneRange{0.0, 20.0}));
+}
+
 TEST(StructureEdits, DeletingABodyRemovesWhatReferredToIt) {
   Project project;
   project.structure.bodies = {box("A", {}), box("B", {1, 0, 0}), box("C", {2, 0, 0})};
