@@ -92,11 +92,12 @@ void writeFiles(JsonWriter& json, const EditorState& state) {
   json.endObject();
 }
 
-/// Where a world point is in the window (pixels), so scripts can click or drag it.
-void writeScreenPosition(JsonWriter& json, const EditorState& state, Vec3 point) {
+/// Where a world point is in the window (pixels) under `key` ("screen" unless told), so scripts
+/// can click or drag it; null when the camera cannot project it.
+void writeScreenPosition(JsonWriter& json, const EditorState& state, Vec3 point, const char* key = "screen") {
   double x = 0, y = 0;
-  if (state.camera.project(state.viewport_rect, point, x, y)) json.value("screen", Vec3{x, y, 0.0});
-  else json.null("screen");
+  if (state.camera.project(state.viewport_rect, point, x, y)) json.value(key, Vec3{x, y, 0.0});
+  else json.null(key);
 }
 
 void writeStructure(JsonWriter& json, const EditorState& state) {
@@ -129,12 +130,11 @@ void writeStructure(JsonWriter& json, const EditorState& state) {
     json.value("limit_high_deg", hinge.limit_high_deg);
     writeScreenPosition(json, state, hinge.anchor);
     // The tip of the axis' positive end (where its arrowhead is), on screen.
-    const double length = std::sqrt(hinge.axis.x * hinge.axis.x + hinge.axis.y * hinge.axis.y + hinge.axis.z * hinge.axis.z);
-    double x = 0, y = 0;
+    const double length =
+        std::sqrt(hinge.axis.x * hinge.axis.x + hinge.axis.y * hinge.axis.y + hinge.axis.z * hinge.axis.z);
     const double reach = length > 0 ? 0.53 / length : 0.0;
     const Vec3 tip{hinge.anchor.x + hinge.axis.x * reach, hinge.anchor.y + hinge.axis.y * reach, hinge.anchor.z + hinge.axis.z * reach};
-    if (state.camera.project(state.viewport_rect, tip, x, y)) json.value("positive_screen", Vec3{x, y, 0.0});
-    else json.null("positive_screen");
+    writeScreenPosition(json, state, tip, "positive_screen");
     json.endObject();
   }
   json.endArray();
@@ -158,12 +158,9 @@ void writeGoals(JsonWriter& json, const EditorState& state) {
     json.beginObject();
     json.value("body", goal.body);
     // Where the viewport draws the goal's target (window pixels), to check overlays against.
-    double x = 0, y = 0;
     auto target = findPoseTarget(project, PoseRef{PoseRef::Kind::Final, 0}, goal.body);
-    if (target && state.camera.project(state.viewport_rect, targetWorldPosition(project, *target), x, y))
-      json.value("screen", Vec3{x, y, 0.0});
-    else
-      json.null("screen");
+    if (target) writeScreenPosition(json, state, targetWorldPosition(project, *target));
+    else json.null("screen");
     json.value("absolute", goal.absolute);
     json.value("target", goal.target);
     json.value("tolerance", goal.tolerance);
