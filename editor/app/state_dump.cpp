@@ -100,6 +100,9 @@ void writeScreenPosition(JsonWriter& json, const EditorState& state, Vec3 point,
   else json.null(key);
 }
 
+/// Which axes a goal or target uses, as 1 (used) or 0 per axis.
+Vec3 usedAxes(AxisFlags use) { return Vec3{use.x ? 1.0 : 0.0, use.y ? 1.0 : 0.0, use.z ? 1.0 : 0.0}; }
+
 void writeStructure(JsonWriter& json, const EditorState& state) {
   const Structure& structure = state.project.structure;
   json.beginArray("bodies");
@@ -164,7 +167,7 @@ void writeGoals(JsonWriter& json, const EditorState& state) {
     json.value("absolute", goal.absolute);
     json.value("target", goal.target);
     json.value("tolerance", goal.tolerance);
-    json.value("use", Vec3{goal.use.x ? 1.0 : 0.0, goal.use.y ? 1.0 : 0.0, goal.use.z ? 1.0 : 0.0});
+    json.value("use", usedAxes(goal.use));
     json.endObject();
   }
   json.endArray();
@@ -179,7 +182,7 @@ void writeGoals(JsonWriter& json, const EditorState& state) {
       json.value("absolute", target.absolute);
       json.value("position", target.position);
       json.value("tolerance", target.tolerance);
-      json.value("use", Vec3{target.use.x ? 1.0 : 0.0, target.use.y ? 1.0 : 0.0, target.use.z ? 1.0 : 0.0});
+      json.value("use", usedAxes(target.use));
       json.endObject();
     }
     json.endArray();
