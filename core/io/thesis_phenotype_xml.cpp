@@ -69,6 +69,32 @@ void readGoalBodyName(ElementReader& element, const std::string& path, std::stri
   readChild(element, "Name", Need::Required, path + "/body", [&](ElementReader& r) { r.text("value", body); });
 }
 
+/// The COM's and the bodies' goals of one kind ("position" or "velocity"):
+/// <COM_controlled_in_KIND is_Controlled> with the COM goal's parts, and
+/// <Bodies_controlled_in_KIND number> holding a <Body> goal each (its name and parts).
+template <typename Goal>
+void readGoals(ElementReader& root, const std::string& kind, bool& com_controlled, Goal& com_goal,
+               std::vector<Goal>& body_goals, void (*read_parts)(ElementReader&, const std::string&, Goal&, Need)) {
+  const std::string com_path = "/task/com_" + kind + "_goal";
+  const std::string bodies_path = "/task/body_" + kind + "_goals";
+  readChild(root, ("COM_controlled_in_" + kind).c_str(), Need::Optional, com_path, [&](ElementReader& r) {
+    r.boolean("is_Controlled", com_controlled);
+    com_goal.source = r.at();
+    read_parts(r, com_path, com_goal, Need::Optional);
+  });
+  readChild(root, ("Bodies_controlled_in_" + kind).c_str(), Need::Optional, bodies_path, [&](ElementReader& r) {
+    readCounted(r, "number", "Body", [&](ElementReader& body, std::size_t i) {
+      const std::string path = indexed(bodies_path, i);
+      Goal goal;
+      goal.source = body.at();
+      body.file().record(path, goal.source);
+      readGoalBodyName(body, path, goal.body);
+      read_parts(body, path, goal, Need::Required);
+      body_goals.push_back(goal);
+    });
+  });
+}
+
 void readValuationParameters(ElementReader& element, Task& task) {
   readChild(element, "Time_steps", Need::Required, "/task/time_steps", [&](ElementReader& steps) {
     task.time_steps.clear();
@@ -216,38 +242,10 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
   readChild(root, "Valuation_parameters", Need::Required, "/task",
             [&](ElementReader& r) { readValuationParameters(r, task); });
 
-  readChild(root, "COM_controlled_in_position", Need::Optional, "/task/com_position_goal", [&](ElementReader& r) {
-    r.boolean("is_Controlled", task.com_position_controlled);
-    task.com_position_goal.source = r.at();
-    readPositionGoalParts(r, "/task/com_position_goal", task.com_position_goal, Need::Optional);
-  });
-  readChild(root, "Bodies_controlled_in_position", Need::Optional, "/task/body_position_goals", [&](ElementReader& r) {
-    readCounted(r, "number", "Body", [&](ElementReader& body, std::size_t i) {
-      const std::string path = indexed("/task/body_position_goals", i);
-      PositionGoal goal;
-      goal.source = body.at();
-      body.file().record(path, goal.source);
-      readGoalBodyName(body, path, goal.body);
-      readPositionGoalParts(body, path, goal, Need::Required);
-      task.body_position_goals.push_back(goal);
-    });
-  });
-  readChild(root, "COM_controlled_in_velocity", Need::Optional, "/task/com_velocity_goal", [&](ElementReader& r) {
-    r.boolean("is_Controlled", task.com_velocity_controlled);
-    task.com_velocity_goal.source = r.at();
-    readVelocityGoalParts(r, "/task/com_velocity_goal", task.com_velocity_goal, Need::Optional);
-  });
-  readChild(root, "Bodies_controlled_in_velocity", Need::Optional, "/task/body_velocity_goals", [&](ElementReader& r) {
-    readCounted(r, "number", "Body", [&](ElementReader& body, std::size_t i) {
-      const std::string path = indexed("/task/body_velocity_goals", i);
-      VelocityGoal goal;
-      goal.source = body.at();
-      body.file().record(path, goal.source);
-      readGoalBodyName(body, path, goal.body);
-      readVelocityGoalParts(body, path, goal, Need::Required);
-      task.body_velocity_goals.push_back(goal);
-    });
-  });
+  readGoals(root, "position", task.com_position_controlled, task.com_position_goal, task.body_position_goals,
+            readPositionGoalParts);
+  readGoals(root, "velocity", task.com_velocity_controlled, task.com_velocity_goal, task.body_velocity_goals,
+            readVelocityGoalParts);
   readChild(root, "Energy_minimized", Need::Optional, "/task/energy_minimised",
             [&](ElementReader& r) { r.boolean("is_Controlled", task.energy_minimised); });
 
