@@ -235,6 +235,23 @@ void writeVelocityGoalParts(XMLElement& element, const VelocityGoal& goal) {
   setVec3(*addElement(element, "Max_velocity_difference_accepted"), goal.max_difference);
 }
 
+/// The COM's and the bodies' goals of one kind, as readGoals reads them (the COM goal's parts
+/// only when it is not the default).
+template <typename Goal>
+void writeGoals(XMLElement& root, const std::string& kind, bool com_controlled, const Goal& com_goal,
+                const std::vector<Goal>& body_goals, void (*write_parts)(XMLElement&, const Goal&)) {
+  XMLElement* com = addElement(root, ("COM_controlled_in_" + kind).c_str());
+  com->SetAttribute("is_Controlled", xmlBool(com_controlled));
+  if (!(com_goal == Goal{})) write_parts(*com, com_goal);
+  XMLElement* bodies = addElement(root, ("Bodies_controlled_in_" + kind).c_str());
+  bodies->SetAttribute("number", static_cast<std::uint64_t>(body_goals.size()));
+  for (const Goal& goal : body_goals) {
+    XMLElement* body = addElement(*bodies, "Body");
+    addNamed(*body, "Name", "value", goal.body);
+    write_parts(*body, goal);
+  }
+}
+
 }  // namespace
 
 void readPhenotypeXml(ElementReader& root, Task& task) {
@@ -318,26 +335,10 @@ void writePhenotypeXml(const Task& task, tinyxml2::XMLDocument& document) {
   joints->SetAttribute("number", static_cast<std::uint64_t>(task.controlled_joints.size()));
   for (const std::string& joint : task.controlled_joints) addNamed(*joints, "Joint", "name", joint);
 
-  XMLElement* com_position = addElement(*root, "COM_controlled_in_position");
-  com_position->SetAttribute("is_Controlled", xmlBool(task.com_position_controlled));
-  if (!(task.com_position_goal == PositionGoal{})) writePositionGoalParts(*com_position, task.com_position_goal);
-  XMLElement* positions = addElement(*root, "Bodies_controlled_in_position");
-  positions->SetAttribute("number", static_cast<std::uint64_t>(task.body_position_goals.size()));
-  for (const PositionGoal& goal : task.body_position_goals) {
-    XMLElement* body = addElement(*positions, "Body");
-    addNamed(*body, "Name", "value", goal.body);
-    writePositionGoalParts(*body, goal);
-  }
-  XMLElement* com_velocity = addElement(*root, "COM_controlled_in_velocity");
-  com_velocity->SetAttribute("is_Controlled", xmlBool(task.com_velocity_controlled));
-  if (!(task.com_velocity_goal == VelocityGoal{})) writeVelocityGoalParts(*com_velocity, task.com_velocity_goal);
-  XMLElement* velocities = addElement(*root, "Bodies_controlled_in_velocity");
-  velocities->SetAttribute("number", static_cast<std::uint64_t>(task.body_velocity_goals.size()));
-  for (const VelocityGoal& goal : task.body_velocity_goals) {
-    XMLElement* body = addElement(*velocities, "Body");
-    addNamed(*body, "Name", "value", goal.body);
-    writeVelocityGoalParts(*body, goal);
-  }
+  writeGoals(*root, "position", task.com_position_controlled, task.com_position_goal, task.body_position_goals,
+             writePositionGoalParts);
+  writeGoals(*root, "velocity", task.com_velocity_controlled, task.com_velocity_goal, task.body_velocity_goals,
+             writeVelocityGoalParts);
   addElement(*root, "Energy_minimized")->SetAttribute("is_Controlled", xmlBool(task.energy_minimised));
 
   if (!task.energy_weights.empty()) {
