@@ -40,6 +40,16 @@ void readCounted(ElementReader& section, const char* count, const char* item, Re
   }
 }
 
+/// A counted list of <ITEM name="..."/> into `names`, each recorded at PATH/index.
+void readNames(ElementReader& section, const char* item, const std::string& path, std::vector<std::string>& names) {
+  readCounted(section, "number", item, [&](ElementReader& element, std::size_t i) {
+    std::string name;
+    element.text("name", name);
+    names.push_back(name);
+    element.file().record(indexed(path, i), element.at());
+  });
+}
+
 /// The goal elements shared by Bodies_controlled_in_position/Body and COM_controlled_in_position.
 void readPositionGoalParts(ElementReader& element, const std::string& path, PositionGoal& goal, Need goal_need) {
   readChild(element, "Goal", goal_need, path + "/target", [&](ElementReader& r) {
@@ -115,12 +125,7 @@ void readValuationParameters(ElementReader& element, Task& task) {
     element.file().record("/task/standard_energy", r.at("energy"));
   }
   readChild(element, "Joints_controlled", Need::Optional, "/task/controlled_joints", [&](ElementReader& joints) {
-    readCounted(joints, "number", "Joint", [&](ElementReader& joint, std::size_t i) {
-      std::string name;
-      joint.text("name", name);
-      task.controlled_joints.push_back(name);
-      element.file().record(indexed("/task/controlled_joints", i), joint.at());
-    });
+    readNames(joints, "Joint", "/task/controlled_joints", task.controlled_joints);
   });
 }
 
@@ -277,14 +282,8 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
       body.file().record("/task/energy_weights/" + jsonPointerToken(name), body.at());
     });
   });
-  readChild(root, "Foot_bodies", Need::Optional, "/task/foot_bodies", [&](ElementReader& r) {
-    readCounted(r, "number", "Body", [&](ElementReader& body, std::size_t i) {
-      std::string name;
-      body.text("name", name);
-      task.foot_bodies.push_back(name);
-      body.file().record(indexed("/task/foot_bodies", i), body.at());
-    });
-  });
+  readChild(root, "Foot_bodies", Need::Optional, "/task/foot_bodies",
+            [&](ElementReader& r) { readNames(r, "Body", "/task/foot_bodies", task.foot_bodies); });
   readChild(root, "Key_poses", Need::Optional, "/task/key_poses", [&](ElementReader& r) { readKeyPoses(r, task); });
   readChild(root, "Penalties", Need::Optional, "/task/penalty_mode", [&](ElementReader& r) {
     std::string mode;
