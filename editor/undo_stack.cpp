@@ -12,19 +12,15 @@ void UndoStack::push(Project before, std::string label) {
   redo_.clear();
 }
 
-std::optional<Project> UndoStack::undo(Project current) {
-  if (undo_.empty()) return std::nullopt;
-  Entry entry = std::move(undo_.back());
-  undo_.pop_back();
-  redo_.push_back({std::move(current), entry.label});
-  return std::move(entry.project);
-}
+std::optional<Project> UndoStack::undo(Project current) { return step(undo_, redo_, std::move(current)); }
 
-std::optional<Project> UndoStack::redo(Project current) {
-  if (redo_.empty()) return std::nullopt;
-  Entry entry = std::move(redo_.back());
-  redo_.pop_back();
-  undo_.push_back({std::move(current), entry.label});
+std::optional<Project> UndoStack::redo(Project current) { return step(redo_, undo_, std::move(current)); }
+
+std::optional<Project> UndoStack::step(std::vector<Entry>& from, std::vector<Entry>& to, Project current) {
+  if (from.empty()) return std::nullopt;
+  Entry entry = std::move(from.back());
+  from.pop_back();
+  to.push_back({std::move(current), entry.label});
   return std::move(entry.project);
 }
 

@@ -38,6 +38,10 @@ class UndoStack {
     Project project;
     std::string label;
   };
+  /// undo() and redo(): the newest entry of `from` gives its document back; `current` goes
+  /// onto `to` under that entry's label. Nothing when `from` is empty.
+  static std::optional<Project> step(std::vector<Entry>& from, std::vector<Entry>& to, Project current);
+
   std::vector<Entry> undo_;
   std::vector<Entry> redo_;
   std::size_t capacity_;
