@@ -37,31 +37,23 @@ void JsonWriter::prefix(const char* key) {
   if (key) out_ += jsonQuoted(key) + ": ";
 }
 
-void JsonWriter::beginObject(const char* key) {
+void JsonWriter::open(const char* key, char bracket) {
   prefix(key);
-  out_ += "{";
+  out_ += bracket;
   first_.push_back(true);
 }
 
-void JsonWriter::endObject() {
+void JsonWriter::close(char bracket) {
   bool empty = first_.back();
   first_.pop_back();
   if (!empty) out_ += "\n" + std::string(first_.size() * 2, ' ');
-  out_ += "}";
+  out_ += bracket;
 }
 
-void JsonWriter::beginArray(const char* key) {
-  prefix(key);
-  out_ += "[";
-  first_.push_back(true);
-}
-
-void JsonWriter::endArray() {
-  bool empty = first_.back();
-  first_.pop_back();
-  if (!empty) out_ += "\n" + std::string(first_.size() * 2, ' ');
-  out_ += "]";
-}
+void JsonWriter::beginObject(const char* key) { open(key, '{'); }
+void JsonWriter::endObject() { close('}'); }
+void JsonWriter::beginArray(const char* key) { open(key, '['); }
+void JsonWriter::endArray() { close(']'); }
 
 void JsonWriter::value(const char* key, const std::string& text) { prefix(key), out_ += jsonQuoted(text); }
 void JsonWriter::value(const char* key, double v) { prefix(key), out_ += number(v); }

@@ -30,6 +30,9 @@ class JsonWriter {
 
  private:
   void prefix(const char* key);
+  /// Opens an object or array (`bracket` { or [) under `key`; close() ends it with } or ].
+  void open(const char* key, char bracket);
+  void close(char bracket);
   std::string out_;
   std::vector<bool> first_;  // per open container: nothing written into it yet
 };
