@@ -7,6 +7,24 @@
 
 namespace gac::exports {
 
+namespace {
+
+/// Calls pixel(along, column, row) for every lit pixel of the glyphs of `text`: (column, row)
+/// in its glyph, `along` the glyph's start in pixels from the first glyph's (unscaled).
+template <typename Pixel>
+void forEachGlyphPixel(std::string_view text, Pixel pixel) {
+  int along = 0;
+  for (char c : text) {
+    const auto rows = glyphRows(c);
+    for (int row = 0; row < kGlyphHeight; ++row)
+      for (int column = 0; column < kGlyphWidth; ++column)
+        if (rows[static_cast<std::size_t>(row)] & (1u << (kGlyphWidth - 1 - column))) pixel(along, column, row);
+    along += kGlyphAdvance;
+  }
+}
+
+}  // namespace
+
 RgbImage::RgbImage(int width, int height, Rgb background)
     : width_(std::max(width, 0)), height_(std::max(height, 0)),
       pixels_(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_) * 3) {
@@ -52,26 +70,18 @@ void RgbImage::drawLine(double x0, double y0, double x1, double y1, Rgb colour, 
 }
 
 void RgbImage::drawText(int x, int y, std::string_view text, Rgb colour, int scale) {
-  for (char c : text) {
-    const auto rows = glyphRows(c);
-    for (int row = 0; row < kGlyphHeight; ++row)
-      for (int column = 0; column < kGlyphWidth; ++column)
-        if (rows[static_cast<std::size_t>(row)] & (1u << (kGlyphWidth - 1 - column)))
-          fillRect(x + column * scale, y + row * scale, x + (column + 1) * scale, y + (row + 1) * scale, colour);
-    x += kGlyphAdvance * scale;
-  }
+  forEachGlyphPixel(text, [&](int along, int column, int row) {
+    const int left = x + (along + column) * scale, top = y + row * scale;
+    fillRect(left, top, left + scale, top + scale, colour);
+  });
 }
 
 void RgbImage::drawTextUp(int x, int y, std::string_view text, Rgb colour, int scale) {
   // Glyph pixel (column, row) lands at (x + row, y - column): the glyph's top faces left.
-  for (char c : text) {
-    const auto rows = glyphRows(c);
-    for (int row = 0; row < kGlyphHeight; ++row)
-      for (int column = 0; column < kGlyphWidth; ++column)
-        if (rows[static_cast<std::size_t>(row)] & (1u << (kGlyphWidth - 1 - column)))
-          fillRect(x + row * scale, y - (column + 1) * scale, x + (row + 1) * scale, y - column * scale, colour);
-    y -= kGlyphAdvance * scale;
-  }
+  forEachGlyphPixel(text, [&](int along, int column, int row) {
+    const int left = x + row * scale, bottom = y - (along + column) * scale;
+    fillRect(left, bottom - scale, left + scale, bottom, colour);
+  });
 }
 
 void RgbImage::paste(const RgbImage& other, int x, int y) {
