@@ -176,9 +176,7 @@ Diagnostics saveEnvironmentState(const std::filesystem::path& path, const sim::E
 }
 
 Result<sim::EnvironmentState> loadEnvironmentState(const std::filesystem::path& path) {
-  auto text = readTextFile(path);
-  if (!text) return Result<sim::EnvironmentState>::failure(text.diagnostics());
-  return parseEnvironmentState(text.value(), path.string());
+  return readParsedFile(path, parseEnvironmentState);
 }
 
 }  // namespace gac::io

@@ -21,11 +21,7 @@ Result<Project> failure(const fs::path& path, const std::string& message) {
   return Result<Project>::failure(diagnostics);
 }
 
-Result<Project> loadProjectJsonFile(const fs::path& path) {
-  auto text = readTextFile(path);
-  if (!text) return Result<Project>::failure(text.diagnostics());
-  return parseProjectJson(text.value(), path.string());
-}
+Result<Project> loadProjectJsonFile(const fs::path& path) { return readParsedFile(path, parseProjectJson); }
 
 /// The `.gac.json` files directly inside `folder`, sorted by name.
 std::vector<fs::path> projectFilesIn(const fs::path& folder) {

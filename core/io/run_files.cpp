@@ -102,11 +102,7 @@ Diagnostics writeRunSummary(const std::filesystem::path& path, const RunSummary&
   return writeFileAtomically(path, formatRunSummary(summary));
 }
 
-Result<RunSummary> readRunSummary(const std::filesystem::path& path) {
-  auto text = readTextFile(path);
-  if (!text) return Result<RunSummary>::failure(text.diagnostics());
-  return parseRunSummary(text.value(), path.string());
-}
+Result<RunSummary> readRunSummary(const std::filesystem::path& path) { return readParsedFile(path, parseRunSummary); }
 
 std::string formatGenomeFile(std::span<const double> genome) {
   ordered_json json;
@@ -130,9 +126,7 @@ Diagnostics writeGenomeFile(const std::filesystem::path& path, std::span<const d
 }
 
 Result<std::vector<double>> readGenomeFile(const std::filesystem::path& path) {
-  auto text = readTextFile(path);
-  if (!text) return Result<std::vector<double>>::failure(text.diagnostics());
-  return parseGenomeFile(text.value(), path.string());
+  return readParsedFile(path, parseGenomeFile);
 }
 
 std::string formatEvaluationReport(const EvaluationReport& report) {

@@ -116,9 +116,7 @@ Diagnostics saveTrajectory(const std::filesystem::path& path, const sim::Traject
 }
 
 Result<sim::Trajectory> loadTrajectory(const std::filesystem::path& path) {
-  auto text = readTextFile(path);
-  if (!text) return Result<sim::Trajectory>::failure(text.diagnostics());
-  return parseTrajectory(text.value(), path.string());
+  return readParsedFile(path, parseTrajectory);
 }
 
 }  // namespace gac::io
