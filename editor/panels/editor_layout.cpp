@@ -50,6 +50,16 @@ ImVec2 lastPanelSize(const char* name, ImVec2 fallback) {
   return window ? window->Size : fallback;
 }
 
+/// A bar across the window (the toolbar, the status bar): no title, no scrollbar, `padding_y`
+/// pixels above and below what draw() puts in it.
+void drawBar(const char* name, ImVec2 position, ImVec2 size, float padding_y, void (*draw)(EditorState&),
+             EditorState& state) {
+  ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, padding_y));
+  if (beginPanel(name, position, size, ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar)) draw(state);
+  ImGui::End();
+  ImGui::PopStyleVar();
+}
+
 }  // namespace
 
 void drawEditor(EditorState& state) {
@@ -61,12 +71,7 @@ void drawEditor(EditorState& state) {
   float bottom = height - (state.show_status_bar ? kStatusHeight : 0.0f);
 
   if (state.show_toolbar) {
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 6));
-    if (beginPanel("##Toolbar", ImVec2(0, top), ImVec2(width, kToolbarHeight),
-                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
-      drawToolbarPanel(state);
-    ImGui::End();
-    ImGui::PopStyleVar();
+    drawBar("##Toolbar", ImVec2(0, top), ImVec2(width, kToolbarHeight), 6, drawToolbarPanel, state);
     top += kToolbarHeight;
   }
   float side_height = bottom - top, max_side = std::max(kMinPanelWidth, width * kMaxPanelShare);
@@ -105,12 +110,7 @@ void drawEditor(EditorState& state) {
   }
   state.panel_sizes = {left, right, timeline};
   if (state.show_status_bar) {
-    ImGui::PushStyleVar(ImGuiStyleVar_WindowPadding, ImVec2(8, 4));
-    if (beginPanel("##Status", ImVec2(0, bottom), ImVec2(width, kStatusHeight),
-                   ImGuiWindowFlags_NoTitleBar | ImGuiWindowFlags_NoScrollbar))
-      drawStatusBar(state);
-    ImGui::End();
-    ImGui::PopStyleVar();
+    drawBar("##Status", ImVec2(0, bottom), ImVec2(width, kStatusHeight), 4, drawStatusBar, state);
   }
   state.viewport_rect = {left, top, std::max(1.0f, width - left - right), std::max(1.0f, bottom - timeline - top)};
   drawViewportPanel(state);
