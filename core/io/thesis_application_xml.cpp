@@ -14,15 +14,6 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-template <typename Read>
-void readChild(ElementReader& parent, const char* name, const std::string& path, Read read) {
-  const XMLElement* child = parent.child(name);
-  if (!child) return;
-  ElementReader reader(parent.file(), *child);
-  parent.file().record(path, reader.at());
-  read(reader);
-}
-
 template <typename Enum>
 void readEnum(ElementReader& r, const char* name, Enum& out, std::optional<Enum> (*parse)(std::string_view),
               std::string_view names, const std::string& what) {

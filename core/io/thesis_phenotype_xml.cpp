@@ -18,17 +18,6 @@ using tinyxml2::XMLElement;
 
 std::string indexed(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
 
-/// Reads child `name` with `read`, noting its place under `path`.
-template <typename Read>
-bool readChild(ElementReader& parent, const char* name, Need need, const std::string& path, Read read) {
-  const XMLElement* child = parent.child(name, need);
-  if (!child) return false;
-  ElementReader reader(parent.file(), *child);
-  parent.file().record(path, reader.at());
-  read(reader);
-  return true;
-}
-
 /// Reads a counted list <SECTION COUNT="n"><ITEM/>...</SECTION>, calling read(item, index).
 template <typename ReadItem>
 void readCounted(ElementReader& section, const char* count, const char* item, ReadItem read_item) {

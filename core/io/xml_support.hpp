@@ -79,6 +79,23 @@ class ElementReader {
   std::set<const tinyxml2::XMLElement*> used_children_;
 };
 
+/// Reads child `name` of `parent` with read(its reader), noting the child's place at `path` (a
+/// JSON pointer) first; false if there is none (an error if `need` is Required).
+template <typename Read>
+bool readChild(ElementReader& parent, const char* name, Need need, const std::string& path, Read read) {
+  const tinyxml2::XMLElement* child = parent.child(name, need);
+  if (!child) return false;
+  ElementReader reader(parent.file(), *child);
+  parent.file().record(path, reader.at());
+  read(reader);
+  return true;
+}
+/// The same for an optional child.
+template <typename Read>
+bool readChild(ElementReader& parent, const char* name, const std::string& path, Read read) {
+  return readChild(parent, name, Need::Optional, path, read);
+}
+
 /// The text of a number for an XML attribute: shortest round-trip form, with ".0" added to
 /// whole numbers as the thesis writes them ("5.0", "-1.4", "1e-07").
 std::string xmlNumber(double value);
