@@ -16,19 +16,6 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-std::string indexed(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
-
-/// Reads a counted list <SECTION COUNT="n"><ITEM/>...</SECTION>, calling read(item, index).
-template <typename ReadItem>
-void readCounted(ElementReader& section, const char* count, const char* item, ReadItem read_item) {
-  const auto items = section.children(item);
-  section.checkCount(count, items.size(), item);
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    ElementReader reader(section.file(), *items[i]);
-    read_item(reader, i);
-  }
-}
-
 /// A counted list of <ITEM name="..."/> into `names`, each recorded at PATH/index.
 void readNames(ElementReader& section, const char* item, const std::string& path, std::vector<std::string>& names) {
   readCounted(section, "number", item, [&](ElementReader& element, std::size_t i) {

@@ -11,8 +11,6 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-std::string indexed(const char* path, std::size_t index) { return std::string(path) + "/" + std::to_string(index); }
-
 /// Reads the `value` attribute of child `name` into `out`, noting where it came from.
 template <typename Read>
 void readValueChild(ElementReader& parent, const char* name, Need need, const std::string& path, Read read) {
@@ -116,12 +114,8 @@ void readSection(ElementReader& root, const char* section, Need need, const char
   if (!element) return;
   ElementReader reader(root.file(), *element);
   root.file().record(path, reader.at());
-  const auto items = reader.children(item);
-  reader.checkCount(count, items.size(), item);
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    ElementReader item_reader(root.file(), *items[i]);
-    read_item(item_reader, indexed(path, i));
-  }
+  readCounted(reader, count, item,
+              [&](ElementReader& item_reader, std::size_t i) { read_item(item_reader, indexed(path, i)); });
 }
 
 void addValue(XMLElement& parent, const char* name, const char* attribute, const std::string& value) {

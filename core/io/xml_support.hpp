@@ -96,6 +96,21 @@ bool readChild(ElementReader& parent, const char* name, const std::string& path,
   return readChild(parent, name, Need::Optional, path, read);
 }
 
+/// Reads a counted list <SECTION COUNT="n"><ITEM/>...</SECTION> (its count checked against
+/// the items), calling read_item(item reader, index).
+template <typename ReadItem>
+void readCounted(ElementReader& section, const char* count, const char* item, ReadItem read_item) {
+  const auto items = section.children(item);
+  section.checkCount(count, items.size(), item);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    ElementReader reader(section.file(), *items[i]);
+    read_item(reader, i);
+  }
+}
+
+/// The JSON pointer of item `index` of the list at `path`.
+inline std::string indexed(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
+
 /// The text of a number for an XML attribute: shortest round-trip form, with ".0" added to
 /// whole numbers as the thesis writes them ("5.0", "-1.4", "1e-07").
 std::string xmlNumber(double value);
