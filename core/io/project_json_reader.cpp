@@ -136,7 +136,7 @@ class ObjectReader {
     std::string name;
     if (!readText(*value, path(key), name)) return;
     if (auto parsed = parse(name)) out = *parsed;
-    else context_.error(path(key), "unknown " + what + " \"" + name + "\" (expected one of: " + std::string(names) + ")");
+    else context_.error(path(key), unknownName(what, name, names));
   }
 
   /// The object at `key`, or nullptr (an error if present but not an object).
@@ -362,9 +362,7 @@ void readController(ObjectReader& fields, ControllerSettings& controller) {
         std::string name;
         if (!balance_fields.readText((*signals)[i], pointer, name)) continue;
         if (auto signal = parseBalanceSignal(name)) controller.balance.signals.push_back(*signal);
-        else
-          context.error(pointer, "unknown balance signal \"" + name + "\" (expected one of: " +
-                                     std::string(balanceSignalNames()) + ")");
+        else context.error(pointer, unknownName("balance signal", name, balanceSignalNames()));
       }
     }
     balance_fields.number("max_gain", controller.balance.max_gain);

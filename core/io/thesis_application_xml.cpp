@@ -20,7 +20,7 @@ void readEnum(ElementReader& r, const char* name, Enum& out, std::optional<Enum>
   std::string text;
   if (!r.text(name, text, Need::Optional)) return;
   if (auto parsed = parse(text)) out = *parsed;
-  else r.file().error(r.at(name), "unknown " + what + " \"" + text + "\" (expected one of: " + std::string(names) + ")");
+  else r.file().error(r.at(name), unknownName(what, text, names));
 }
 
 /// Reads <Amplitude/Frequency/Phase min max/> children into `ranges`.

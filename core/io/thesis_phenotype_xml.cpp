@@ -132,9 +132,7 @@ void readController(ElementReader& r, ControllerSettings& controller) {
   std::string kind;
   if (r.text("kind", kind, Need::Optional)) {
     if (auto parsed = parseControllerKind(kind)) controller.kind = *parsed;
-    else
-      r.file().error(r.at("kind"), "unknown controller kind \"" + kind + "\" (expected one of: " +
-                                       std::string(controllerKindNames()) + ")");
+    else r.file().error(r.at("kind"), unknownName("controller kind", kind, controllerKindNames()));
   }
   r.number("tracking_gain", controller.tracking_gain, Need::Optional);
   r.number("ramp_seconds", controller.ramp_seconds, Need::Optional);
@@ -159,9 +157,7 @@ void readController(ElementReader& r, ControllerSettings& controller) {
     std::istringstream words(signals);
     for (std::string word; words >> word;) {
       if (auto signal = parseBalanceSignal(word)) controller.balance.signals.push_back(*signal);
-      else
-        r.file().error(balance.at("signals"), "unknown balance signal \"" + word + "\" (expected one of: " +
-                                                  std::string(balanceSignalNames()) + ")");
+      else r.file().error(balance.at("signals"), unknownName("balance signal", word, balanceSignalNames()));
     }
   }
   balance.number("max_gain", controller.balance.max_gain, Need::Optional);
@@ -265,9 +261,7 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
     std::string mode;
     if (r.text("mode", mode, Need::Optional)) {
       if (auto parsed = parsePenaltyMode(mode)) task.penalty_mode = *parsed;
-      else
-        r.file().error(r.at("mode"),
-                       "unknown penalty mode \"" + mode + "\" (expected one of: " + std::string(penaltyModeNames()) + ")");
+      else r.file().error(r.at("mode"), unknownName("penalty mode", mode, penaltyModeNames()));
     }
     r.number("check_interval", task.penalty_check_interval, Need::Optional);
     r.number("per_violation", task.penalty_per_violation, Need::Optional);

@@ -36,8 +36,7 @@ Body readBody(ElementReader& element, const std::string& path) {
     if (auto shape = parseBodyShape(type)) {
       body.shape = *shape;
       shape_known = true;
-    } else
-      file.error(r.at("value"), "unknown body type \"" + type + "\" (expected one of: " + std::string(bodyShapeNames()) + ")");
+    } else file.error(r.at("value"), unknownName("body type", type, bodyShapeNames()));
   });
   readValueChild(element, "Position", Need::Required, path + "/position",
                  [&](ElementReader& r) { r.vec3(body.position); });

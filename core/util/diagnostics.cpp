@@ -4,6 +4,11 @@
 
 namespace gac {
 
+std::string unknownName(std::string_view what, std::string_view name, std::string_view names) {
+  return "unknown " + std::string(what) + " \"" + std::string(name) + "\" (expected one of: " + std::string(names) +
+         ")";
+}
+
 std::string Diagnostic::toString() const {
   std::string text = where.file.empty() ? std::string("<input>") : where.file;
   text += ":" + std::to_string(where.line) + ": ";

@@ -2,6 +2,7 @@
 // Problems found in user input, each tied to the place it concerns.
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <variant>
 #include <vector>
@@ -9,6 +10,10 @@
 namespace gac {
 
 enum class Severity { Warning, Error };
+
+/// The message for a name that is none of `names` (the allowed ones, comma-separated):
+/// unknown WHAT "NAME" (expected one of: NAMES).
+std::string unknownName(std::string_view what, std::string_view name, std::string_view names);
 
 /// Where something came from: a file, a 1-based line (0 = unknown) and the element
 /// (XML element name or JSON pointer) it concerns.
