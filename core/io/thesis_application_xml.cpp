@@ -14,15 +14,6 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-template <typename Enum>
-void readEnum(ElementReader& r, const char* name, Enum& out, std::optional<Enum> (*parse)(std::string_view),
-              std::string_view names, const std::string& what) {
-  std::string text;
-  if (!r.text(name, text, Need::Optional)) return;
-  if (auto parsed = parse(text)) out = *parsed;
-  else r.file().error(r.at(name), unknownName(what, text, names));
-}
-
 /// Reads <Amplitude/Frequency/Phase min max/> children into `ranges`.
 void readSinusoidRanges(ElementReader& element, const std::string& path, SinusoidRanges& ranges) {
   const std::pair<const char*, std::pair<GeneRange*, const char*>> parts[] = {

@@ -129,11 +129,7 @@ void readKeyPoses(ElementReader& section, Task& task) {
 }
 
 void readController(ElementReader& r, ControllerSettings& controller) {
-  std::string kind;
-  if (r.text("kind", kind, Need::Optional)) {
-    if (auto parsed = parseControllerKind(kind)) controller.kind = *parsed;
-    else r.file().error(r.at("kind"), unknownName("controller kind", kind, controllerKindNames()));
-  }
+  readEnum(r, "kind", controller.kind, parseControllerKind, controllerKindNames(), "controller kind");
   r.number("tracking_gain", controller.tracking_gain, Need::Optional);
   r.number("ramp_seconds", controller.ramp_seconds, Need::Optional);
   const auto pairs = r.children("Mirrored");
@@ -258,11 +254,7 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
             [&](ElementReader& r) { readNames(r, "Body", "/task/foot_bodies", task.foot_bodies); });
   readChild(root, "Key_poses", Need::Optional, "/task/key_poses", [&](ElementReader& r) { readKeyPoses(r, task); });
   readChild(root, "Penalties", Need::Optional, "/task/penalty_mode", [&](ElementReader& r) {
-    std::string mode;
-    if (r.text("mode", mode, Need::Optional)) {
-      if (auto parsed = parsePenaltyMode(mode)) task.penalty_mode = *parsed;
-      else r.file().error(r.at("mode"), unknownName("penalty mode", mode, penaltyModeNames()));
-    }
+    readEnum(r, "mode", task.penalty_mode, parsePenaltyMode, penaltyModeNames(), "penalty mode");
     r.number("check_interval", task.penalty_check_interval, Need::Optional);
     r.number("per_violation", task.penalty_per_violation, Need::Optional);
     r.file().record("/task/penalty_check_interval", r.at("check_interval"));

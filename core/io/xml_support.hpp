@@ -2,8 +2,10 @@
 // Reading and writing the thesis' XML files with tinyxml2: attribute parsing that reports
 // file, line and element, required and unknown children, and number formatting.
 
+#include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <tinyxml2.h>
@@ -94,6 +96,17 @@ bool readChild(ElementReader& parent, const char* name, Need need, const std::st
 template <typename Read>
 bool readChild(ElementReader& parent, const char* name, const std::string& path, Read read) {
   return readChild(parent, name, Need::Optional, path, read);
+}
+
+/// Reads the optional attribute `name` as one of an enum's names (`names`, parsed by `parse`);
+/// another name is an error saying which `what` it is not.
+template <typename Enum>
+void readEnum(ElementReader& r, const char* name, Enum& out, std::optional<Enum> (*parse)(std::string_view),
+              std::string_view names, const std::string& what) {
+  std::string text;
+  if (!r.text(name, text, Need::Optional)) return;
+  if (auto parsed = parse(text)) out = *parsed;
+  else r.file().error(r.at(name), unknownName(what, text, names));
 }
 
 /// Reads a counted list <SECTION COUNT="n"><ITEM/>...</SECTION> (its count checked against

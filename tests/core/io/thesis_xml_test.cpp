@@ -7,6 +7,7 @@
 
 #include "core/io/atomic_write.hpp"
 #include "core/io/project_files.hpp"
+#include "core/model/enum_names.hpp"
 #include "tests/core/io/rich_project.hpp"
 #include "tests/temp_folder.hpp"
 
@@ -423,7 +424,7 @@ TEST(ThesisXmlErrors, NonPositiveMassSizeRadiusZeroAxisAndLimits) {
             "Structure.xml:25: Limits: joint \"J\": low limit 10 is above high limit -10\n");
 }
 
-TEST(ThesisXmlErrors, UnknownBodyTypeAndBadBoolean) {
+TEST(ThesisXmlErrors, UnknownNamesAndBadBoolean) {
   TempFolder folder("type");
   std::string structure = kTwoBodies;
   structure.replace(structure.find("<Type value = \"sphere\" />"), 25, "<Type value = \"capsule\" />");
@@ -434,13 +435,18 @@ TEST(ThesisXmlErrors, UnknownBodyTypeAndBadBoolean) {
 </Time_steps>
 </Valuation_parameters>
 <Energy_minimized is_Controlled = "yes" />
+<Penalties mode = "sometimes" />
+<Controller kind = "magic" />
 </Phenotype>
 )";
   auto loaded = loadStructure(folder, structure, phenotype);
   ASSERT_FALSE(loaded.ok());
   EXPECT_EQ(messages(loaded, folder),
             "Structure.xml:13: Type: unknown body type \"capsule\" (expected one of: box, sphere)\n"
-            "Phenotype.xml:7: Energy_minimized: is_Controlled must be \"true\" or \"false\", got \"yes\"\n");
+            "Phenotype.xml:7: Energy_minimized: is_Controlled must be \"true\" or \"false\", got \"yes\"\n"
+            "Phenotype.xml:8: Penalties: unknown penalty mode \"sometimes\" (expected one of: " +
+                std::string(penaltyModeNames()) + ")\nPhenotype.xml:9: Controller: unknown controller kind \"magic\" " +
+                "(expected one of: " + std::string(controllerKindNames()) + ")\n");
 }
 
 TEST(ThesisXmlErrors, GoalAndControlledJointNamingSomethingMissingAndBadStep) {
