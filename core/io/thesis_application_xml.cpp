@@ -14,24 +14,6 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-template <typename Read>
-void readChild(ElementReader& parent, const char* name, const std::string& path, Read read) {
-  const XMLElement* child = parent.child(name);
-  if (!child) return;
-  ElementReader reader(parent.file(), *child);
-  parent.file().record(path, reader.at());
-  read(reader);
-}
-
-template <typename Enum>
-void readEnum(ElementReader& r, const char* name, Enum& out, std::optional<Enum> (*parse)(std::string_view),
-              std::string_view names, const std::string& what) {
-  std::string text;
-  if (!r.text(name, text, Need::Optional)) return;
-  if (auto parsed = parse(text)) out = *parsed;
-  else r.file().error(r.at(name), "unknown " + what + " \"" + text + "\" (expected one of: " + std::string(names) + ")");
-}
-
 /// Reads <Amplitude/Frequency/Phase min max/> children into `ranges`.
 void readSinusoidRanges(ElementReader& element, const std::string& path, SinusoidRanges& ranges) {
   const std::pair<const char*, std::pair<GeneRange*, const char*>> parts[] = {

@@ -16,28 +16,14 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-std::string indexed(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
-
-/// Reads child `name` with `read`, noting its place under `path`.
-template <typename Read>
-bool readChild(ElementReader& parent, const char* name, Need need, const std::string& path, Read read) {
-  const XMLElement* child = parent.child(name, need);
-  if (!child) return false;
-  ElementReader reader(parent.file(), *child);
-  parent.file().record(path, reader.at());
-  read(reader);
-  return true;
-}
-
-/// Reads a counted list <SECTION COUNT="n"><ITEM/>...</SECTION>, calling read(item, index).
-template <typename ReadItem>
-void readCounted(ElementReader& section, const char* count, const char* item, ReadItem read_item) {
-  const auto items = section.children(item);
-  section.checkCount(count, items.size(), item);
-  for (std::size_t i = 0; i < items.size(); ++i) {
-    ElementReader reader(section.file(), *items[i]);
-    read_item(reader, i);
-  }
+/// A counted list of <ITEM name="..."/> into `names`, each recorded at PATH/index.
+void readNames(ElementReader& section, const char* item, const std::string& path, std::vector<std::string>& names) {
+  readCounted(section, "number", item, [&](ElementReader& element, std::size_t i) {
+    std::string name;
+    element.text("name", name);
+    names.push_back(name);
+    element.file().record(indexed(path, i), element.at());
+  });
 }
 
 /// The goal elements shared by Bodies_controlled_in_position/Body and COM_controlled_in_position.
@@ -69,6 +55,32 @@ void readGoalBodyName(ElementReader& element, const std::string& path, std::stri
   readChild(element, "Name", Need::Required, path + "/body", [&](ElementReader& r) { r.text("value", body); });
 }
 
+/// The COM's and the bodies' goals of one kind ("position" or "velocity"):
+/// <COM_controlled_in_KIND is_Controlled> with the COM goal's parts, and
+/// <Bodies_controlled_in_KIND number> holding a <Body> goal each (its name and parts).
+template <typename Goal>
+void readGoals(ElementReader& root, const std::string& kind, bool& com_controlled, Goal& com_goal,
+               std::vector<Goal>& body_goals, void (*read_parts)(ElementReader&, const std::string&, Goal&, Need)) {
+  const std::string com_path = "/task/com_" + kind + "_goal";
+  const std::string bodies_path = "/task/body_" + kind + "_goals";
+  readChild(root, ("COM_controlled_in_" + kind).c_str(), Need::Optional, com_path, [&](ElementReader& r) {
+    r.boolean("is_Controlled", com_controlled);
+    com_goal.source = r.at();
+    read_parts(r, com_path, com_goal, Need::Optional);
+  });
+  readChild(root, ("Bodies_controlled_in_" + kind).c_str(), Need::Optional, bodies_path, [&](ElementReader& r) {
+    readCounted(r, "number", "Body", [&](ElementReader& body, std::size_t i) {
+      const std::string path = indexed(bodies_path, i);
+      Goal goal;
+      goal.source = body.at();
+      body.file().record(path, goal.source);
+      readGoalBodyName(body, path, goal.body);
+      read_parts(body, path, goal, Need::Required);
+      body_goals.push_back(goal);
+    });
+  });
+}
+
 void readValuationParameters(ElementReader& element, Task& task) {
   readChild(element, "Time_steps", Need::Required, "/task/time_steps", [&](ElementReader& steps) {
     task.time_steps.clear();
@@ -89,12 +101,7 @@ void readValuationParameters(ElementReader& element, Task& task) {
     element.file().record("/task/standard_energy", r.at("energy"));
   }
   readChild(element, "Joints_controlled", Need::Optional, "/task/controlled_joints", [&](ElementReader& joints) {
-    readCounted(joints, "number", "Joint", [&](ElementReader& joint, std::size_t i) {
-      std::string name;
-      joint.text("name", name);
-      task.controlled_joints.push_back(name);
-      element.file().record(indexed("/task/controlled_joints", i), joint.at());
-    });
+    readNames(joints, "Joint", "/task/controlled_joints", task.controlled_joints);
   });
 }
 
@@ -122,13 +129,7 @@ void readKeyPoses(ElementReader& section, Task& task) {
 }
 
 void readController(ElementReader& r, ControllerSettings& controller) {
-  std::string kind;
-  if (r.text("kind", kind, Need::Optional)) {
-    if (auto parsed = parseControllerKind(kind)) controller.kind = *parsed;
-    else
-      r.file().error(r.at("kind"), "unknown controller kind \"" + kind + "\" (expected one of: " +
-                                       std::string(controllerKindNames()) + ")");
-  }
+  readEnum(r, "kind", controller.kind, parseControllerKind, controllerKindNames(), "controller kind");
   r.number("tracking_gain", controller.tracking_gain, Need::Optional);
   r.number("ramp_seconds", controller.ramp_seconds, Need::Optional);
   const auto pairs = r.children("Mirrored");
@@ -152,9 +153,7 @@ void readController(ElementReader& r, ControllerSettings& controller) {
     std::istringstream words(signals);
     for (std::string word; words >> word;) {
       if (auto signal = parseBalanceSignal(word)) controller.balance.signals.push_back(*signal);
-      else
-        r.file().error(balance.at("signals"), "unknown balance signal \"" + word + "\" (expected one of: " +
-                                                  std::string(balanceSignalNames()) + ")");
+      else r.file().error(balance.at("signals"), unknownName("balance signal", word, balanceSignalNames()));
     }
   }
   balance.number("max_gain", controller.balance.max_gain, Need::Optional);
@@ -209,6 +208,23 @@ void writeVelocityGoalParts(XMLElement& element, const VelocityGoal& goal) {
   setVec3(*addElement(element, "Max_velocity_difference_accepted"), goal.max_difference);
 }
 
+/// The COM's and the bodies' goals of one kind, as readGoals reads them (the COM goal's parts
+/// only when it is not the default).
+template <typename Goal>
+void writeGoals(XMLElement& root, const std::string& kind, bool com_controlled, const Goal& com_goal,
+                const std::vector<Goal>& body_goals, void (*write_parts)(XMLElement&, const Goal&)) {
+  XMLElement* com = addElement(root, ("COM_controlled_in_" + kind).c_str());
+  com->SetAttribute("is_Controlled", xmlBool(com_controlled));
+  if (!(com_goal == Goal{})) write_parts(*com, com_goal);
+  XMLElement* bodies = addElement(root, ("Bodies_controlled_in_" + kind).c_str());
+  bodies->SetAttribute("number", static_cast<std::uint64_t>(body_goals.size()));
+  for (const Goal& goal : body_goals) {
+    XMLElement* body = addElement(*bodies, "Body");
+    addNamed(*body, "Name", "value", goal.body);
+    write_parts(*body, goal);
+  }
+}
+
 }  // namespace
 
 void readPhenotypeXml(ElementReader& root, Task& task) {
@@ -216,38 +232,10 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
   readChild(root, "Valuation_parameters", Need::Required, "/task",
             [&](ElementReader& r) { readValuationParameters(r, task); });
 
-  readChild(root, "COM_controlled_in_position", Need::Optional, "/task/com_position_goal", [&](ElementReader& r) {
-    r.boolean("is_Controlled", task.com_position_controlled);
-    task.com_position_goal.source = r.at();
-    readPositionGoalParts(r, "/task/com_position_goal", task.com_position_goal, Need::Optional);
-  });
-  readChild(root, "Bodies_controlled_in_position", Need::Optional, "/task/body_position_goals", [&](ElementReader& r) {
-    readCounted(r, "number", "Body", [&](ElementReader& body, std::size_t i) {
-      const std::string path = indexed("/task/body_position_goals", i);
-      PositionGoal goal;
-      goal.source = body.at();
-      body.file().record(path, goal.source);
-      readGoalBodyName(body, path, goal.body);
-      readPositionGoalParts(body, path, goal, Need::Required);
-      task.body_position_goals.push_back(goal);
-    });
-  });
-  readChild(root, "COM_controlled_in_velocity", Need::Optional, "/task/com_velocity_goal", [&](ElementReader& r) {
-    r.boolean("is_Controlled", task.com_velocity_controlled);
-    task.com_velocity_goal.source = r.at();
-    readVelocityGoalParts(r, "/task/com_velocity_goal", task.com_velocity_goal, Need::Optional);
-  });
-  readChild(root, "Bodies_controlled_in_velocity", Need::Optional, "/task/body_velocity_goals", [&](ElementReader& r) {
-    readCounted(r, "number", "Body", [&](ElementReader& body, std::size_t i) {
-      const std::string path = indexed("/task/body_velocity_goals", i);
-      VelocityGoal goal;
-      goal.source = body.at();
-      body.file().record(path, goal.source);
-      readGoalBodyName(body, path, goal.body);
-      readVelocityGoalParts(body, path, goal, Need::Required);
-      task.body_velocity_goals.push_back(goal);
-    });
-  });
+  readGoals(root, "position", task.com_position_controlled, task.com_position_goal, task.body_position_goals,
+            readPositionGoalParts);
+  readGoals(root, "velocity", task.com_velocity_controlled, task.com_velocity_goal, task.body_velocity_goals,
+            readVelocityGoalParts);
   readChild(root, "Energy_minimized", Need::Optional, "/task/energy_minimised",
             [&](ElementReader& r) { r.boolean("is_Controlled", task.energy_minimised); });
 
@@ -262,23 +250,11 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
       body.file().record("/task/energy_weights/" + jsonPointerToken(name), body.at());
     });
   });
-  readChild(root, "Foot_bodies", Need::Optional, "/task/foot_bodies", [&](ElementReader& r) {
-    readCounted(r, "number", "Body", [&](ElementReader& body, std::size_t i) {
-      std::string name;
-      body.text("name", name);
-      task.foot_bodies.push_back(name);
-      body.file().record(indexed("/task/foot_bodies", i), body.at());
-    });
-  });
+  readChild(root, "Foot_bodies", Need::Optional, "/task/foot_bodies",
+            [&](ElementReader& r) { readNames(r, "Body", "/task/foot_bodies", task.foot_bodies); });
   readChild(root, "Key_poses", Need::Optional, "/task/key_poses", [&](ElementReader& r) { readKeyPoses(r, task); });
   readChild(root, "Penalties", Need::Optional, "/task/penalty_mode", [&](ElementReader& r) {
-    std::string mode;
-    if (r.text("mode", mode, Need::Optional)) {
-      if (auto parsed = parsePenaltyMode(mode)) task.penalty_mode = *parsed;
-      else
-        r.file().error(r.at("mode"),
-                       "unknown penalty mode \"" + mode + "\" (expected one of: " + std::string(penaltyModeNames()) + ")");
-    }
+    readEnum(r, "mode", task.penalty_mode, parsePenaltyMode, penaltyModeNames(), "penalty mode");
     r.number("check_interval", task.penalty_check_interval, Need::Optional);
     r.number("per_violation", task.penalty_per_violation, Need::Optional);
     r.file().record("/task/penalty_check_interval", r.at("check_interval"));
@@ -320,26 +296,10 @@ void writePhenotypeXml(const Task& task, tinyxml2::XMLDocument& document) {
   joints->SetAttribute("number", static_cast<std::uint64_t>(task.controlled_joints.size()));
   for (const std::string& joint : task.controlled_joints) addNamed(*joints, "Joint", "name", joint);
 
-  XMLElement* com_position = addElement(*root, "COM_controlled_in_position");
-  com_position->SetAttribute("is_Controlled", xmlBool(task.com_position_controlled));
-  if (!(task.com_position_goal == PositionGoal{})) writePositionGoalParts(*com_position, task.com_position_goal);
-  XMLElement* positions = addElement(*root, "Bodies_controlled_in_position");
-  positions->SetAttribute("number", static_cast<std::uint64_t>(task.body_position_goals.size()));
-  for (const PositionGoal& goal : task.body_position_goals) {
-    XMLElement* body = addElement(*positions, "Body");
-    addNamed(*body, "Name", "value", goal.body);
-    writePositionGoalParts(*body, goal);
-  }
-  XMLElement* com_velocity = addElement(*root, "COM_controlled_in_velocity");
-  com_velocity->SetAttribute("is_Controlled", xmlBool(task.com_velocity_controlled));
-  if (!(task.com_velocity_goal == VelocityGoal{})) writeVelocityGoalParts(*com_velocity, task.com_velocity_goal);
-  XMLElement* velocities = addElement(*root, "Bodies_controlled_in_velocity");
-  velocities->SetAttribute("number", static_cast<std::uint64_t>(task.body_velocity_goals.size()));
-  for (const VelocityGoal& goal : task.body_velocity_goals) {
-    XMLElement* body = addElement(*velocities, "Body");
-    addNamed(*body, "Name", "value", goal.body);
-    writeVelocityGoalParts(*body, goal);
-  }
+  writeGoals(*root, "position", task.com_position_controlled, task.com_position_goal, task.body_position_goals,
+             writePositionGoalParts);
+  writeGoals(*root, "velocity", task.com_velocity_controlled, task.com_velocity_goal, task.body_velocity_goals,
+             writeVelocityGoalParts);
   addElement(*root, "Energy_minimized")->SetAttribute("is_Controlled", xmlBool(task.energy_minimised));
 
   if (!task.energy_weights.empty()) {

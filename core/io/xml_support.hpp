@@ -2,8 +2,10 @@
 // Reading and writing the thesis' XML files with tinyxml2: attribute parsing that reports
 // file, line and element, required and unknown children, and number formatting.
 
+#include <optional>
 #include <set>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <tinyxml2.h>
@@ -78,6 +80,49 @@ class ElementReader {
   std::set<std::string> used_attributes_;
   std::set<const tinyxml2::XMLElement*> used_children_;
 };
+
+/// Reads child `name` of `parent` with read(its reader), noting the child's place at `path` (a
+/// JSON pointer) first; false if there is none (an error if `need` is Required).
+template <typename Read>
+bool readChild(ElementReader& parent, const char* name, Need need, const std::string& path, Read read) {
+  const tinyxml2::XMLElement* child = parent.child(name, need);
+  if (!child) return false;
+  ElementReader reader(parent.file(), *child);
+  parent.file().record(path, reader.at());
+  read(reader);
+  return true;
+}
+/// The same for an optional child.
+template <typename Read>
+bool readChild(ElementReader& parent, const char* name, const std::string& path, Read read) {
+  return readChild(parent, name, Need::Optional, path, read);
+}
+
+/// Reads the optional attribute `name` as one of an enum's names (`names`, parsed by `parse`);
+/// another name is an error saying which `what` it is not.
+template <typename Enum>
+void readEnum(ElementReader& r, const char* name, Enum& out, std::optional<Enum> (*parse)(std::string_view),
+              std::string_view names, const std::string& what) {
+  std::string text;
+  if (!r.text(name, text, Need::Optional)) return;
+  if (auto parsed = parse(text)) out = *parsed;
+  else r.file().error(r.at(name), unknownName(what, text, names));
+}
+
+/// Reads a counted list <SECTION COUNT="n"><ITEM/>...</SECTION> (its count checked against
+/// the items), calling read_item(item reader, index).
+template <typename ReadItem>
+void readCounted(ElementReader& section, const char* count, const char* item, ReadItem read_item) {
+  const auto items = section.children(item);
+  section.checkCount(count, items.size(), item);
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    ElementReader reader(section.file(), *items[i]);
+    read_item(reader, i);
+  }
+}
+
+/// The JSON pointer of item `index` of the list at `path`.
+inline std::string indexed(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
 
 /// The text of a number for an XML attribute: shortest round-trip form, with ".0" added to
 /// whole numbers as the thesis writes them ("5.0", "-1.4", "1e-07").

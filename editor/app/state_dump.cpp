@@ -92,12 +92,16 @@ void writeFiles(JsonWriter& json, const EditorState& state) {
   json.endObject();
 }
 
-/// Where a world point is in the window (pixels), so scripts can click or drag it.
-void writeScreenPosition(JsonWriter& json, const EditorState& state, Vec3 point) {
+/// Where a world point is in the window (pixels) under `key` ("screen" unless told), so scripts
+/// can click or drag it; null when the camera cannot project it.
+void writeScreenPosition(JsonWriter& json, const EditorState& state, Vec3 point, const char* key = "screen") {
   double x = 0, y = 0;
-  if (state.camera.project(state.viewport_rect, point, x, y)) json.value("screen", Vec3{x, y, 0.0});
-  else json.null("screen");
+  if (state.camera.project(state.viewport_rect, point, x, y)) json.value(key, Vec3{x, y, 0.0});
+  else json.null(key);
 }
+
+/// Which axes a goal or target uses, as 1 (used) or 0 per axis.
+Vec3 usedAxes(AxisFlags use) { return Vec3{use.x ? 1.0 : 0.0, use.y ? 1.0 : 0.0, use.z ? 1.0 : 0.0}; }
 
 void writeStructure(JsonWriter& json, const EditorState& state) {
   const Structure& structure = state.project.structure;
@@ -129,12 +133,11 @@ void writeStructure(JsonWriter& json, const EditorState& state) {
     json.value("limit_high_deg", hinge.limit_high_deg);
     writeScreenPosition(json, state, hinge.anchor);
     // The tip of the axis' positive end (where its arrowhead is), on screen.
-    const double length = std::sqrt(hinge.axis.x * hinge.axis.x + hinge.axis.y * hinge.axis.y + hinge.axis.z * hinge.axis.z);
-    double x = 0, y = 0;
+    const double length =
+        std::sqrt(hinge.axis.x * hinge.axis.x + hinge.axis.y * hinge.axis.y + hinge.axis.z * hinge.axis.z);
     const double reach = length > 0 ? 0.53 / length : 0.0;
     const Vec3 tip{hinge.anchor.x + hinge.axis.x * reach, hinge.anchor.y + hinge.axis.y * reach, hinge.anchor.z + hinge.axis.z * reach};
-    if (state.camera.project(state.viewport_rect, tip, x, y)) json.value("positive_screen", Vec3{x, y, 0.0});
-    else json.null("positive_screen");
+    writeScreenPosition(json, state, tip, "positive_screen");
     json.endObject();
   }
   json.endArray();
@@ -158,16 +161,13 @@ void writeGoals(JsonWriter& json, const EditorState& state) {
     json.beginObject();
     json.value("body", goal.body);
     // Where the viewport draws the goal's target (window pixels), to check overlays against.
-    double x = 0, y = 0;
     auto target = findPoseTarget(project, PoseRef{PoseRef::Kind::Final, 0}, goal.body);
-    if (target && state.camera.project(state.viewport_rect, targetWorldPosition(project, *target), x, y))
-      json.value("screen", Vec3{x, y, 0.0});
-    else
-      json.null("screen");
+    if (target) writeScreenPosition(json, state, targetWorldPosition(project, *target));
+    else json.null("screen");
     json.value("absolute", goal.absolute);
     json.value("target", goal.target);
     json.value("tolerance", goal.tolerance);
-    json.value("use", Vec3{goal.use.x ? 1.0 : 0.0, goal.use.y ? 1.0 : 0.0, goal.use.z ? 1.0 : 0.0});
+    json.value("use", usedAxes(goal.use));
     json.endObject();
   }
   json.endArray();
@@ -182,7 +182,7 @@ void writeGoals(JsonWriter& json, const EditorState& state) {
       json.value("absolute", target.absolute);
       json.value("position", target.position);
       json.value("tolerance", target.tolerance);
-      json.value("use", Vec3{target.use.x ? 1.0 : 0.0, target.use.y ? 1.0 : 0.0, target.use.z ? 1.0 : 0.0});
+      json.value("use", usedAxes(target.use));
       json.endObject();
     }
     json.endArray();
