@@ -255,6 +255,9 @@ bool renameBody(Project& project, std::size_t body, const std::string& name) {
   for (VelocityGoal& goal : task.body_velocity_goals) follow(goal.body);
   for (KeyPose& pose : task.key_poses)
     for (KeyPoseTarget& target : pose.targets) follow(target.body);
+  for (std::string& foot : task.foot_bodies) follow(foot);
+  for (UprightRequirement& requirement : task.upright) follow(requirement.body);
+  follow(task.controller.balance.body);
   renameKey(task.energy_weights, old_name, name);
   return true;
 }
@@ -266,8 +269,11 @@ bool renameHinge(Project& project, std::size_t hinge, const std::string& name) {
   if (name == old_name) return true;
   if (nameTaken(structure, name)) return false;
   structure.hinges[hinge].name = name;
-  for (std::string& controlled : project.task.controlled_joints)
-    if (controlled == old_name) controlled = name;
+  auto follow = [&](std::string& reference) {
+    if (reference == old_name) reference = name;
+  };
+  for (std::string& controlled : project.task.controlled_joints) follow(controlled);
+  for (MirroredJoints& pair : project.task.controller.mirrored) follow(pair.left), follow(pair.right);
   renameKey(project.evolution.ga.joint_gene_ranges, old_name, name);
   return true;
 }
@@ -278,6 +284,8 @@ void deleteHinge(Project& project, std::size_t hinge) {
   std::string name = structure.hinges[hinge].name;
   structure.hinges.erase(structure.hinges.begin() + static_cast<std::ptrdiff_t>(hinge));
   std::erase(project.task.controlled_joints, name);
+  std::erase_if(project.task.controller.mirrored,
+                [&](const MirroredJoints& pair) { return pair.left == name || pair.right == name; });
   project.evolution.ga.joint_gene_ranges.erase(name);
 }
 
@@ -303,6 +311,9 @@ void deleteBodies(Project& project, const std::vector<std::size_t>& bodies) {
   for (KeyPose& pose : task.key_poses)
     std::erase_if(pose.targets, [&](const KeyPoseTarget& target) { return gone(target.body); });
   for (const std::string& name : names) task.energy_weights.erase(name);
+  std::erase_if(task.foot_bodies, gone);
+  std::erase_if(task.upright, [&](const UprightRequirement& requirement) { return gone(requirement.body); });
+  if (gone(task.controller.balance.body)) task.controller.balance.body.clear();  // no body, no feedback
 }
 
 std::vector<std::size_t> duplicateBodies(Project& project, const std::vector<std::size_t>& bodies) {

@@ -174,6 +174,36 @@ TEST(StructureEdits, RenamingAHingeKeepsItsOwnGeneRanges) {
   EXPECT_EQ(project.evolution.ga.joint_gene_ranges.at("Ankle").amplitude_deg, (GeneRange{0.0, 20.0}));
 }
 
+TEST(StructureEdits, RenamesAndDeletionsFollowIntoTheControllerFeetAndUprightChecks) {
+  Project project;
+  project.structure.bodies = {box("Torso", {}), box("Left", {1, 0, 0}), box("Right", {-1, 0, 0})};
+  std::string error;
+  addHinge(project, 0, 1, error);
+  addHinge(project, 0, 2, error);
+  const std::string left_hip = project.structure.hinges[0].name;
+  const std::string right_hip = project.structure.hinges[1].name;
+  Task& task = project.task;
+  task.controller.mirrored = {{left_hip, right_hip}};
+  task.controller.balance.body = "Torso";
+  task.foot_bodies = {"Left", "Right"};
+  UprightRequirement upright;
+  upright.body = "Torso";
+  task.upright = {upright};
+  EXPECT_TRUE(renameHinge(project, 1, "RightHip"));
+  EXPECT_EQ(task.controller.mirrored[0].right, "RightHip");
+  EXPECT_TRUE(renameBody(project, 0, "Chest"));
+  EXPECT_EQ(task.controller.balance.body, "Chest");
+  EXPECT_EQ(task.upright[0].body, "Chest");
+  EXPECT_TRUE(renameBody(project, 2, "RightFoot"));
+  EXPECT_EQ(task.foot_bodies, (std::vector<std::string>{"Left", "RightFoot"}));
+  deleteHinge(project, 0);  // the pair loses its left: the pair goes
+  EXPECT_TRUE(task.controller.mirrored.empty());
+  deleteBodies(project, {0, 2});
+  EXPECT_EQ(task.foot_bodies, (std::vector<std::string>{"Left"}));
+  EXPECT_TRUE(task.upright.empty());
+  EXPECT_TRUE(task.controller.balance.body.empty());
+}
+
 TEST(StructureEdits, DeletingABodyRemovesWhatReferredToIt) {
   Project project;
   project.structure.bodies = {box("A", {}), box("B", {1, 0, 0}), box("C", {2, 0, 0})};
