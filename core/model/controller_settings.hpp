@@ -45,6 +45,8 @@ enum class BalanceSignal {
   LateralError
 };
 inline constexpr std::size_t kBalanceSignalCount = 10;
+static_assert(static_cast<std::size_t>(BalanceSignal::LateralError) + 1 == kBalanceSignalCount,
+              "kBalanceSignalCount counts every BalanceSignal: the last one is LateralError");
 
 /// Whether a signal is about the side (+X) rather than the front: a mirrored joint feeds it
 /// back with its left's gain negated, so the left and right legs answer it in opposite ways
