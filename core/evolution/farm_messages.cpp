@@ -171,4 +171,11 @@ FarmFailure decodeFailure(std::span<const char> bytes) {
   return failure;
 }
 
+std::vector<int> remoteSlotRanks(std::span<const std::uint64_t> threads) {
+  std::vector<int> slot_ranks;
+  for (std::size_t rank = 1; rank < threads.size(); ++rank)
+    slot_ranks.insert(slot_ranks.end(), kGenomesOutPerThread * threads[rank], static_cast<int>(rank));
+  return slot_ranks;
+}
+
 }  // namespace gac::evolution

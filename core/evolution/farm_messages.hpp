@@ -33,6 +33,10 @@ using MessageBytes = std::vector<char>;
 /// messages (which costs whole scheduler time slices when the cores are busy).
 inline constexpr std::size_t kGenomesOutPerThread = 2;
 
+/// Rank 0's remote slots: for every other rank r (threads[r] threads; threads[0], rank 0's own,
+/// is not used), kGenomesOutPerThread slots per thread, each naming r, in rank order.
+std::vector<int> remoteSlotRanks(std::span<const std::uint64_t> threads);
+
 struct FarmSetup {
   std::string project_json;                      // the project as run
   std::optional<std::string> start_state_text;  // the Load_environment file's content

@@ -121,14 +121,10 @@ class MpiJob : public Job {
       for (int rank = 1; rank < size_; ++rank) outbox.send(rank, FarmTag::Stop, {});
       throw std::runtime_error(errors);
     }
-    std::vector<int> slot_ranks;
     std::vector<int> ranks;
-    for (int rank = 1; rank < size_; ++rank) {
-      ranks.push_back(rank);
-      slot_ranks.insert(slot_ranks.end(), kGenomesOutPerThread * threads[static_cast<std::size_t>(rank)], rank);
-    }
+    for (int rank = 1; rank < size_; ++rank) ranks.push_back(rank);
     outbox.drain();  // before the farm's thread takes over every MPI call
-    return std::make_unique<MpiFarm>(std::move(slot_ranks), std::move(ranks));
+    return std::make_unique<MpiFarm>(remoteSlotRanks(threads), std::move(ranks));
   }
 
   void dismiss() override {

@@ -46,5 +46,13 @@ TEST(FarmMessages, ATruncatedOrOverlongMessageIsRefused) {
   EXPECT_THROW(decodeResult({}), std::runtime_error);
 }
 
+// Two genomes out per remote thread keep its rank busy while the next one travels (docs/mpi.md,
+// "Waiting without taking a core"): with one, a rank idles a round trip after each evaluation.
+TEST(FarmMessages, RankZeroKeepsTwoGenomesOutPerThreadOfEveryOtherRank) {
+  const std::vector<std::uint64_t> threads{3, 1, 2};  // rank 0's own threads are not remote
+  EXPECT_EQ(remoteSlotRanks(threads), (std::vector<int>{1, 1, 2, 2, 2, 2}));
+  EXPECT_TRUE(remoteSlotRanks(std::vector<std::uint64_t>{2}).empty());
+}
+
 }  // namespace
 }  // namespace gac::evolution
