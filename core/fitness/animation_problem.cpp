@@ -50,8 +50,17 @@ Result<std::shared_ptr<const AnimationProblem>> AnimationProblem::create(const P
   diagnostics.append(plan.diagnostics());
   if (start) diagnostics.append(sim::checkEnvironmentState(model.value(), start->state, start->file));
   if (diagnostics.hasErrors()) return ProblemResult::failure(diagnostics);
-  std::shared_ptr<const AnimationProblem> problem(
-      new AnimationProblem(std::move(model).value(), std::move(plan).value(), std::move(start)));
+  std::vector<sim::Model> robust_models;
+  for (double step : project.scene.robust_steps) {
+    Project at_step = project;
+    at_step.scene.physics_step = step;
+    at_step.scene.robust_steps.clear();
+    auto robust = sim::compile(at_step);  // its warnings repeat the project's
+    if (!robust) return ProblemResult::failure(robust.diagnostics());
+    robust_models.push_back(std::move(robust).value());
+  }
+  std::shared_ptr<const AnimationProblem> problem(new AnimationProblem(
+      std::move(model).value(), std::move(robust_models), std::move(plan).value(), std::move(start)));
   return ProblemResult(std::move(problem), diagnostics);
 }
 
@@ -59,8 +68,10 @@ std::unique_ptr<ga::ProblemContext> AnimationProblem::makeContext() const {
   return std::make_unique<AnimationContext>(*this);
 }
 
-std::unique_ptr<sim::SimState> AnimationProblem::makeState() const {
-  auto state = std::make_unique<sim::SimState>(model_);
+std::unique_ptr<sim::SimState> AnimationProblem::makeState() const { return makeState(model_); }
+
+std::unique_ptr<sim::SimState> AnimationProblem::makeState(const sim::Model& model) const {
+  auto state = std::make_unique<sim::SimState>(model);
   if (start_) {
     const Diagnostics problems = state->setStartState(start_->state, start_->file);
     if (problems.hasErrors()) throw std::runtime_error(problems.toString());  // checked in create()
@@ -70,12 +81,29 @@ std::unique_ptr<sim::SimState> AnimationProblem::makeState() const {
 
 AnimationEvaluation AnimationProblem::evaluate(std::span<const double> genome, sim::SimState& state,
                                                const EvaluationRequest& request) const {
+  AnimationEvaluation evaluation = simulateAndValue(model_, genome, state, request);
+  if (robust_models_.empty()) return evaluation;
+  Valuation& valuation = evaluation.valuation;
+  for (const sim::Model& model : robust_models_) {
+    const auto robust_state = makeState(model);  // a fresh world: the same bits whatever came before
+    const Valuation robust = simulateAndValue(model, genome, *robust_state, {}).valuation;
+    valuation.fitness += robust.fitness;
+    for (std::size_t i = 0; i < valuation.terms.size(); ++i) valuation.terms[i] += robust.terms[i];
+  }
+  const double steps = static_cast<double>(robust_models_.size() + 1);
+  valuation.fitness /= steps;
+  for (double& term : valuation.terms) term /= steps;
+  return evaluation;
+}
+
+AnimationEvaluation AnimationProblem::simulateAndValue(const sim::Model& model, std::span<const double> genome,
+                                                       sim::SimState& state, const EvaluationRequest& request) const {
   ValuationRun run(plan_);
   ValuationObserver observer(run);
   sim::SimOptions options;
   options.record_trajectory = request.record_trajectory;
   AnimationEvaluation evaluation;
-  evaluation.simulation = sim::simulate(model_, genome, state, options, &observer);
+  evaluation.simulation = sim::simulate(model, genome, state, options, &observer);
   PoseSample last;
   fillPoseSample(evaluation.simulation.final_frame, last);
   evaluation.valuation = run.finish(last, evaluation.simulation.blew_up);

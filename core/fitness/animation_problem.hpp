@@ -1,7 +1,8 @@
 #pragma once
 // The animation as the genetic algorithm's Problem: a genome drives the simulated
 // character (core/sim), the valuation (core/fitness/valuation.hpp) scores what it did.
-// Each worker's context owns its own physics world.
+// Each worker's context owns its own physics world. With the scene's robust steps the
+// genome is simulated again at each of them and its fitness is the mean over all steps.
 
 #include <memory>
 #include <optional>
@@ -54,7 +55,10 @@ class AnimationProblem : public ga::Problem {
   /// A physics world for evaluate(), at this problem's start state.
   std::unique_ptr<sim::SimState> makeState() const;
   /// Simulates and values `genome` in `state` (made by makeState()); the same bits for the
-  /// same genome whatever `state` did before.
+  /// same genome whatever `state` did before. With robust steps the fitness and its terms
+  /// are their means over the project's step and every robust step (each simulated in a
+  /// world of its own); the rest (the simulation, final error, falls) is the project's step's,
+  /// the animation a user sees.
   AnimationEvaluation evaluate(std::span<const double> genome, sim::SimState& state,
                                const EvaluationRequest& request = {}) const;
 
@@ -62,10 +66,19 @@ class AnimationProblem : public ga::Problem {
   const ValuationPlan& plan() const { return plan_; }
 
  private:
-  AnimationProblem(sim::Model model, ValuationPlan plan, std::optional<StartState> start)
-      : model_(std::move(model)), plan_(std::move(plan)), start_(std::move(start)) {}
+  AnimationProblem(sim::Model model, std::vector<sim::Model> robust_models, ValuationPlan plan,
+                   std::optional<StartState> start)
+      : model_(std::move(model)),
+        robust_models_(std::move(robust_models)),
+        plan_(std::move(plan)),
+        start_(std::move(start)) {}
+
+  std::unique_ptr<sim::SimState> makeState(const sim::Model& model) const;
+  AnimationEvaluation simulateAndValue(const sim::Model& model, std::span<const double> genome, sim::SimState& state,
+                                       const EvaluationRequest& request) const;
 
   sim::Model model_;
+  std::vector<sim::Model> robust_models_;  // one per robust step of the scene
   ValuationPlan plan_;
   std::optional<StartState> start_;
 };

@@ -547,6 +547,7 @@ void readScene(ObjectReader& fields, Scene& scene) {
   fields.number("physics_step", scene.physics_step);
   fields.number("control_interval", scene.control_interval);
   fields.integer("solver_iterations", scene.solver_iterations);
+  fields.numberList("robust_steps", scene.robust_steps);
   fields.number("playback_rate", scene.playback_rate);
   fields.number("blow_up_speed", scene.blow_up_speed);
   fields.enumeration("uncontrolled_joints", scene.uncontrolled_joints, parseUncontrolledJointMode,

@@ -206,17 +206,19 @@ Json toJson(const EvolutionSettings& evolution) {
 }
 
 Json toJson(const Scene& scene) {
-  return Json{{"gravity", toJson(scene.gravity)},
-              {"has_ground", scene.has_ground},
-              {"ground_static_friction", scene.ground_static_friction},
-              {"ground_dynamic_friction", scene.ground_dynamic_friction},
-              {"ground_restitution", scene.ground_restitution},
-              {"physics_step", scene.physics_step},
-              {"control_interval", scene.control_interval},
-              {"solver_iterations", scene.solver_iterations},
-              {"playback_rate", scene.playback_rate},
-              {"blow_up_speed", scene.blow_up_speed},
-              {"uncontrolled_joints", text(toString(scene.uncontrolled_joints))}};
+  Json json{{"gravity", toJson(scene.gravity)},
+            {"has_ground", scene.has_ground},
+            {"ground_static_friction", scene.ground_static_friction},
+            {"ground_dynamic_friction", scene.ground_dynamic_friction},
+            {"ground_restitution", scene.ground_restitution},
+            {"physics_step", scene.physics_step},
+            {"control_interval", scene.control_interval},
+            {"solver_iterations", scene.solver_iterations},
+            {"playback_rate", scene.playback_rate},
+            {"blow_up_speed", scene.blow_up_speed},
+            {"uncontrolled_joints", text(toString(scene.uncontrolled_joints))}};
+  if (!scene.robust_steps.empty()) json["robust_steps"] = scene.robust_steps;
+  return json;
 }
 
 Json toJson(const EditorView& view) {

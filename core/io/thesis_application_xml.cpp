@@ -113,6 +113,8 @@ void readScenePhysics(ElementReader& r, Scene& scene) {
              uncontrolledJointModeNames(), "uncontrolled joint mode");
     for (const char* name : {"physics_step", "control_interval", "solver_iterations", "playback_rate", "blow_up_speed"})
       s.file().record(std::string("/scene/") + name, s.at(name));
+    readChild(s, "Robust_steps", "/scene/robust_steps",  // an extension
+              [&](ElementReader& steps) { scene.robust_steps = readStepList(steps, "/scene/robust_steps"); });
   });
 }
 
@@ -211,6 +213,7 @@ void writeScenePhysics(XMLElement& root, const Scene& scene) {
   setNumber(*simulation, "playback_rate", scene.playback_rate);
   setNumber(*simulation, "blow_up_speed", scene.blow_up_speed);
   simulation->SetAttribute("uncontrolled_joints", std::string(toString(scene.uncontrolled_joints)).c_str());
+  if (!scene.robust_steps.empty()) writeStepList(*simulation, "Robust_steps", scene.robust_steps);
 }
 
 void writeEditorView(XMLElement& root, const EditorView& view) {

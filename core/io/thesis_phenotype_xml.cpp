@@ -82,15 +82,8 @@ void readGoals(ElementReader& root, const std::string& kind, bool& com_controlle
 }
 
 void readValuationParameters(ElementReader& element, Task& task) {
-  readChild(element, "Time_steps", Need::Required, "/task/time_steps", [&](ElementReader& steps) {
-    task.time_steps.clear();
-    readCounted(steps, "number", "Step", [&](ElementReader& step, std::size_t i) {
-      double duration = 0.0;
-      step.number("value", duration);
-      task.time_steps.push_back(duration);
-      element.file().record(indexed("/task/time_steps", i), step.at("value"));
-    });
-  });
+  readChild(element, "Time_steps", Need::Required, "/task/time_steps",
+            [&](ElementReader& steps) { task.time_steps = readStepList(steps, "/task/time_steps"); });
   if (const XMLElement* values = element.child("Standardizing_values")) {
     ElementReader r(element.file(), *values);
     r.number("distance", task.standard_distance);
@@ -187,10 +180,6 @@ void writeController(XMLElement& root, const ControllerSettings& controller) {
 
 // --- writing --------------------------------------------------------------------------------
 
-void addNamed(XMLElement& parent, const char* name, const char* attribute, const std::string& value) {
-  addElement(parent, name)->SetAttribute(attribute, value.c_str());
-}
-
 void writePositionGoalParts(XMLElement& element, const PositionGoal& goal) {
   XMLElement* target = addElement(element, "Goal");
   target->SetAttribute("is_the_desired_position", xmlBool(goal.absolute));
@@ -285,9 +274,7 @@ void readPhenotypeXml(ElementReader& root, Task& task) {
 void writePhenotypeXml(const Task& task, tinyxml2::XMLDocument& document) {
   XMLElement* root = addElement(document, "Phenotype");
   XMLElement* valuation = addElement(*root, "Valuation_parameters");
-  XMLElement* steps = addElement(*valuation, "Time_steps");
-  steps->SetAttribute("number", static_cast<std::uint64_t>(task.time_steps.size()));
-  for (double step : task.time_steps) addNamed(*steps, "Step", "value", xmlNumber(step));
+  writeStepList(*valuation, "Time_steps", task.time_steps);
   XMLElement* standard = addElement(*valuation, "Standardizing_values");
   standard->SetAttribute("distance", xmlNumber(task.standard_distance).c_str());
   standard->SetAttribute("velocity", xmlNumber(task.standard_velocity).c_str());

@@ -152,6 +152,17 @@ bool ElementReader::text(const char* name, std::string& out, Need need) {
   return true;
 }
 
+std::vector<double> readStepList(ElementReader& section, const std::string& path) {
+  std::vector<double> values;
+  readCounted(section, "number", "Step", [&](ElementReader& step, std::size_t i) {
+    double value = 0.0;
+    step.number("value", value);
+    values.push_back(value);
+    step.file().record(indexed(path, i), step.at("value"));
+  });
+  return values;
+}
+
 bool ElementReader::vec3(Vec3& out, Need need, const std::string& prefix) {
   Vec3 value = out;
   const bool x = number((prefix + "x").c_str(), value.x, need);
@@ -182,6 +193,16 @@ std::string xmlNumber(float value) { return withPointZero(formatNumber(value)); 
 
 XMLElement* addElement(tinyxml2::XMLNode& parent, const char* name) {
   return parent.InsertEndChild(parent.GetDocument()->NewElement(name))->ToElement();
+}
+
+void addNamed(XMLElement& parent, const char* name, const char* attribute, const std::string& value) {
+  addElement(parent, name)->SetAttribute(attribute, value.c_str());
+}
+
+void writeStepList(XMLElement& parent, const char* name, const std::vector<double>& values) {
+  XMLElement* section = addElement(parent, name);
+  section->SetAttribute("number", static_cast<std::uint64_t>(values.size()));
+  for (double value : values) addNamed(*section, "Step", "value", xmlNumber(value));
 }
 
 void setVec3(XMLElement& element, const Vec3& value, const std::string& prefix) {

@@ -124,6 +124,10 @@ void readCounted(ElementReader& section, const char* count, const char* item, Re
 /// The JSON pointer of item `index` of the list at `path`.
 inline std::string indexed(const std::string& path, std::size_t index) { return path + "/" + std::to_string(index); }
 
+/// The numbers of a counted list <SECTION number="n"><Step value="..."/>...</SECTION> (time
+/// steps, physics steps), each value's place noted at `path`/i.
+std::vector<double> readStepList(ElementReader& section, const std::string& path);
+
 /// The text of a number for an XML attribute: shortest round-trip form, with ".0" added to
 /// whole numbers as the thesis writes them ("5.0", "-1.4", "1e-07").
 std::string xmlNumber(double value);
@@ -132,6 +136,10 @@ inline const char* xmlBool(bool value) { return value ? "true" : "false"; }
 
 /// Appends a new child element called `name` to `parent`.
 tinyxml2::XMLElement* addElement(tinyxml2::XMLNode& parent, const char* name);
+/// Appends a child element called `name` with one attribute: <name attribute="value"/>.
+void addNamed(tinyxml2::XMLElement& parent, const char* name, const char* attribute, const std::string& value);
+/// Appends `values` as the counted list readStepList reads, as child `name` of `parent`.
+void writeStepList(tinyxml2::XMLElement& parent, const char* name, const std::vector<double>& values);
 /// Sets attributes x, y, z (or prefix + x/y/z).
 void setVec3(tinyxml2::XMLElement& element, const Vec3& value, const std::string& prefix = "");
 /// Sets prefix + "x" + suffix, ... to "true"/"false".

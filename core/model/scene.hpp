@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "core/model/vec3.hpp"
 
@@ -25,11 +26,17 @@ struct Scene {
   double playback_rate = 60.0;               // trajectory frames per second
   double blow_up_speed = 200.0;              // a body faster than this (units/s) blew up
   UncontrolledJointMode uncontrolled_joints = UncontrolledJointMode::Hold;
+  // More physics steps (seconds) every genome is also simulated at; its fitness is the mean
+  // over physics_step and these, so the evolution prefers motions whose outcome does not hang
+  // on one step's chain of contacts (docs/valuation.md, "Robust valuation"). Empty: the thesis'.
+  std::vector<double> robust_steps;
   friend bool operator==(const Scene&, const Scene&) = default;
 };
 
 /// Longest physics step validation accepts (seconds); longer steps make joints and contacts unstable.
 inline constexpr double kMaxPhysicsStep = 0.1;
+/// Most robust steps validation accepts (each one more simulation per genome).
+inline constexpr std::size_t kMaxRobustSteps = 4;
 /// Most solver iterations validation accepts per step.
 inline constexpr int kMaxSolverIterations = 1000;
 

@@ -71,6 +71,13 @@ class ProjectValidator {
     if (finite(value, path, source, what) && value <= 0.0)
       error(path, source, what + " must be positive, got " + formatNumber(value));
   }
+  // A physics step: in (0, kMaxPhysicsStep] seconds.
+  bool physicsStep(double step, const std::string& path, const std::string& what) {
+    if (!finite(step, path, {}, what)) return false;
+    if (step > 0.0 && step <= kMaxPhysicsStep) return true;
+    error(path, {}, what + " must be in (0, " + formatNumber(kMaxPhysicsStep) + "] seconds, got " + formatNumber(step));
+    return false;
+  }
   void nonNegative(double value, const std::string& path, const SourceRef& source, const std::string& what) {
     if (finite(value, path, source, what) && value < 0.0)
       error(path, source, what + " must not be negative, got " + formatNumber(value));
@@ -459,12 +466,13 @@ class ProjectValidator {
         (scene.ground_restitution < 0.0 || scene.ground_restitution > 1.0))
       error("/scene/ground_restitution", {},
             "ground restitution must lie in [0, 1], got " + formatNumber(scene.ground_restitution));
-    const bool step_valid = finite(scene.physics_step, "/scene/physics_step", {}, "physics step") &&
-                            scene.physics_step > 0.0 && scene.physics_step <= kMaxPhysicsStep;
-    if (std::isfinite(scene.physics_step) && !step_valid)
-      error("/scene/physics_step", {},
-            "physics step must be in (0, " + formatNumber(kMaxPhysicsStep) + "] seconds, got " +
-                formatNumber(scene.physics_step));
+    const bool step_valid = physicsStep(scene.physics_step, "/scene/physics_step", "physics step");
+    if (scene.robust_steps.size() > kMaxRobustSteps)
+      error("/scene/robust_steps", {},
+            "at most " + std::to_string(kMaxRobustSteps) + " robust steps (each one more simulation per genome), got " +
+                std::to_string(scene.robust_steps.size()));
+    for (std::size_t i = 0; i < scene.robust_steps.size(); ++i)
+      physicsStep(scene.robust_steps[i], "/scene/robust_steps/" + std::to_string(i), "robust step");
     positive(scene.control_interval, "/scene/control_interval", {}, "control interval");
     if (step_valid && std::isfinite(scene.control_interval) && scene.control_interval > 0.0) {
       const int steps = controlSteps(scene);

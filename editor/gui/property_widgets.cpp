@@ -16,6 +16,32 @@ bool editDouble(const char* label, double& value, float speed, double min, doubl
   return changed;
 }
 
+ListEdit editNumberList(std::vector<double>& values, const NumberListStyle& style, double added_value) {
+  ListEdit edit = ListEdit::None;
+  for (std::size_t i = 0; i < values.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    const std::string label = std::string(style.row_prefix) + " " + std::to_string(i + 1) + style.row_unit;
+    if (editDouble(label.c_str(), values[i], style.speed, style.min, style.max, style.format)) edit = ListEdit::Changed;
+    const bool removable = values.size() > style.min_count;
+    if (removable) ImGui::SameLine();
+    if (removable && ImGui::SmallButton("x")) {
+      values.erase(values.begin() + static_cast<std::ptrdiff_t>(i));
+      ImGui::PopID();
+      return ListEdit::Removed;
+    }
+    ImGui::PopID();
+  }
+  if (values.size() < style.max_count) {
+    const bool added = ImGui::SmallButton(style.add_label);
+    recordLastItem(style.add_label);
+    if (added) {
+      values.push_back(added_value);
+      edit = ListEdit::Added;
+    }
+  }
+  return edit;
+}
+
 namespace {
 
 /// Like ImGui::DragScalarN, but each component is its own item, recorded as "LABEL x" etc.

@@ -21,6 +21,23 @@ bool editVec3InRange(const char* label, Vec3& value, double min, double max, flo
                      const char* format = "%.3f");
 bool editAxisFlags(const char* label, AxisFlags& flags);
 bool editInt(const char* label, int& value, int min, int max);
+
+/// How editNumberList shows a list: row i is the drag field "PREFIX i+1 UNIT" (scripts click it
+/// by that label) with an "x" beside it while more than min_count are left; below the rows, the
+/// button add_label while fewer than max_count.
+struct NumberListStyle {
+  const char* row_prefix;  // "Step"
+  const char* row_unit;    // " (s)"
+  const char* add_label;   // "Add time step"
+  float speed;
+  double min, max;
+  const char* format;
+  std::size_t min_count = 0;
+  std::size_t max_count = static_cast<std::size_t>(-1);
+};
+enum class ListEdit { None, Changed, Removed, Added };
+/// Edits `values` in place (a new row gets `added_value`); says what the user did this frame.
+ListEdit editNumberList(std::vector<double>& values, const NumberListStyle& style, double added_value);
 /// A combo of the structure's bodies; with `allow_com`, "" is offered as "centre of mass".
 bool editBodyReference(const char* label, std::string& body, const Structure& structure, bool allow_com);
 /// A text field over a std::string.

@@ -125,25 +125,19 @@ void drawTaskInspector(EditorState& state) {
   gui::sectionTitle("Time steps",
                    "The animation is cut into steps; each controlled hinge gets its own sinusoid (amplitude, "
                    "frequency, phase) in each step. The steps add up to the animation's duration.");
-  for (std::size_t i = 0; i < task.time_steps.size(); ++i) {
-    ImGui::PushID(static_cast<int>(i));
-    char label[32];
-    std::snprintf(label, sizeof label, "Step %zu (s)", i + 1);
-    if (gui::editDouble(label, task.time_steps[i], 0.05f, 0.01, 1000.0, "%.2f")) state.noteEdit("Change time step");
-    if (task.time_steps.size() > 1) {
-      ImGui::SameLine();
-      if (ImGui::SmallButton("x")) {
-        task.time_steps.erase(task.time_steps.begin() + static_cast<std::ptrdiff_t>(i));
-        state.noteEdit("Remove time step");
-        ImGui::PopID();
-        break;
-      }
-    }
-    ImGui::PopID();
-  }
-  if (ImGui::SmallButton("Add time step")) {
-    task.time_steps.push_back(task.time_steps.empty() ? 1.0 : task.time_steps.back());
-    state.noteEdit("Add time step");
+  const gui::NumberListStyle steps{"Step", " (s)", "Add time step", 0.05f, 0.01, 1000.0, "%.2f", 1};
+  switch (gui::editNumberList(task.time_steps, steps, task.time_steps.empty() ? 1.0 : task.time_steps.back())) {
+    case gui::ListEdit::Changed:
+      state.noteEdit("Change time step");
+      break;
+    case gui::ListEdit::Removed:
+      state.noteEdit("Remove time step");
+      break;
+    case gui::ListEdit::Added:
+      state.noteEdit("Add time step");
+      break;
+    case gui::ListEdit::None:
+      break;
   }
   ImGui::SameLine();
   ImGui::TextDisabled("duration %.2f s, genome %zu genes", task.duration(), task.genomeLength());

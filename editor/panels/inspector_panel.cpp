@@ -198,6 +198,15 @@ void drawSceneInspector(EditorState& state) {
   changed |= gui::editDouble("Control interval (s)", scene.control_interval, 0.001f, 1e-4, 1.0, "%.4f");
   gui::helpMarker("How often the motors get a new target velocity from the evolved sinusoids.");
   changed |= gui::editInt("Solver iterations", scene.solver_iterations, 1, 1000);
+  ImGui::TextUnformatted("Robust valuation");
+  gui::helpMarker(
+      "Each genome is also simulated at these physics steps, and its fitness is the mean over all "
+      "of them: the evolution then prefers motions whose outcome does not hang on one step's chain "
+      "of contacts. Each step costs one more simulation per genome. The animation you see is the "
+      "physics step's.");
+  gui::NumberListStyle robust{"Robust step", " (s)", "Add robust step", 0.0001f, 1e-5, kMaxPhysicsStep, "%.5f"};
+  robust.max_count = kMaxRobustSteps;
+  changed |= gui::editNumberList(scene.robust_steps, robust, scene.physics_step * 1.2) != gui::ListEdit::None;
   changed |= gui::editDouble("Playback rate (fps)", scene.playback_rate, 0.5f, 1.0, 1000.0, "%.1f");
   changed |= gui::editDouble("Blow-up speed (m/s)", scene.blow_up_speed, 1.0f, 1.0, 1e6, "%.1f");
   gui::helpMarker("A body faster than this means the physics blew up: that animation gets the worst fitness.");
@@ -300,14 +309,18 @@ void drawInspectorPanel(EditorState& state) {
   else if (selection.kind == SelectionKind::FixedJoint) drawFixedJointInspector(state, selection.joint);
   else if (!state.active_pose.active()) ImGui::TextDisabled("Select a body or joint to edit it.");
   ImGui::Spacing();
-  if (ImGui::CollapsingHeader("Task and goals")) drawTaskInspector(state);
+  const bool task_open = ImGui::CollapsingHeader("Task and goals");
+  gui::recordLastItem("Task and goals");
+  if (task_open) drawTaskInspector(state);
   const bool controller_open = ImGui::CollapsingHeader("Controller");
   gui::recordLastItem("Controller");
   if (controller_open) drawControllerInspector(state);
   const bool fall_check_open = ImGui::CollapsingHeader("Fall check");
   gui::recordLastItem("Fall check");
   if (fall_check_open) drawFallCheckInspector(state);
-  if (ImGui::CollapsingHeader("Scene and physics")) drawSceneInspector(state);
+  const bool scene_open = ImGui::CollapsingHeader("Scene and physics");
+  gui::recordLastItem("Scene and physics");
+  if (scene_open) drawSceneInspector(state);
   ImGui::PopItemWidth();
   ImGui::EndChild();
   drawProblemBox(state, box_height);

@@ -153,6 +153,7 @@ int runFidelity(const FidelityOptions& options) {
   Project reference = *project;
   reference.scene.physics_step = kReferencePhysicsStep;
   reference.scene.solver_iterations = kReferenceSolverIterations;
+  reference.scene.robust_steps.clear();  // the reference is one simulation at its own step
   const auto candidate_problem = makeProblem(candidate);
   const auto reference_problem = makeProblem(reference);
   if (!candidate_problem || !reference_problem) return 1;

@@ -63,6 +63,35 @@ TEST(AnimationProblem, ContextsGiveTheSameBitsAsAFreshWorld) {
   EXPECT_FALSE(fresh.simulation.stopped_early);
 }
 
+TEST(AnimationProblem, RobustStepsValueTheMeanOverEveryStepAndShowTheProjectsStep) {
+  Project project = walkerWithGoal();
+  Project at_robust_step = project;
+  at_robust_step.scene.physics_step = 1.0 / 200.0;
+  const auto genome = someGenome(makeProblem(project)->dimension());
+  auto evaluate = [&](const Project& p) {
+    const auto problem = makeProblem(p);
+    auto state = problem->makeState();
+    return problem->evaluate(genome, *state);
+  };
+  const AnimationEvaluation alone = evaluate(project);
+  const AnimationEvaluation other = evaluate(at_robust_step);
+  ASSERT_NE(alone.valuation.fitness, other.valuation.fitness);  // the step changes the outcome
+
+  project.scene.robust_steps = {1.0 / 200.0};
+  const auto robust = makeProblem(project);
+  auto state = robust->makeState();
+  const AnimationEvaluation mean = robust->evaluate(genome, *state);
+  EXPECT_DOUBLE_EQ(mean.valuation.fitness, (alone.valuation.fitness + other.valuation.fitness) / 2.0);
+  for (std::size_t i = 0; i < mean.valuation.terms.size(); ++i)
+    EXPECT_DOUBLE_EQ(mean.valuation.terms[i], (alone.valuation.terms[i] + other.valuation.terms[i]) / 2.0);
+  EXPECT_EQ(mean.valuation.final_error_percent, alone.valuation.final_error_percent);
+  EXPECT_EQ(mean.simulation.final_frame.positions, alone.simulation.final_frame.positions);
+  // What the optimiser sees is the same mean, whatever the context evaluated before.
+  auto context = robust->makeContext();
+  context->evaluate(std::vector<double>(robust->dimension(), 0.9));
+  EXPECT_EQ(context->evaluate(genome).fitness, mean.valuation.fitness);
+}
+
 TEST(AnimationProblem, TheGoalTermIsTheTorsosDistanceFromItsTarget) {
   const auto problem = makeProblem(walkerWithGoal());
   auto state = problem->makeState();

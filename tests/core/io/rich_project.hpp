@@ -151,6 +151,7 @@ inline Project richProject() {
   scene.physics_step = 1.0 / 120.0;
   scene.control_interval = 1.0 / 20.0;
   scene.solver_iterations = 25;
+  scene.robust_steps = {1.0 / 100.0, 1.0 / 150.0};
   scene.playback_rate = 30.0;
   scene.blow_up_speed = 150.0;
   scene.uncontrolled_joints = UncontrolledJointMode::Passive;

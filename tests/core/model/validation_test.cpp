@@ -221,6 +221,19 @@ TEST(Validation, ScenePhysicsValues) {
             "<input>:0: /scene/solver_iterations: solver iterations must be in [1, 1000], got 100000\n");
 }
 
+TEST(Validation, RobustStepsArePhysicsStepsAndAtMostFour) {
+  Project project = twoBoxes();
+  project.scene.robust_steps = {0.005, 0.0, std::numeric_limits<double>::infinity()};
+  EXPECT_EQ(problems(project),
+            "<input>:0: /scene/robust_steps/1: robust step must be in (0, 0.1] seconds, got 0\n"
+            "<input>:0: /scene/robust_steps/2: robust step must be a finite number, got inf\n");
+  project.scene.robust_steps = {0.005, 0.006, 0.007, 0.008, 0.009};
+  EXPECT_EQ(problems(project),
+            "<input>:0: /scene/robust_steps: at most 4 robust steps (each one more simulation per genome), got 5\n");
+  project.scene.robust_steps = {0.005, 0.006, 0.007, 0.008};
+  EXPECT_EQ(problems(project), "");
+}
+
 TEST(Validation, ControlIntervalsAreWholePhysicsSteps) {
   Project project = twoBoxes();
   project.scene.physics_step = 0.01;

@@ -1,8 +1,9 @@
 # A new user turns a hand-made biped into a walker from the inspector alone: the gait
 # controller with mirrored legs paired by name and balance feedback, then the fall check
 # (the torso upright, only the feet on the ground, the animation ending at a fall, the
-# penalty per fallen check). The saved file says so, gac validate accepts it, gac info
-# counts the gait genome, and gac evolve runs it.
+# penalty per fallen check), and values each genome at a second physics step too (robust
+# valuation). The saved file says so, gac validate accepts it, gac info counts the gait
+# genome, and gac evolve runs it.
 source "$(dirname "$0")/lib.sh"
 GAC="$6"
 cat >"$WORK/biped.gac.json" <<'JSON'
@@ -64,6 +65,15 @@ click End the animation at a fall
 $(type_into "Penalty per fallen check" 0.02)
 frames 2
 screenshot $WORK/fall.png
+click Fall check
+frames 2
+click Scene and physics
+frames 2
+click Add robust step
+frames 2
+$(type_into "Robust step 1 (s)" 0.005)
+frames 2
+screenshot $WORK/scene.png
 save $WORK/walker.gac.json
 EOF_SCRIPT
 expect_success "$WORK/biped.gac.json" --script "$WORK/controller.txt" --dump-state "$WORK/state.json"
@@ -79,6 +89,7 @@ expect_json "$saved" '.task.only_feet_touch_ground' true
 expect_json "$saved" '.task.foot_bodies | tostring' '["LeftLeg","RightLeg"]'
 expect_json "$saved" '.task.end_when_fallen' true
 expect_json "$saved" '.task.fall_penalty_per_violation' 0.02
+expect_json "$saved" '.scene.robust_steps | tostring' '[0.005]'
 
 "$GAC" validate "$saved" >"$WORK/validate.txt" 2>&1 || { cat "$WORK/validate.txt"; fail "gac validate refused the walker"; }
 # One frequency, the left hip's amplitude, offset and phase, and 5 balance gains.
