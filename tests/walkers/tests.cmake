@@ -12,12 +12,15 @@
 # three below 95 %: a thin margin), 7dof 29.2/17.2/27.9 %, quadruped 3.05/16.7/4.02 %, 11dof
 # 41.1/28.8/44.5 %, humanoid 60.2/63.9/59.4 %, the others upright. The quadruped with motors
 # of 200: 2.2/2.72/2.35 %, all upright, so its check states 10 %.
-# name | evaluations per seed | stated final error (%)
+# The quadruped with robust valuation (scene.robust_steps [1/200 s]): 3.89/3.65/2.65 %, all
+# upright, ending 4.01/5.16/2.95 % at the reference physics, so its check also asks each
+# counted seed's best to hold there (within 2x; "holds").
+# name | evaluations per seed | stated final error (%) [| holds]
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"
   "5dof|2000|95"
   "7dof|2000|60"
-  "quadruped-8dof|2000|10"
+  "quadruped-8dof|2000|10|holds"
   "11dof|1500|70"
   "15dof-humanoid|600|80")
 foreach(check ${GAC_WALKER_CHECKS})
@@ -25,8 +28,13 @@ foreach(check ${GAC_WALKER_CHECKS})
   list(GET check 0 name)
   list(GET check 1 evaluations)
   list(GET check 2 max_error)
+  set(holds "")
+  list(LENGTH check fields)
+  if(fields GREATER 3)
+    list(GET check 3 holds)
+  endif()
   add_test(NAME walker.${name}
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/walker_check.sh $<TARGET_FILE:gac> ${PROJECT_SOURCE_DIR}/samples/${name}
-                   ${evaluations} ${max_error})
+                   ${evaluations} ${max_error} ${holds})
   set_tests_properties(walker.${name} PROPERTIES LABELS "slow;walker" TIMEOUT 900)
 endforeach()

@@ -4,24 +4,38 @@
 # three must end below MAX_ERROR % final error while walking upright (no ground contact but
 # the feet, torso within 30 degrees, joint limits within 2 degrees, no blow-up).
 # The stated errors are regression guards measured on main, not the < 1 % goal: see
-# docs/results.md for where the walkers stand.
-# Usage: walker_check.sh GAC SAMPLE_DIR EVALUATIONS MAX_ERROR
+# docs/results.md for where the walkers stand. With HOLDS ("holds"), a seed counts only if its
+# best also ends within twice its final error at the reference physics (`gac bench-sim
+# --fidelity --best`: 1/960 s, 50 iterations), so a gait that works at the sample's step alone
+# does not pass.
+# Usage: walker_check.sh GAC SAMPLE_DIR EVALUATIONS MAX_ERROR [holds]
 set -euo pipefail
 gac="$(realpath "$1")"
 sample="$2"
 evaluations="$3"
 max_error="$4"
+holds="${5:-}"
 work="$(mktemp -d)"
 trap 'rm -rf "$work"' EXIT
 
 "$gac" study "$sample" --seeds 3 --first-seed 1 --max-evaluations "$evaluations" --budget-seconds 0 \
   --threads 2 --out "$work/study" --quiet
-passed=$(jq --argjson max "$max_error" \
-  '[.projects[0].runs[] | select(.walks_upright and .final_error_percent < $max)] | length' "$work/study/results.json")
 jq -r '.projects[0].runs[] | "seed \(.seed): \(.final_error_percent) %, upright \(.walks_upright), tilt \(.worst_tilt_deg), limits \(.max_joint_limit_violation_deg)"' \
   "$work/study/results.json"
+passed=0
+for seed in $(jq -r --argjson max "$max_error" \
+  '.projects[0].runs[] | select(.walks_upright and .final_error_percent < $max) | .seed' "$work/study/results.json"); do
+  if [ "$holds" = holds ]; then
+    best="$work/study/$(basename "$sample")/seed$seed/best.genome.json"
+    if ! "$gac" bench-sim "$sample" --fidelity --genomes 0 --best "$best" --threads 2 | grep "best.genome.json"; then
+      continue  # exit 1: its error at the reference is more than twice
+    fi
+  fi
+  passed=$((passed + 1))
+done
+what="upright below $max_error %${holds:+ (and holding at the reference)}"
 if [ "$passed" -lt 2 ]; then
-  echo "FAIL: $passed of 3 seeds ended upright below $max_error % after $evaluations evaluations" >&2
+  echo "FAIL: $passed of 3 seeds ended $what after $evaluations evaluations" >&2
   exit 1
 fi
-echo "ok: $passed of 3 seeds upright below $max_error %"
+echo "ok: $passed of 3 seeds $what"
