@@ -6,8 +6,8 @@
 // directions, error reduction, restitution, bounds), for the contacts our worlds have:
 // multibody links against each other or against static objects, no rolling, spinning or
 // anisotropic friction; any other manifold goes to Bullet's own conversion. The iterations are
-// Bullet's. Same physics up to float rounding: the rows' responses are sums of columns rather
-// than one pass each (a joint's motor and limit rows keep Bullet's bits).
+// Bullet's. Same physics up to float rounding: the rows' responses are sums of columns of our
+// own inverse mass matrix rather than one pass each.
 
 #include <BulletDynamics/Featherstone/btMultiBodyConstraintSolver.h>
 

@@ -3,19 +3,16 @@
 namespace gac::sim {
 
 void UnitResponse::reset(const btMultiBody& body) {
-  body_ = &body;
-  size_ = body.getNumDofs() + 6;
+  mass_.factor(body);
+  size_ = mass_.size();
   columns_.resize(static_cast<std::size_t>(size_) * size_);
   known_.assign(size_, false);
-  unit_.assign(size_, 0);
 }
 
 const btScalar* UnitResponse::column(int k) {
   btScalar* out = &columns_[static_cast<std::size_t>(k) * size_];
   if (!known_[k]) {
-    unit_[k] = 1;
-    body_->calcAccelerationDeltasMultiDof(unit_.data(), out, scratch_r_, scratch_v_);
-    unit_[k] = 0;
+    mass_.inverseColumn(k, out);
     known_[k] = true;
   }
   return out;
@@ -27,8 +24,8 @@ void UnitResponse::apply(const btScalar* jacobian, btScalar* delta) {
     const btScalar weight = jacobian[k];
     if (weight == btScalar(0)) continue;
     const btScalar* response = column(k);
-    // The first term is assigned, not added to zero, so a unit Jacobian copies the column bit
-    // for bit (signs of zero included).
+    // The first term is assigned, not added to zero: a unit Jacobian (a joint's motor or
+    // limit) copies its column.
     if (first)
       for (int i = 0; i < size_; ++i) delta[i] = weight * response[i];
     else

@@ -3,38 +3,38 @@
 // row its response with a pass over the whole tree (calcAccelerationDeltasMultiDof), about
 // 10 000 instructions for the humanoid, and a fallen humanoid has some 50 rows per step, most
 // of them contact rows. The response is linear in the row's Jacobian: it is the inverse mass
-// matrix times the Jacobian, so one column of that matrix per degree of freedom (one pass
-// each, computed when a row first needs it) serves every row of the step, and a row costs a
-// sum over its Jacobian's nonzero entries. Measured in docs/simulation.md ("Levers").
+// matrix times the Jacobian, so one column of that matrix per degree of freedom (computed when
+// a row first needs it, from the body's mass matrix factorised once per step) serves every
+// row of the step, and a row costs a sum over its Jacobian's nonzero entries. Measured in
+// docs/simulation.md ("Levers").
 
 #include <BulletDynamics/Featherstone/btMultiBody.h>
 #include <BulletDynamics/Featherstone/btMultiBodyConstraint.h>
 
 #include <vector>
 
+#include "core/sim/mass_matrix.hpp"
+
 namespace gac::sim {
 
 class UnitResponse {
  public:
-  /// Forgets the columns: they are for `body` as it is now (a new step has moved it).
+  /// Forgets the columns and factorises `body`'s mass matrix as the body is now (a new step
+  /// has moved it).
   void reset(const btMultiBody& body);
 
   /// delta = the velocity change of a unit impulse along `jacobian` (both 6 + dofs long, in
-  /// Bullet's order: base angular, base linear, joints). A Jacobian with one entry of +-1
-  /// (a joint's motor or limit) gets the very bits of Bullet's own pass.
+  /// Bullet's order: base angular, base linear, joints).
   void apply(const btScalar* jacobian, btScalar* delta);
 
  private:
-  /// The response to a unit impulse on degree of freedom k (Bullet's pass, the first time).
+  /// The response to a unit impulse on degree of freedom k (solved the first time).
   const btScalar* column(int k);
 
-  const btMultiBody* body_ = nullptr;
+  MassMatrix mass_;
   int size_ = 0;
   std::vector<btScalar> columns_;  // size_ x size_, column k from k * size_
   std::vector<bool> known_;        // per column: computed for the body as it is now
-  std::vector<btScalar> unit_;     // scratch: a unit impulse
-  btAlignedObjectArray<btScalar> scratch_r_;
-  btAlignedObjectArray<btVector3> scratch_v_;
 };
 
 /// One body's side of a solver row: room for its Jacobian in `data`, filled by the caller.

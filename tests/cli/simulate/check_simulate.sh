@@ -37,11 +37,11 @@ case $case_name in
     c=$("$gac" simulate "$sample" --random-genome 5 --json | json_field state_hash) || fail "run c"
     [[ -n $a && $a == "$b" ]] || fail "hashes differ between processes: $a $b"
     [[ $a != "$c" ]] || fail "different genomes gave the same hash $a"
-    # The text report prints the same 16 digits, leading zeros too (genome 32 on the 1dof
-    # sample hashes to 0116...).
-    json=$("$gac" simulate "$where/1dof" --random-genome 32 --json | json_field state_hash)
-    [[ $json == 0* ]] || fail "the 1dof's genome 32 no longer hashes with a leading zero ($json): pick another"
-    grep -qx "state hash: $json" <<<"$("$gac" simulate "$where/1dof" --random-genome 32)" || fail "text hash is not $json"
+    # The text report prints the same 16 digits, leading zeros too (genome 19 on the 1dof
+    # sample hashes to 0015...).
+    json=$("$gac" simulate "$where/1dof" --random-genome 19 --json | json_field state_hash)
+    [[ $json == 0* ]] || fail "the 1dof's genome 19 no longer hashes with a leading zero ($json): pick another"
+    grep -qx "state hash: $json" <<<"$("$gac" simulate "$where/1dof" --random-genome 19)" || fail "text hash is not $json"
     # A genome file (either layout) gives the same result as the genes it holds.
     "$gac" simulate "$where/1dof" --genome /dev/null >/dev/null 2>&1 && fail "empty genome file accepted"
     echo '{"genome": [0.1, 0.9, 0.4]}' >"$work/object.json"
@@ -129,11 +129,11 @@ case $case_name in
     "$gac" bench-sim "$where/5dof" --fidelity --genomes 1 >/dev/null 2>&1; code=$?
     [[ $code == 2 ]] || fail "--genomes 1 exit $code"
     # --genomes 0 --best: only the evolved genomes, each within 2x of its error at the reference.
-    printf '[0.7, 0.7, 0.7]' >"$work/genome.json"
+    printf '[0.9, 0.9, 0.7]' >"$work/genome.json"
     out=$("$gac" bench-sim "$where/1dof" --fidelity --genomes 0 --best "$work/genome.json")
     code=$?
     [[ $code == 1 ]] || fail "--best far from the reference exit $code: $out"
-    grep -q "FAIL $work/genome.json: final error 38.69 % here, 103.49 % at the reference" <<<"$out" || fail "--best: $out"
+    grep -q "FAIL $work/genome.json: final error 7.95 % here, 25.37 % at the reference" <<<"$out" || fail "--best: $out"
     grep -q "Spearman" <<<"$out" && fail "--genomes 0 compared random genomes: $out"
     out=$("$gac" bench-sim "$where/1dof" --fidelity --genomes 0 --best "$work/genome.json" --physics-step 0.00104166666667 \
       --solver-iterations 50) || fail "--best at the reference's own setting exit $?: $out"

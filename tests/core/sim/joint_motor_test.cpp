@@ -1,14 +1,17 @@
-// JointMotor gives the very bits of Bullet's btMultiBodyJointMotor, with and without a ground
-// contact, as a velocity motor and as a holding (position) motor, at the bound and below it:
-// its row's response, a column of the ResponseSolver's inverse mass matrix, is Bullet's pass.
+// JointMotor moves the chain as Bullet's btMultiBodyJointMotor does, with and without a ground
+// contact, as a velocity motor and as a holding (position) motor, at the bound and below it, up
+// to float rounding: its row's response is a column of our own inverse mass matrix
+// (core/sim/mass_matrix.hpp), Bullet's motor takes its own pass over the tree. The measure of
+// rounding is Bullet's motor against itself with the chain started a millionth more tilted.
 
 #include "core/sim/joint_motor.hpp"
 
 #include <BulletDynamics/Featherstone/btMultiBodyJointMotor.h>
 
-#include <cstring>
-#include <type_traits>
+#include <algorithm>
+#include <cmath>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -27,9 +30,9 @@ struct MotorCase {
 /// The box chain falling onto the ground or into the void while both hinges are driven;
 /// returns its state after 240 steps.
 template <class Motor>
-std::vector<btScalar> run(const MotorCase& c) {
+std::vector<btScalar> run(const MotorCase& c, const test::BoxChainStart& start = {}) {
   ResponseSolver solver;
-  test::BoxChain chain(solver, c.ground);
+  test::BoxChain chain(solver, c.ground, start);
   std::vector<std::unique_ptr<Motor>> motors;
   for (int link = 0; link < 2; ++link) {
     std::unique_ptr<Motor> motor;
@@ -49,18 +52,27 @@ std::vector<btScalar> run(const MotorCase& c) {
   return chain.state();
 }
 
-void expectSameBits(const MotorCase& c) {
+double largestDifference(const std::vector<btScalar>& a, const std::vector<btScalar>& b) {
+  double largest = 0;
+  for (std::size_t i = 0; i < a.size(); ++i) largest = std::max(largest, std::abs(double(a[i]) - double(b[i])));
+  return largest;
+}
+
+void expectSameMotion(const MotorCase& c) {
+  test::BoxChainStart nudge;
+  nudge.tilt *= btScalar(1 + 1e-6);
   const std::vector<btScalar> bullet = run<btMultiBodyJointMotor>(c);
+  const std::vector<btScalar> nudged = run<btMultiBodyJointMotor>(c, nudge);
   const std::vector<btScalar> ours = run<JointMotor>(c);
   ASSERT_EQ(bullet.size(), ours.size());
-  EXPECT_EQ(std::memcmp(bullet.data(), ours.data(), bullet.size() * sizeof(btScalar)), 0);
+  EXPECT_LT(largestDifference(ours, bullet), 10 * largestDifference(nudged, bullet) + 1e-4);
   EXPECT_NE(bullet[0], btScalar(0));  // the motors did move the joints
 }
 
-TEST(JointMotor, SameBitsAsBulletsMotorOnTheGround) { expectSameBits({true, btScalar(0.5), 0}); }
-TEST(JointMotor, SameBitsAsBulletsMotorInTheAir) { expectSameBits({false, btScalar(0.5), 0}); }
-TEST(JointMotor, SameBitsAsBulletsMotorAtItsBound) { expectSameBits({true, btScalar(0.002), 0}); }
-TEST(JointMotor, SameBitsAsBulletsHoldingMotor) { expectSameBits({true, btScalar(0.5), btScalar(0.1)}); }
+TEST(JointMotor, MovesAsBulletsMotorOnTheGround) { expectSameMotion({true, btScalar(0.5), 0}); }
+TEST(JointMotor, MovesAsBulletsMotorInTheAir) { expectSameMotion({false, btScalar(0.5), 0}); }
+TEST(JointMotor, MovesAsBulletsMotorAtItsBound) { expectSameMotion({true, btScalar(0.002), 0}); }
+TEST(JointMotor, MovesAsBulletsHoldingMotor) { expectSameMotion({true, btScalar(0.5), btScalar(0.1)}); }
 
 }  // namespace
 }  // namespace gac::sim

@@ -1,13 +1,12 @@
-// UnitResponse gives a row the response Bullet's own pass over the tree gives (a unit row bit
-// for bit), and ResponseSolver's contact and friction rows move a body as Bullet's solver
-// moves it: a chain of boxes thrown sliding and tumbling onto the ground ends where Bullet's
-// solver puts it, up to float rounding.
+// UnitResponse gives a row the response Bullet's own pass over the tree gives (up to float
+// rounding: its columns come from our own mass matrix), and ResponseSolver's contact and
+// friction rows move a body as Bullet's solver moves it: a chain of boxes thrown sliding and
+// tumbling onto the ground ends where Bullet's solver puts it, up to float rounding.
 
 #include "core/sim/response_solver.hpp"
 
 #include <algorithm>
 #include <cmath>
-#include <cstring>
 #include <random>
 #include <vector>
 
@@ -30,36 +29,48 @@ test::BoxChainStart thrown() {
   return start;
 }
 
+/// A ResponseSolver that checks, in every solve, the responses it gives `body`'s rows against
+/// Bullet's pass over the tree, for unit and random Jacobians.
+class CheckingSolver : public ResponseSolver {
+ public:
+  const btMultiBody* body = nullptr;
+  double worst = 0;  // the largest difference, relative to the largest entry of Bullet's response
+  int checks = 0;
+
+ protected:
+  void convertContacts(btPersistentManifold** manifolds, int count, const btContactSolverInfo& info) override {
+    ResponseSolver::convertContacts(manifolds, count, info);
+    UnitResponse& response = responseOf(*body);
+    const int size = body->getNumDofs() + 6;
+    std::uniform_real_distribution<float> entry(-1, 1);
+    for (int trial = 0; trial < size + 10; ++trial) {
+      std::vector<btScalar> jacobian(size, 0), ours(size), bullets(size);
+      if (trial < size) jacobian[trial] = trial % 2 ? 1 : -1;
+      else
+        for (btScalar& j : jacobian) j = trial % 2 ? entry(random_) : (entry(random_) > 0 ? entry(random_) : 0);
+      response.apply(jacobian.data(), ours.data());
+      body->calcAccelerationDeltasMultiDof(jacobian.data(), bullets.data(), scratch_r_, scratch_v_);
+      double largest = 0;
+      for (btScalar b : bullets) largest = std::max(largest, std::abs(double(b)));
+      EXPECT_GT(largest, 1e-3);
+      for (int i = 0; i < size; ++i) worst = std::max(worst, std::abs(double(ours[i]) - double(bullets[i])) / largest);
+      ++checks;
+    }
+  }
+
+ private:
+  std::mt19937 random_{7};
+  btAlignedObjectArray<btScalar> scratch_r_;
+  btAlignedObjectArray<btVector3> scratch_v_;
+};
+
 TEST(UnitResponse, GivesTheResponseOfBulletsPassOverTheTree) {
-  ResponseSolver solver;
-  test::BoxChain chain(solver, false, thrown());
-  for (int step = 0; step < 30; ++step) chain.step();
-  const btMultiBody& body = chain.body;
-  const int size = body.getNumDofs() + 6;
-  UnitResponse response;
-  response.reset(body);
-  btAlignedObjectArray<btScalar> scratch_r;
-  btAlignedObjectArray<btVector3> scratch_v;
-  std::mt19937 random(7);
-  std::uniform_real_distribution<float> entry(-1, 1);
-  for (int trial = 0; trial < 20; ++trial) {
-    std::vector<btScalar> jacobian(size), ours(size), bullets(size);
-    for (btScalar& j : jacobian) j = trial % 2 ? entry(random) : (entry(random) > 0 ? entry(random) : 0);
-    response.apply(jacobian.data(), ours.data());
-    body.calcAccelerationDeltasMultiDof(jacobian.data(), bullets.data(), scratch_r, scratch_v);
-    double largest = 0;
-    for (btScalar b : bullets) largest = std::max(largest, std::abs(double(b)));
-    ASSERT_GT(largest, 0.1);
-    for (int i = 0; i < size; ++i)
-      EXPECT_NEAR(ours[i], bullets[i], 1e-5 * largest) << "trial " << trial << " dof " << i;
-  }
-  for (int k = 0; k < size; ++k) {
-    std::vector<btScalar> unit(size, 0), ours(size), bullets(size);
-    unit[k] = -1;
-    response.apply(unit.data(), ours.data());
-    body.calcAccelerationDeltasMultiDof(unit.data(), bullets.data(), scratch_r, scratch_v);
-    EXPECT_EQ(std::memcmp(ours.data(), bullets.data(), size * sizeof(btScalar)), 0) << "dof " << k;
-  }
+  CheckingSolver solver;
+  test::BoxChain chain(solver, true, thrown());
+  solver.body = &chain.body;
+  for (int step = 0; step < 60; ++step) chain.step();
+  EXPECT_GT(solver.checks, 60 * 10);
+  EXPECT_LT(solver.worst, 2e-5);  // float rounding (measured: 2.8e-6)
 }
 
 /// The largest difference between two states.
