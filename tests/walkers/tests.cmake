@@ -11,7 +11,10 @@
 # every run): 3dof 78.2/83.3/41.3 % (the third not upright), 5dof 92.3/96.6/88.1 % (two of
 # three below 95 %: a thin margin), 7dof 29.2/17.2/27.9 %, quadruped 3.05/16.7/4.02 %, 11dof
 # 41.1/28.8/44.5 %, humanoid 60.2/63.9/59.4 %, the others upright. The quadruped with motors
-# of 200: 2.2/2.72/2.35 %, all upright, so its check states 10 %.
+# of 200: 2.2/2.72/2.35 %, all upright, so its check states 10 %. With MassMatrix (2026-12-22,
+# other rounding, other bits): 3dof 81.1/79.5/43.8 %, 5dof 96.0/96.8/90.8 % (one of three
+# below 95 %: the check fails), 7dof 31.9/27.3/9.1 % (the second not upright), quadruped
+# 10.4/3.23/2.02 %, 11dof 46.1/30.8/54.5 %, humanoid 64.6/63.0/66.0 %, the others upright.
 # name | evaluations per seed | stated final error (%)
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"
