@@ -166,6 +166,9 @@ case "$case_name" in
     "$gac" evolve "$work/never.gac.json" --out "$work/run" --seed 2 --population 16 --generations 100000 \
       --budget-seconds 1 2>"$work/err" >/dev/null
     grep -q "the time budget of 1 s is spent" "$work/err" || fail "no budget message: $(cat "$work/err")"
+    # The ETA counts toward the budget, not toward generation 100000 (hours away).
+    grep -q '^generation [0-9]*/100000 .* eta [01]s$' "$work/err" || fail "no progress line: $(cat "$work/err")"
+    ! grep '^generation ' "$work/err" | grep -v -q ' eta [01]s$' || fail "an ETA past the budget: $(cat "$work/err")"
     generations=$(json_number "$work/run/summary.json" generations)
     [ "$generations" -ge 1 ] && [ "$generations" -lt 100000 ] || fail "ran $generations generations"
     grep -q '"interrupted": true' "$work/run/summary.json" || fail "a budget stop is not marked as cut short"

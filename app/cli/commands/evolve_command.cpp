@@ -156,7 +156,8 @@ int runEvolve(const EvolveOptions& options) {
     session_start.seconds = run.resume_from->seconds;
   }
   const ProgressStyle style = chooseProgressStyle(stderr, options.quiet);
-  EvolveProgress progress(style, project->evolution.ga.number_of_generations, stderr, session_start);
+  EvolveProgress progress(style, project->evolution.ga.number_of_generations, stderr, session_start,
+                          options.budget_seconds);
   evolution::RunnerOptions runner_options = evolution::runnerOptionsFor(run, pool_threads);
   runner_options.observers = {&progress};
 

@@ -29,9 +29,13 @@ ProgressStyle chooseProgressStyle(std::FILE* stream, bool quiet) {
   return isatty(fileno(stream)) ? ProgressStyle::Bar : ProgressStyle::Lines;
 }
 
-EvolveProgress::EvolveProgress(ProgressStyle style, int total_generations, std::FILE* stream,
-                               ga::GenerationStats start)
-    : style_(style), total_generations_(std::max(1, total_generations)), stream_(stream), start_(start) {}
+EvolveProgress::EvolveProgress(ProgressStyle style, int total_generations, std::FILE* stream, ga::GenerationStats start,
+                               std::optional<double> budget_seconds)
+    : style_(style),
+      total_generations_(std::max(1, total_generations)),
+      stream_(stream),
+      start_(start),
+      budget_seconds_(budget_seconds) {}
 
 void EvolveProgress::onGeneration(const ga::GenerationStats& stats, const ga::Population&) {
   if (style_ == ProgressStyle::Quiet) return;
@@ -39,12 +43,19 @@ void EvolveProgress::onGeneration(const ga::GenerationStats& stats, const ga::Po
   const double evaluations = static_cast<double>(stats.evaluations - start_.evaluations);
   const int generations = stats.generation - start_.generation;
   const double rate = seconds > 0 ? evaluations / seconds : 0.0;
-  const double eta = generations > 0 ? (total_generations_ - stats.generation) * seconds / generations : NAN;
+  double eta = generations > 0 ? (total_generations_ - stats.generation) * seconds / generations : NAN;
+  double done = static_cast<double>(stats.generation) / total_generations_;
+  if (budget_seconds_ && *budget_seconds_ > 0) {
+    // The budget is checked between generations: the run ends after the one that spends it.
+    const double budget_left = std::max(0.0, *budget_seconds_ - seconds);
+    eta = std::isfinite(eta) ? std::min(eta, budget_left) : budget_left;
+    done = std::max(done, seconds / *budget_seconds_);
+  }
   if (style_ == ProgressStyle::Lines) {
     std::fprintf(stream_, "generation %d/%d best %.6g mean %.6g evaluations/s %.1f eta %s\n", stats.generation,
                  total_generations_, stats.best, stats.mean, rate, formatDuration(eta).c_str());
   } else {
-    const int filled = std::clamp(stats.generation * kBarWidth / total_generations_, 0, kBarWidth);
+    const int filled = std::clamp(static_cast<int>(done * kBarWidth), 0, kBarWidth);
     const std::string bar = std::string(filled, '#') + std::string(kBarWidth - filled, '.');
     std::fprintf(stream_, "\r[%s] %d/%d  best %.6g  mean %.6g  %.1f eval/s  ETA %s\033[K", bar.c_str(),
                  stats.generation, total_generations_, stats.best, stats.mean, rate, formatDuration(eta).c_str());

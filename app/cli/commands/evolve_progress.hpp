@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <optional>
 
 #include "core/ga/generation_observer.hpp"
 
@@ -17,8 +18,11 @@ ProgressStyle chooseProgressStyle(std::FILE* stream, bool quiet);
 class EvolveProgress : public ga::GenerationObserver {
  public:
   /// Reports to `stream`; `total_generations` is the run's last generation; `start` is
-  /// where this session began (zeros for a new run, the generation file's for a resumed one).
-  EvolveProgress(ProgressStyle style, int total_generations, std::FILE* stream, ga::GenerationStats start = {});
+  /// where this session began (zeros for a new run, the generation file's for a resumed one);
+  /// `budget_seconds` is this session's wall-clock budget, when it has one: the run then ends
+  /// at whichever comes first, so the ETA and the bar count toward that.
+  EvolveProgress(ProgressStyle style, int total_generations, std::FILE* stream, ga::GenerationStats start = {},
+                 std::optional<double> budget_seconds = std::nullopt);
   void onGeneration(const ga::GenerationStats& stats, const ga::Population& population) override;
   /// Ends the bar's line (call once the run is over).
   void finish();
@@ -28,6 +32,7 @@ class EvolveProgress : public ga::GenerationObserver {
   int total_generations_;
   std::FILE* stream_;
   ga::GenerationStats start_;  // rates and ETA count from here
+  std::optional<double> budget_seconds_;
   bool bar_drawn_ = false;
 };
 
