@@ -45,5 +45,7 @@ foreach(check ${GAC_WALKER_CHECKS})
   add_test(NAME walker.${name}
            COMMAND bash ${CMAKE_CURRENT_LIST_DIR}/walker_check.sh $<TARGET_FILE:gac> ${PROJECT_SOURCE_DIR}/samples/${name}
                    ${evaluations} ${max_error} ${holds})
-  set_tests_properties(walker.${name} PROPERTIES LABELS "slow;walker" TIMEOUT 900)
+  # The longest tests of the suite (the quadruped's about 5 min): COST starts them first, so a
+  # fresh build directory (CI's, with no timings yet) does not end on one of them alone.
+  set_tests_properties(walker.${name} PROPERTIES LABELS "slow;walker" TIMEOUT 900 COST 1000)
 endforeach()
