@@ -97,7 +97,7 @@
             <Anchor x="0.0" y="5.11" z="0.0"/>
             <Axis x="1.0" y="0.0" z="0.0"/>
             <Limits low="-20.0" high="45.0"/>
-            <Max_force value="150.0"/>
+            <Max_force value="300.0"/>
         </Joint>
         <Joint>
             <Name value="left_hip_pitch"/>
@@ -105,7 +105,7 @@
             <Anchor x="0.45" y="4.31" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-30.0" high="90.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="left_knee_pitch"/>
@@ -113,7 +113,7 @@
             <Anchor x="0.45" y="2.31" z="0.0"/>
             <Axis x="1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="120.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="left_ankle_pitch"/>
@@ -121,7 +121,7 @@
             <Anchor x="0.45" y="0.31" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="20.0"/>
-            <Max_force value="150.0"/>
+            <Max_force value="300.0"/>
         </Joint>
         <Joint>
             <Name value="right_hip_pitch"/>
@@ -129,7 +129,7 @@
             <Anchor x="-0.45" y="4.31" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-30.0" high="90.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="right_knee_pitch"/>
@@ -137,7 +137,7 @@
             <Anchor x="-0.45" y="2.31" z="0.0"/>
             <Axis x="1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="120.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="right_ankle_pitch"/>
@@ -145,7 +145,7 @@
             <Anchor x="-0.45" y="0.31" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="20.0"/>
-            <Max_force value="150.0"/>
+            <Max_force value="300.0"/>
         </Joint>
     </Revolute_Joints>
     <Fixed_Joints number_of_fixed_joints="0"/>

@@ -24,11 +24,13 @@
 # asks each counted seed's best to stay below the stated error at the reference ("holds"); the
 # sample without robust valuation fails that: with MassMatrix 10.4/3.23/2.02 %, and the second
 # and third end 17.54/47.05 % at the reference.
+# The 7dof with motors of twice the force (2026-12-22): 13.0/20.7/19.3 %, all upright, so its
+# check states 25 % (the sample before, 31.9/27.3/9.1 %, fails it).
 # name | evaluations per seed | stated final error (%) [| holds]
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"
   "5dof|2000|97"
-  "7dof|2000|60"
+  "7dof|2000|25"
   "quadruped-8dof|2000|10|holds"
   "11dof|1500|70"
   "15dof-humanoid|600|80")
