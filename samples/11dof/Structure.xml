@@ -152,7 +152,7 @@
             <Anchor x="0.0" y="5.11" z="0.0"/>
             <Axis x="1.0" y="0.0" z="0.0"/>
             <Limits low="-20.0" high="45.0"/>
-            <Max_force value="150.0"/>
+            <Max_force value="300.0"/>
         </Joint>
         <Joint>
             <Name value="left_hip_pitch"/>
@@ -160,7 +160,7 @@
             <Anchor x="0.45" y="4.31" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-30.0" high="90.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="left_knee_pitch"/>
@@ -168,7 +168,7 @@
             <Anchor x="0.45" y="2.31" z="0.0"/>
             <Axis x="1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="120.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="left_ankle_pitch"/>
@@ -176,7 +176,7 @@
             <Anchor x="0.45" y="0.31" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="20.0"/>
-            <Max_force value="150.0"/>
+            <Max_force value="300.0"/>
         </Joint>
         <Joint>
             <Name value="right_hip_pitch"/>
@@ -184,7 +184,7 @@
             <Anchor x="-0.45" y="4.31" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-30.0" high="90.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="right_knee_pitch"/>
@@ -192,7 +192,7 @@
             <Anchor x="-0.45" y="2.31" z="0.0"/>
             <Axis x="1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="120.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="right_ankle_pitch"/>
@@ -200,7 +200,7 @@
             <Anchor x="-0.45" y="0.31" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="20.0"/>
-            <Max_force value="150.0"/>
+            <Max_force value="300.0"/>
         </Joint>
         <Joint>
             <Name value="left_shoulder_pitch"/>

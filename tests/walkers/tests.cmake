@@ -25,14 +25,16 @@
 # sample without robust valuation fails that: with MassMatrix 10.4/3.23/2.02 %, and the second
 # and third end 17.54/47.05 % at the reference.
 # The 7dof with motors of twice the force (2026-12-22): 13.0/20.7/19.3 %, all upright, so its
-# check states 25 % (the sample before, 31.9/27.3/9.1 %, fails it).
+# check states 25 % (the sample before, 31.9/27.3/9.1 %, fails it). The 11dof with its legs'
+# and abdomen's motors at twice the force (the same day): 27.3/36.3/27.2 %, all upright, so its
+# check states 40 % (the sample before, 46.1/30.8/54.5 %, fails it).
 # name | evaluations per seed | stated final error (%) [| holds]
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"
   "5dof|2000|97"
   "7dof|2000|25"
   "quadruped-8dof|2000|10|holds"
-  "11dof|1500|70"
+  "11dof|1500|40"
   "15dof-humanoid|600|80")
 foreach(check ${GAC_WALKER_CHECKS})
   string(REPLACE "|" ";" check "${check}")
