@@ -24,7 +24,7 @@ expect_success "$WORK/tiny.gac.json" --script "$WORK/resume.txt" --dump-state "$
 expect_true "$WORK/resumed.json" '.evolution_state == "running" and .generation >= 4'
 
 # Stopped: the run ends after its generation in progress; Start is possible again.
-printf '%s\nclick Stop\nframes 90\n' "$start" >"$WORK/stop.txt"
+printf '%s\nclick Stop\nwait_until stopped timeout 60\nframes 30\n' "$start" >"$WORK/stop.txt"
 expect_success "$WORK/tiny.gac.json" --script "$WORK/stop.txt" --dump-state "$WORK/stopped.json" --screenshot "$WORK/stopped.png"
 expect_true "$WORK/stopped.json" '.evolution_state == "finished" and (.evolution_running | not)'
 expect_true "$WORK/stopped.json" '.generation >= 1 and (.best_fitness | type) == "number"'
