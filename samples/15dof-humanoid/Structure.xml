@@ -196,7 +196,7 @@
             <Anchor x="0.0" y="5.31" z="0.0"/>
             <Axis x="1.0" y="0.0" z="0.0"/>
             <Limits low="-20.0" high="45.0"/>
-            <Max_force value="150.0"/>
+            <Max_force value="300.0"/>
         </Joint>
         <Joint>
             <Name value="left_hip_roll"/>
@@ -204,7 +204,7 @@
             <Anchor x="0.45" y="4.51" z="0.0"/>
             <Axis x="0.0" y="0.0" z="1.0"/>
             <Limits low="-10.0" high="30.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="left_hip_pitch"/>
@@ -212,7 +212,7 @@
             <Anchor x="0.45" y="4.41" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-30.0" high="90.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="left_knee_pitch"/>
@@ -220,7 +220,7 @@
             <Anchor x="0.45" y="2.41" z="0.0"/>
             <Axis x="1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="120.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="left_ankle_pitch"/>
@@ -228,7 +228,7 @@
             <Anchor x="0.45" y="0.41" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="20.0"/>
-            <Max_force value="150.0"/>
+            <Max_force value="300.0"/>
         </Joint>
         <Joint>
             <Name value="left_ankle_roll"/>
@@ -236,7 +236,7 @@
             <Anchor x="0.45" y="0.31" z="0.0"/>
             <Axis x="0.0" y="0.0" z="1.0"/>
             <Limits low="-20.0" high="20.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
         <Joint>
             <Name value="right_hip_roll"/>
@@ -244,7 +244,7 @@
             <Anchor x="-0.45" y="4.51" z="0.0"/>
             <Axis x="0.0" y="0.0" z="-1.0"/>
             <Limits low="-10.0" high="30.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="right_hip_pitch"/>
@@ -252,7 +252,7 @@
             <Anchor x="-0.45" y="4.41" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-30.0" high="90.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="right_knee_pitch"/>
@@ -260,7 +260,7 @@
             <Anchor x="-0.45" y="2.41" z="0.0"/>
             <Axis x="1.0" y="0.0" z="0.0"/>
             <Limits low="0.0" high="120.0"/>
-            <Max_force value="200.0"/>
+            <Max_force value="400.0"/>
         </Joint>
         <Joint>
             <Name value="right_ankle_pitch"/>
@@ -268,7 +268,7 @@
             <Anchor x="-0.45" y="0.41" z="0.0"/>
             <Axis x="-1.0" y="0.0" z="0.0"/>
             <Limits low="-45.0" high="20.0"/>
-            <Max_force value="150.0"/>
+            <Max_force value="300.0"/>
         </Joint>
         <Joint>
             <Name value="right_ankle_roll"/>
@@ -276,7 +276,7 @@
             <Anchor x="-0.45" y="0.31" z="0.0"/>
             <Axis x="0.0" y="0.0" z="-1.0"/>
             <Limits low="-20.0" high="20.0"/>
-            <Max_force value="100.0"/>
+            <Max_force value="200.0"/>
         </Joint>
         <Joint>
             <Name value="left_shoulder_pitch"/>

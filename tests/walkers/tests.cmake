@@ -27,7 +27,9 @@
 # The 7dof with motors of twice the force (2026-12-22): 13.0/20.7/19.3 %, all upright, so its
 # check states 25 % (the sample before, 31.9/27.3/9.1 %, fails it). The 11dof with its legs'
 # and abdomen's motors at twice the force (the same day): 27.3/36.3/27.2 %, all upright, so its
-# check states 40 % (the sample before, 46.1/30.8/54.5 %, fails it).
+# check states 40 % (the sample before, 46.1/30.8/54.5 %, fails it). The humanoid with the
+# same (legs and abdomen x2, arms as before): 68.1/58.3/53.1 %, all upright, so its check states
+# 60 % (the sample before, 64.6/63.0/66.0 %, fails it).
 # name | evaluations per seed | stated final error (%) [| holds]
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"
@@ -35,7 +37,7 @@ set(GAC_WALKER_CHECKS
   "7dof|2000|25"
   "quadruped-8dof|2000|10|holds"
   "11dof|1500|40"
-  "15dof-humanoid|600|80")
+  "15dof-humanoid|600|60")
 foreach(check ${GAC_WALKER_CHECKS})
   string(REPLACE "|" ";" check "${check}")
   list(GET check 0 name)
