@@ -14,11 +14,6 @@
     </Structure_settings>
     <Scene_environment model_name=""/>
     <GA_settings genotype_dimension="0" number_of_individuals="150" number_of_generations="150" selection_rate="0.1" discard_rate="0.1" mutation_probability="0.3" min_mutation_probability="0.0" max_mutation_probability="0.4" mutation_probability_normalizer="4.0" use_dynamic_mutation_probability="true" a_good_solution_value="0.01" load_generation="false"/>
-    <Scene_physics>
-        <Gravity x="0.0" y="-9.81" z="0.0"/>
-        <Ground present="true" static_friction="0.9" dynamic_friction="0.7" restitution="0.0"/>
-        <Simulation physics_step="0.008333333333333333" control_interval="0.03333333333333333" solver_iterations="15" playback_rate="60.0" blow_up_speed="200.0" uncontrolled_joints="hold"/>
-    </Scene_physics>
     <Editor_view>
         <Orbit_target x="0.0" y="4.13" z="5.0"/>
         <Orbit distance="22.0" yaw="45.0" pitch="15.0"/>

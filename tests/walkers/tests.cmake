@@ -29,7 +29,8 @@
 # and abdomen's motors at twice the force (the same day): 27.3/36.3/27.2 %, all upright, so its
 # check states 40 % (the sample before, 46.1/30.8/54.5 %, fails it). The humanoid with the
 # same (legs and abdomen x2, arms as before): 68.1/58.3/53.1 %, all upright, so its check states
-# 60 % (the sample before, 64.6/63.0/66.0 %, fails it).
+# 60 % (the sample before, 64.6/63.0/66.0 %, fails it); at 1/240 s and 10 iterations, the step
+# that keeps its fidelity with those motors: 51.7/56.4/59.7 %, all upright.
 # name | evaluations per seed | stated final error (%) [| holds]
 set(GAC_WALKER_CHECKS
   "3dof|2000|95"
